@@ -1,0 +1,374 @@
+"""The walking controller: capture-point-triggered touchdowns with step adjustment.
+
+Every tick (patent [0070]): estimate the CP from recent samples ([0104]); if the CP
+ray still meets the target trajectory close to the threshold, keep the planned
+footstep and take that crossing as the threshold ([0096]); otherwise choose a footstep
+in the step constraint region and its threshold ([0106]-[0113]); shift the CoP to pull
+the CP back across ([0097]); command touchdown when the timing rule says so. The same
+code runs with clock timing ([0021]); only the timing rule differs.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, replace
+from enum import Enum
+
+from mpc.config.schema import Scenario
+from mpc.control.cop import reaching_cop, regulation_cop, sideways_correction_cop
+from mpc.control.step_adjuster import AnalyticStepChooser, StepChooser, StepRequest
+from mpc.control.timing import TimingRule, make_timing
+from mpc.geometry.frames import Vec2, rotate
+from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
+from mpc.geometry.regions import clip_to_foot, foot_polygon_world
+from mpc.lipm.estimator import CpRay, CpTrajectoryEstimator
+from mpc.lipm.model import omega
+from mpc.lipm.nominal import nominal_offsets
+from mpc.lipm.threshold import crossing_rule, threshold_recursion, time_to_threshold
+from mpc.pattern.commands import BodyPose
+from mpc.pattern.footstep import FootSide, Footstep, other_side, side_sign
+from mpc.pattern.planner import FootstepPlanner, PlannedStep
+from mpc.sim.backend import Command, Measurement, TouchdownEvent
+
+NAN2: Vec2 = (math.nan, math.nan)
+
+
+class Phase(Enum):
+    STANDING = "standing"  # both feet down, CP held at a rest point
+    INITIATING = "initiating"  # both feet down, weight shift onto the first stance foot
+    WALKING = "walking"  # single support, a foot swinging
+
+
+class Rule(Enum):
+    """How this tick's threshold was found."""
+
+    NONE = "none"
+    CROSSING = "crossing"  # [0096]: current ray meets the target trajectory
+    ADJUST = "adjust"  # step constraint region: footstep moved, threshold chosen
+    CLOCK = "clock"  # clock timing: no threshold, footstep from the chooser
+
+
+@dataclass(slots=True)
+class ControllerStatus:
+    """The controller's state after its latest tick (for logs, pushes and plots)."""
+
+    phase: Phase = Phase.STANDING
+    rule: Rule = Rule.NONE
+    step_index: int = -1  # index of the step being swung (first step: 0)
+    stance_side: FootSide | None = None
+    stance_heading_rad: float = 0.0
+    swing_elapsed_s: float = 0.0
+    nominal_swing_s: float = 0.0
+    cp_est_world: Vec2 = NAN2  # estimated CP [m]
+    cop_cmd_world: Vec2 = NAN2  # commanded CoP [m]
+    threshold_world: Vec2 = NAN2  # threshold the timing fires on [m]
+    pattern_threshold_world: Vec2 = NAN2  # the pattern's theta_0 [m]
+    swing_target_world: Vec2 = NAN2  # where the swing foot is headed [m]
+    time_to_threshold_s: float = math.inf
+    adjusted: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class TouchdownIntent:
+    """What the controller meant when it commanded a touchdown."""
+
+    t_s: float
+    planned_world: Vec2  # the pattern's footstep [m]
+    target_world: Vec2  # the footstep commanded [m]
+    threshold_world: Vec2  # threshold in force [m]
+    cp_world: Vec2  # measured CP [m]
+    adjusted: bool
+
+
+class WalkingController:
+    """Runs the gait on any :class:`~mpc.sim.backend.SimulatorBackend`.
+
+    Args:
+        scenario: robot, gait and controller settings.
+        planner: footstep source.
+        left, right: the initial footsteps (both down).
+        timing: touchdown rule (default: the scenario's).
+        chooser: step chooser (default: the analytic one).
+    """
+
+    def __init__(
+        self,
+        scenario: Scenario,
+        planner: FootstepPlanner,
+        left: Footstep,
+        right: Footstep,
+        timing: TimingRule | None = None,
+        chooser: StepChooser | None = None,
+    ) -> None:
+        self._sc = scenario
+        self._ctrl = scenario.controller
+        self._robot = scenario.robot
+        self._planner = planner
+        self._w = omega(scenario.robot.com_height_m)
+        self._timing = timing or make_timing(scenario.controller, scenario.robot)
+        self._chooser = chooser or AnalyticStepChooser(scenario.robot.reach)
+        self._estimator = CpTrajectoryEstimator(self._w, scenario.controller.cp_window_samples)
+        self._half_tick = 0.5 / scenario.controller.rate_hz
+        self._mechanical = self._timing.name == "mechanical"
+
+        self._feet: dict[FootSide, Footstep] = {"left": left, "right": right}
+        self._next_swing: FootSide = scenario.gait.first_swing
+        self.status = ControllerStatus()
+        self._cop_applied: Vec2 = self._midpoint()
+        self._rest: Vec2 = self._cop_applied
+        self._hull: ConvexPolygon = self._double_support_hull()
+        self._init_end_s = 0.0
+        self._xi_start: Vec2 = NAN2
+        self._liftoff_t = 0.0
+        self._stance: Footstep = self._feet[other_side(self._next_swing)]
+        self._plan: list[PlannedStep] = []
+        self._theta0: Vec2 = NAN2
+        self._theta1: Vec2 = NAN2
+        self._p0: Vec2 = NAN2
+        self._p1: Vec2 = NAN2
+        self._b_start: Vec2 = NAN2
+        self._intent: TouchdownIntent | None = None
+        self._fired_target: Footstep | None = None
+        self.intents: list[TouchdownIntent] = []
+
+    # -- public ---------------------------------------------------------------------
+    @property
+    def w(self) -> float:
+        return self._w
+
+    @property
+    def timing(self) -> TimingRule:
+        return self._timing
+
+    @property
+    def plan(self) -> list[PlannedStep]:
+        """The footsteps planned after the current stance foot."""
+        return self._plan
+
+    @property
+    def stance(self) -> Footstep:
+        return self._stance
+
+    def pop_intent(self) -> TouchdownIntent | None:
+        """The intent of the touchdown that just happened (the runner pairs it)."""
+        intent, self._intent = self._intent, None
+        return intent
+
+    def step(self, meas: Measurement) -> Command:
+        """One control tick."""
+        cp = self._estimator.update(meas.t_s, meas.cp_world, self._cop_applied)
+        st = self.status
+        st.cp_est_world = cp
+        phase = st.phase
+        if phase is Phase.WALKING:
+            cmd = self._walk(meas.t_s, cp, meas.cp_world)
+        elif phase is Phase.INITIATING:
+            cmd = self._initiate(meas.t_s, cp)
+        else:
+            cmd = self._stand(meas.t_s, cp)
+        self._cop_applied = cmd.cop_world
+        st.cop_cmd_world = cmd.cop_world
+        return cmd
+
+    def on_touchdown(self, event: TouchdownEvent) -> None:
+        """Bookkeeping after the backend reports a contact."""
+        landed = event.footstep
+        self._feet[event.side] = landed
+        self._stance = landed
+        self._fired_target = None
+        # The CoP switched at contact, inside the last tick: carry the estimate there first.
+        self._estimator.propagate(event.t_s, self._cop_applied)
+        self._cop_applied = landed.cop_world
+        st = self.status
+        st.stance_side = event.side
+        st.stance_heading_rad = landed.heading_rad
+        if landed.is_stop:
+            st.phase = Phase.STANDING
+            self._rest = landed.cop_world
+            self._hull = self._double_support_hull()
+            self._next_swing = other_side(event.side)
+            self._plan = []
+            return
+        self._liftoff_t = event.t_s
+        st.step_index += 1
+        self._replan(event.t_s)
+
+    # -- phases -----------------------------------------------------------------------
+    def _stand(self, t: float, cp: Vec2) -> Command:
+        st = self.status
+        st.rule = Rule.NONE
+        st.threshold_world = NAN2
+        st.swing_target_world = NAN2
+        cop = self._hull.closest_point(
+            regulation_cop(cp, self._rest, self._w, self._ctrl.standing_gain_1ps)
+        )
+        if t + self._half_tick >= self._sc.gait.start_s:
+            stance = self._feet[other_side(self._next_swing)]
+            if not self._planner.command_at(t, self._planner.body_of(stance)).is_still:
+                self._begin_initiation(t, stance)
+        return Command(cop_world=cop)
+
+    def _begin_initiation(self, t: float, stance: Footstep) -> None:
+        self._init_end_s = t + self._sc.gait.initiation_s
+        body = self._planner.body_of(stance)
+        first = self._planner.command_at(self._init_end_s, body)
+        # The stance foot gets the gait's CoP target and the first step's period.
+        self._stance = replace(
+            self._planner.footstep_at(body, stance.side, first.swing_period_s),
+            pos_world=stance.pos_world,
+        )
+        self._feet[stance.side] = self._stance
+        self._replan(self._init_end_s)
+        # theta_{-1}: where the CP must be at lift-off (one more step of the recursion).
+        e = math.exp(-self._w * self._stance.stance_s)
+        p0, th = self._p0, self._theta0
+        self._xi_start = (p0[0] + (th[0] - p0[0]) * e, p0[1] + (th[1] - p0[1]) * e)
+        self.status.phase = Phase.INITIATING
+
+    def _initiate(self, t: float, cp: Vec2) -> Command:
+        st = self.status
+        remaining = self._init_end_s - t
+        st.threshold_world = self._xi_start
+        if remaining > self._half_tick:
+            cop = self._hull.closest_point(reaching_cop(cp, self._xi_start, self._w, remaining))
+            return Command(cop_world=cop)
+        # Lift off: single support on the stance foot from now.
+        st.phase = Phase.WALKING
+        self._liftoff_t = t
+        st.step_index += 1
+        cmd = self._walk(t, cp, cp)
+        return Command(
+            cop_world=cmd.cop_world, swing_target=cmd.swing_target, liftoff=self._next_swing
+        )
+
+    def _walk(self, t: float, cp: Vec2, cp_measured: Vec2) -> Command:
+        st = self.status
+        w = self._w
+        elapsed = t - self._liftoff_t
+        nominal = self._stance.stance_s
+        st.swing_elapsed_s = elapsed
+        st.nominal_swing_s = nominal
+        planned = self._plan[0].footstep
+        cop = self._cop_applied
+        delay: float | None = None
+        if self._fired_target is not None:
+            # Touchdown already commanded; the foot is on its way down.
+            target = self._fired_target
+        else:
+            threshold = self._keep_planned(cp, cop) if self._mechanical else None
+            if threshold is not None:
+                target, adjusted, st.rule = planned, False, Rule.CROSSING
+            else:
+                request = StepRequest(
+                    ray=CpRay(cop, cp),
+                    w=w,
+                    stance=self._stance,
+                    planned=planned,
+                    b_start_world=self._b_start,
+                    remaining_s=self._timing.landing_times(
+                        elapsed, nominal, self._ctrl.adjust_candidates
+                    ),
+                    nominal_remaining_s=nominal - elapsed,
+                )
+                choice = self._chooser.choose(request)
+                target, adjusted = choice.footstep, choice.adjusted
+                if self._mechanical:
+                    threshold, st.rule = choice.threshold_world, Rule.ADJUST
+                else:
+                    threshold, st.rule = self._theta0, Rule.CLOCK
+            tau = time_to_threshold(cp, cop, threshold, w) if self._mechanical else math.inf
+            st.time_to_threshold_s = tau
+            st.threshold_world = threshold
+            st.adjusted = adjusted
+            delay = self._timing.touchdown_delay(elapsed, nominal, tau)
+            if delay is not None:
+                self._fired_target = target
+                self._intent = TouchdownIntent(
+                    t_s=t + delay,
+                    planned_world=planned.pos_world,
+                    target_world=target.pos_world,
+                    threshold_world=threshold,
+                    cp_world=cp_measured,
+                    adjusted=adjusted,
+                )
+        st.swing_target_world = target.pos_world
+        cop_cmd = sideways_correction_cop(cp, self._p0, self._theta0, w, self._ctrl.cop_gain_1ps)
+        cop_cmd = clip_to_foot(
+            self._robot, self._stance.pos_world, self._stance.heading_rad, cop_cmd
+        )
+        return Command(
+            cop_world=cop_cmd,
+            swing_target=target,
+            touchdown=delay is not None,
+            touchdown_in_s=delay or 0.0,
+        )
+
+    # -- helpers ----------------------------------------------------------------------
+    def _keep_planned(self, cp: Vec2, cop: Vec2) -> Vec2 | None:
+        """[0096]: the crossing of the CP ray with the target trajectory, if close enough."""
+        tol = self._ctrl.crossing_tolerance_m
+        th = self._theta0
+        hit = crossing_rule(cp, cop, self._p1, self._theta1, self._w)
+        if hit is not None:
+            pt = hit[1]
+            return pt if math.hypot(pt[0] - th[0], pt[1] - th[1]) <= tol else None
+        # Degenerate target trajectory (a stop: the next target is the next CoP): keep the
+        # footstep when the ray passes within tolerance of the threshold, ahead of the CoP.
+        rx, ry = cp[0] - cop[0], cp[1] - cop[1]
+        norm = math.hypot(rx, ry)
+        if norm == 0.0:
+            return None
+        tx, ty = th[0] - cop[0], th[1] - cop[1]
+        along = (tx * rx + ty * ry) / norm
+        across = abs(tx * ry - ty * rx) / norm
+        return th if along > 0.0 and across <= tol else None
+
+    def _replan(self, t_swing_start: float) -> None:
+        """Plan from the stance foot and run the threshold recursion."""
+        self._plan = self._planner.plan(self._stance, t_swing_start, self._ctrl.horizon_steps)
+        cops = [ps.footstep.cop_world for ps in self._plan]
+        durations = [ps.footstep.stance_s for ps in self._plan]
+        thetas = threshold_recursion(cops, durations, self._terminal_threshold(), self._w)
+        self._p0 = self._stance.cop_world
+        self._p1 = cops[0]
+        self._theta0 = (float(thetas[0, 0]), float(thetas[0, 1]))
+        self._theta1 = (float(thetas[1, 0]), float(thetas[1, 1]))
+        self._b_start = (self._theta0[0] - self._p1[0], self._theta0[1] - self._p1[1])
+        self.status.pattern_threshold_world = self._theta0
+        self.status.stance_side = self._stance.side
+        self.status.stance_heading_rad = self._stance.heading_rad
+
+    def _terminal_threshold(self) -> Vec2:
+        """theta_n: the last CoP for a stop, else the periodic end-of-step offset from it."""
+        last = self._plan[-1]
+        foot = last.footstep
+        p = foot.cop_world
+        if foot.is_stop:
+            return p
+        stride = last.command.speed_mps * foot.stance_s
+        off = nominal_offsets(stride, self._sc.gait.step_width_m, foot.stance_s, self._w)
+        lateral = side_sign(other_side(foot.side)) * off.lateral_end_m
+        d = rotate((off.forward_end_m, lateral), foot.heading_rad)
+        return (p[0] + d[0], p[1] + d[1])
+
+    def _midpoint(self) -> Vec2:
+        a, b = self._feet["left"].cop_world, self._feet["right"].cop_world
+        return (0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]))
+
+    def _double_support_hull(self) -> ConvexPolygon:
+        return polygon_union_hull(
+            [
+                foot_polygon_world(self._robot, f.pos_world, f.heading_rad)
+                for f in self._feet.values()
+            ]
+        )
+
+
+def initial_feet(
+    planner: FootstepPlanner, body: BodyPose, swing_period_s: float
+) -> tuple[Footstep, Footstep]:
+    """Left and right footsteps of a robot standing at ``body``."""
+    return (
+        planner.footstep_at(body, "left", swing_period_s),
+        planner.footstep_at(body, "right", swing_period_s),
+    )

@@ -1,0 +1,125 @@
+"""Step adjustment inside the step constraint region (patent [0106]-[0113], figure 8).
+
+For a touchdown after a further time ``r`` on the current CP ray the CP is at
+``xi(r)``. Landing the next CoP at ``u(r) = xi(r) - b_start`` returns the CP to its
+target trajectory in one nominal step (``b_start`` is the offset of the threshold from
+the next CoP in the pattern, which moves with the footstep). Over the touchdown times
+the timing rule can produce, ``u(r)`` sweeps a curve; its part inside the reach range is
+the step constraint region. The chooser keeps the candidate that returns the CP best
+and, among those, the one closest to the pattern; its ``xi(r)`` is the threshold.
+
+This analytic chooser is the MPC's fallback (issue 3 puts an MPC behind the same
+interface).
+"""
+
+from __future__ import annotations
+
+import math
+from abc import ABC, abstractmethod
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+from mpc.config.schema import ReachConfig
+from mpc.geometry.frames import Vec2, rotate
+from mpc.geometry.regions import clip_to_reach
+from mpc.lipm.estimator import CpRay
+from mpc.pattern.footstep import Footstep
+
+# Cost weights: returning the CP comes first, then closeness to the pattern, then a
+# slight preference for the nominal touchdown time (breaks ties).
+CP_ERROR_WEIGHT = 100.0  # [1/m^2]
+PATTERN_DEVIATION_WEIGHT = 1.0  # [1/m^2]
+TIMING_DEVIATION_WEIGHT = 1e-3  # [1/s^2]
+# A footstep moved more than this from the pattern counts as adjusted. [m]
+ADJUSTED_TOLERANCE_M = 1e-3
+
+
+@dataclass(frozen=True, slots=True)
+class StepChoice:
+    """The chosen next footstep, its threshold and when it lands."""
+
+    footstep: Footstep  # where the swing foot goes
+    threshold_world: Vec2  # CP position at touchdown [m]
+    remaining_s: float  # from now to contact [s]
+    cp_error_m: float  # how far the CP misses its target trajectory after it [m]
+    adjusted: bool  # moved from the pattern
+
+
+@dataclass(frozen=True, slots=True)
+class StepRequest:
+    """What a step chooser needs at a tick."""
+
+    ray: CpRay  # current CP trajectory
+    w: float  # [1/s]
+    stance: Footstep
+    planned: Footstep  # the pattern's next footstep
+    b_start_world: Vec2  # threshold minus the next CoP in the pattern [m]
+    remaining_s: Sequence[float]  # candidate times to contact [s]
+    nominal_remaining_s: float  # time to the nominal touchdown [s]
+
+
+@dataclass(frozen=True, slots=True)
+class StepCandidate:
+    """One candidate touchdown time and the footstep it calls for."""
+
+    remaining_s: float  # time to contact [s]
+    threshold_world: Vec2  # CP at that contact [m]
+    ideal_world: Vec2  # foot position that returns the CP in one step [m]
+    foot_world: Vec2  # nearest reachable foot position [m]
+    cp_error_m: float  # |ideal - reachable|: how far the CP misses [m]
+    deviation_m: float  # distance of the reachable foot from the pattern's [m]
+    cost: float
+
+    @property
+    def in_region(self) -> bool:
+        """Inside the step constraint region: reachable and returns the CP in one step."""
+        return self.cp_error_m <= ADJUSTED_TOLERANCE_M
+
+
+def step_candidates(request: StepRequest, reach: ReachConfig) -> list[StepCandidate]:
+    """Every candidate the request allows; those ``in_region`` sample region 811."""
+    planned = request.planned
+    off = rotate(planned.cop_offset_foot, planned.heading_rad)
+    bx, by = request.b_start_world
+    out: list[StepCandidate] = []
+    for r in request.remaining_s:
+        xi = request.ray.at(r, request.w)
+        ideal = (xi[0] - bx - off[0], xi[1] - by - off[1])
+        foot, _ = clip_to_reach(reach, request.stance, ideal)
+        err = math.hypot(ideal[0] - foot[0], ideal[1] - foot[1])
+        dev = math.hypot(foot[0] - planned.pos_world[0], foot[1] - planned.pos_world[1])
+        dt = r - request.nominal_remaining_s
+        cost = (
+            CP_ERROR_WEIGHT * err * err
+            + PATTERN_DEVIATION_WEIGHT * dev * dev
+            + TIMING_DEVIATION_WEIGHT * dt * dt
+        )
+        out.append(StepCandidate(r, xi, ideal, foot, err, dev, cost))
+    return out
+
+
+class StepChooser(ABC):
+    """Chooses the next footstep and its threshold."""
+
+    @abstractmethod
+    def choose(self, request: StepRequest) -> StepChoice: ...
+
+
+class AnalyticStepChooser(StepChooser):
+    """Best of the touchdown times the timing rule allows, each footstep clipped to reach."""
+
+    def __init__(self, reach: ReachConfig) -> None:
+        self._reach = reach
+
+    def choose(self, request: StepRequest) -> StepChoice:
+        cands = step_candidates(request, self._reach)
+        if not cands:
+            raise ValueError("no candidate touchdown times")
+        best = min(cands, key=lambda c: c.cost)
+        return StepChoice(
+            footstep=request.planned.moved_to(best.foot_world),
+            threshold_world=best.threshold_world,
+            remaining_s=best.remaining_s,
+            cp_error_m=best.cp_error_m,
+            adjusted=best.deviation_m > ADJUSTED_TOLERANCE_M,
+        )

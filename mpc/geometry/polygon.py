@@ -1,0 +1,123 @@
+"""Convex polygons in the ground plane: support polygons, reach regions, keep-out patches."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+from dataclasses import dataclass
+
+from mpc.errors import MpcError
+from mpc.geometry.frames import Vec2, from_frame
+
+# Points closer than this to an edge count as on it. [m]
+EDGE_TOLERANCE_M = 1e-12
+
+
+def _cross(o: Vec2, a: Vec2, b: Vec2) -> float:
+    return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])
+
+
+def convex_hull(points: Iterable[Vec2]) -> list[Vec2]:
+    """Counter-clockwise convex hull (Andrew's monotone chain); collinear points dropped."""
+    pts = sorted({(float(p[0]), float(p[1])) for p in points})
+    if len(pts) <= 2:
+        return pts
+    lower: list[Vec2] = []
+    for p in pts:
+        while len(lower) >= 2 and _cross(lower[-2], lower[-1], p) <= 0.0:
+            lower.pop()
+        lower.append(p)
+    upper: list[Vec2] = []
+    for p in reversed(pts):
+        while len(upper) >= 2 and _cross(upper[-2], upper[-1], p) <= 0.0:
+            upper.pop()
+        upper.append(p)
+    return lower[:-1] + upper[:-1]
+
+
+def _closest_on_segment(p: Vec2, a: Vec2, b: Vec2) -> Vec2:
+    ex, ey = b[0] - a[0], b[1] - a[1]
+    den = ex * ex + ey * ey
+    s = 0.0 if den == 0.0 else ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / den
+    s = min(1.0, max(0.0, s))
+    return (a[0] + s * ex, a[1] + s * ey)
+
+
+@dataclass(frozen=True, slots=True)
+class ConvexPolygon:
+    """A convex polygon given by its vertices in counter-clockwise order. [m]"""
+
+    vertices: tuple[Vec2, ...]
+
+    @staticmethod
+    def from_points(points: Iterable[Vec2]) -> ConvexPolygon:
+        """The convex hull of ``points`` (at least three non-collinear points)."""
+        hull = convex_hull(points)
+        if len(hull) < 3:
+            raise MpcError(f"a polygon needs 3 non-collinear points, got hull {hull}")
+        return ConvexPolygon(tuple(hull))
+
+    @staticmethod
+    def rectangle(x_min: float, x_max: float, y_min: float, y_max: float) -> ConvexPolygon:
+        """Axis-aligned rectangle ``[x_min, x_max] x [y_min, y_max]``."""
+        if not (x_max > x_min and y_max > y_min):
+            raise MpcError(f"empty rectangle x[{x_min}, {x_max}] y[{y_min}, {y_max}]")
+        return ConvexPolygon(((x_min, y_min), (x_max, y_min), (x_max, y_max), (x_min, y_max)))
+
+    def transformed(self, origin_world: Vec2, heading_rad: float) -> ConvexPolygon:
+        """This polygon, given in a frame at ``origin_world`` with yaw ``heading_rad``, in world."""
+        return ConvexPolygon(tuple(from_frame(v, origin_world, heading_rad) for v in self.vertices))
+
+    def edges(self) -> Iterable[tuple[Vec2, Vec2]]:
+        n = len(self.vertices)
+        for i in range(n):
+            yield self.vertices[i], self.vertices[(i + 1) % n]
+
+    def signed_distance(self, p: Vec2) -> float:
+        """Largest signed distance of ``p`` beyond an edge line: <= 0 inside, > 0 outside. [m]"""
+        worst = -math.inf
+        for a, b in self.edges():
+            ex, ey = b[0] - a[0], b[1] - a[1]
+            length = math.hypot(ex, ey)
+            # Outward normal of a CCW edge is (ey, -ex) / length.
+            d = ((p[0] - a[0]) * ey - (p[1] - a[1]) * ex) / length
+            worst = max(worst, d)
+        return worst
+
+    def contains(self, p: Vec2, tol_m: float = EDGE_TOLERANCE_M) -> bool:
+        """True when ``p`` is inside or within ``tol_m`` of the polygon."""
+        return self.signed_distance(p) <= tol_m
+
+    def closest_point(self, p: Vec2) -> Vec2:
+        """The point of the polygon nearest to ``p`` (``p`` itself when inside)."""
+        if self.contains(p):
+            return (float(p[0]), float(p[1]))
+        best, best_d2 = p, math.inf
+        for a, b in self.edges():
+            q = _closest_on_segment(p, a, b)
+            d2 = (q[0] - p[0]) ** 2 + (q[1] - p[1]) ** 2
+            if d2 < best_d2:
+                best, best_d2 = q, d2
+        return best
+
+    def halfspaces(self) -> tuple[list[Vec2], list[float]]:
+        """``(A, b)`` with ``A @ p <= b`` exactly on the polygon (unit outward normals)."""
+        normals: list[Vec2] = []
+        offsets: list[float] = []
+        for a, b in self.edges():
+            ex, ey = b[0] - a[0], b[1] - a[1]
+            length = math.hypot(ex, ey)
+            n = (ey / length, -ex / length)
+            normals.append(n)
+            offsets.append(n[0] * a[0] + n[1] * a[1])
+        return normals, offsets
+
+    def centroid(self) -> Vec2:
+        """Vertex average (inside for a convex polygon). [m]"""
+        n = len(self.vertices)
+        return (sum(v[0] for v in self.vertices) / n, sum(v[1] for v in self.vertices) / n)
+
+
+def polygon_union_hull(polygons: Sequence[ConvexPolygon]) -> ConvexPolygon:
+    """Convex hull of several polygons, e.g. the double-support polygon of two feet."""
+    return ConvexPolygon.from_points(v for poly in polygons for v in poly.vertices)

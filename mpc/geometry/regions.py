@@ -1,0 +1,75 @@
+"""The robot's planar regions: its foot sole and the reach range of its swing leg."""
+
+from __future__ import annotations
+
+from mpc.config.schema import ReachConfig, RobotConfig
+from mpc.geometry.frames import Vec2, from_frame, to_frame
+from mpc.geometry.polygon import ConvexPolygon
+from mpc.pattern.footstep import FootSide, Footstep, side_sign
+
+
+def foot_polygon_foot(robot: RobotConfig) -> ConvexPolygon:
+    """The sole as a rectangle centred on the foot [m, foot frame]."""
+    hl, hw = 0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m
+    return ConvexPolygon.rectangle(-hl, hl, -hw, hw)
+
+
+def foot_polygon_world(robot: RobotConfig, pos_world: Vec2, heading_rad: float) -> ConvexPolygon:
+    return foot_polygon_foot(robot).transformed(pos_world, heading_rad)
+
+
+def reach_polygon_stance(reach: ReachConfig, stance_side: FootSide) -> ConvexPolygon:
+    """Reach range (patent 810) of the swing foot [m, stance frame].
+
+    Forward/backward limits along the stance heading; a minimum and maximum lateral
+    distance toward the swing side so the legs neither cross nor over-stretch.
+    """
+    s = -side_sign(stance_side)  # the swing foot lies on the other side
+    y_lo, y_hi = sorted((s * reach.lateral_min_m, s * reach.lateral_max_m))
+    return ConvexPolygon.rectangle(-reach.backward_m, reach.forward_m, y_lo, y_hi)
+
+
+def reach_polygon_world(reach: ReachConfig, stance: Footstep) -> ConvexPolygon:
+    return reach_polygon_stance(reach, stance.side).transformed(
+        stance.pos_world, stance.heading_rad
+    )
+
+
+def clip_to_rectangle_in_frame(
+    p_world: Vec2,
+    origin_world: Vec2,
+    heading_rad: float,
+    x_lo: float,
+    x_hi: float,
+    y_lo: float,
+    y_hi: float,
+) -> tuple[Vec2, bool]:
+    """Nearest point of a frame-aligned rectangle to ``p_world``; and whether it moved."""
+    x, y = to_frame(p_world, origin_world, heading_rad)
+    cx, cy = min(x_hi, max(x_lo, x)), min(y_hi, max(y_lo, y))
+    if cx == x and cy == y:
+        return (float(p_world[0]), float(p_world[1])), False
+    return from_frame((cx, cy), origin_world, heading_rad), True
+
+
+def clip_to_reach(reach: ReachConfig, stance: Footstep, foot_world: Vec2) -> tuple[Vec2, bool]:
+    """The reachable foot position nearest ``foot_world``; and whether it was clipped."""
+    s = -side_sign(stance.side)
+    y_lo, y_hi = sorted((s * reach.lateral_min_m, s * reach.lateral_max_m))
+    return clip_to_rectangle_in_frame(
+        foot_world,
+        stance.pos_world,
+        stance.heading_rad,
+        -reach.backward_m,
+        reach.forward_m,
+        y_lo,
+        y_hi,
+    )
+
+
+def clip_to_foot(
+    robot: RobotConfig, foot_pos_world: Vec2, heading_rad: float, p_world: Vec2
+) -> Vec2:
+    """Nearest point of the sole to ``p_world`` (a CoP kept inside the foot) [m, world]."""
+    hl, hw = 0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m
+    return clip_to_rectangle_in_frame(p_world, foot_pos_world, heading_rad, -hl, hl, -hw, hw)[0]

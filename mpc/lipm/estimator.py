@@ -1,0 +1,99 @@
+"""Capture-point trajectory estimation from recent noisy samples (patent [0104]).
+
+Between samples the CP obeys ``xi' = omega (xi - p)`` with the CoP ``p`` the controller
+applied, so each old sample can be carried forward exactly to the present. The
+estimator keeps an exponentially weighted window of samples carried forward this way:
+noise averages out without the lag of a plain low-pass filter.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from mpc.errors import MpcError
+from mpc.geometry.frames import Vec2
+
+
+@dataclass(frozen=True, slots=True)
+class CpRay:
+    """The current CP trajectory: a ray from the CoP ``origin`` through the CP ``cp``. [m]"""
+
+    origin: Vec2  # CoP the CP diverges from [m, world]
+    cp: Vec2  # CP now [m, world]
+
+    def at(self, dt_s: float, w: float) -> Vec2:
+        """CP after a further ``dt_s`` if the CoP stays at ``origin``."""
+        e = math.exp(w * dt_s)
+        ox, oy = self.origin
+        return (ox + (self.cp[0] - ox) * e, oy + (self.cp[1] - oy) * e)
+
+
+class CpTrajectoryEstimator:
+    """Exponentially weighted window of CP samples, carried forward with the LIPM.
+
+    Args:
+        w: pendulum frequency [1/s].
+        window_samples: effective window length ``N`` (>= 1); the weight of a new
+            sample is ``2 / (N + 1)``. ``N = 1`` passes measurements through.
+    """
+
+    def __init__(self, w: float, window_samples: int) -> None:
+        if window_samples < 1:
+            raise MpcError(f"window_samples must be >= 1, got {window_samples}")
+        self._w = w
+        self._alpha = 2.0 / (window_samples + 1.0)
+        self._t: float | None = None
+        self._x = 0.0
+        self._y = 0.0
+
+    def reset(self) -> None:
+        self._t = None
+
+    def propagate(self, t_s: float, cop_applied: Vec2) -> None:
+        """Carry the estimate to ``t_s`` without a sample (e.g. to a CoP switch)."""
+        if self._t is None:
+            return
+        e = math.exp(self._w * (t_s - self._t))
+        px, py = cop_applied
+        self._x = px + (self._x - px) * e
+        self._y = py + (self._y - py) * e
+        self._t = t_s
+
+    def update(self, t_s: float, cp_measured: Vec2, cop_applied: Vec2) -> Vec2:
+        """Fold in a sample taken at ``t_s``; ``cop_applied`` held since the previous one.
+
+        Returns the estimated CP at ``t_s`` [m, world].
+        """
+        if self._t is None:
+            self._x, self._y = float(cp_measured[0]), float(cp_measured[1])
+        else:
+            self.propagate(t_s, cop_applied)
+            a = self._alpha
+            self._x += a * (cp_measured[0] - self._x)
+            self._y += a * (cp_measured[1] - self._y)
+        self._t = t_s
+        return (self._x, self._y)
+
+
+def fit_cp_ray(times_s: Sequence[float], cps_world: np.ndarray | Sequence[Vec2], w: float) -> CpRay:
+    """Least-squares CP ray from samples under an unknown constant CoP.
+
+    Model: ``xi(t_i) = p (1 - e_i) + xi_now e_i``, ``e_i = exp(omega (t_i - t_last))``,
+    linear in the unknown CoP ``p`` and current CP ``xi_now``. Needs at least two
+    distinct times; the CoP is poorly determined when the window is short compared with
+    ``1 / omega``.
+    """
+    t = np.asarray(times_s, dtype=float)
+    xi = np.asarray(cps_world, dtype=float).reshape(-1, 2)
+    if t.size < 2 or t.size != xi.shape[0] or np.ptp(t) <= 0.0:
+        raise MpcError("fit_cp_ray needs >= 2 samples at distinct times, one per CP")
+    e = np.exp(w * (t - t[-1]))
+    a = np.column_stack([1.0 - e, e])
+    sol, *_ = np.linalg.lstsq(a, xi, rcond=None)
+    return CpRay(
+        origin=(float(sol[0, 0]), float(sol[0, 1])), cp=(float(sol[1, 0]), float(sol[1, 1]))
+    )

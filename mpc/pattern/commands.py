@@ -1,0 +1,153 @@
+"""Velocity commands over time: a schedule of changes, or a path of waypoints."""
+
+from __future__ import annotations
+
+import bisect
+import math
+from dataclasses import dataclass
+from typing import Protocol
+
+from mpc.config.schema import GaitConfig
+from mpc.geometry.frames import Vec2, wrap_angle
+
+# A command below this in every component means "stand still". [m/s], [rad/s]
+STILL_SPEED_MPS = 1e-6
+STILL_YAW_RATE_RADPS = 1e-6
+# Pure-pursuit look-ahead along the path, in strides.
+LOOKAHEAD_STRIDES = 2.0
+# Time over which a heading error is turned out when following a path. [s]
+HEADING_TIME_CONSTANT_S = 1.0
+
+
+@dataclass(frozen=True, slots=True)
+class VelocityCommand:
+    """Body velocity command in the body frame."""
+
+    speed_mps: float  # forward [m/s]
+    lateral_speed_mps: float  # leftward [m/s]
+    yaw_rate_radps: float  # + left [rad/s]
+    swing_period_s: float  # nominal swing period [s]
+
+    @property
+    def is_still(self) -> bool:
+        return (
+            abs(self.speed_mps) < STILL_SPEED_MPS
+            and abs(self.lateral_speed_mps) < STILL_SPEED_MPS
+            and abs(self.yaw_rate_radps) < STILL_YAW_RATE_RADPS
+        )
+
+
+@dataclass(frozen=True, slots=True)
+class BodyPose:
+    """Midpoint between the feet and the walking heading. [m, rad, world]"""
+
+    pos_world: Vec2
+    heading_rad: float
+
+
+class CommandSource(Protocol):
+    """What the robot is asked to do at a time and pose."""
+
+    def command(self, t_s: float, body: BodyPose) -> VelocityCommand: ...
+
+
+class VelocitySchedule:
+    """The gait's base velocity, its timed changes, and an optional stop time."""
+
+    def __init__(self, gait: GaitConfig) -> None:
+        base = VelocityCommand(
+            gait.speed_mps, gait.lateral_speed_mps, gait.yaw_rate_radps, gait.swing_period_s
+        )
+        self._times = [0.0]
+        self._commands = [base]
+        cur = base
+        for change in gait.commands:
+            cur = VelocityCommand(
+                cur.speed_mps if change.speed_mps is None else change.speed_mps,
+                cur.lateral_speed_mps
+                if change.lateral_speed_mps is None
+                else change.lateral_speed_mps,
+                cur.yaw_rate_radps if change.yaw_rate_radps is None else change.yaw_rate_radps,
+                cur.swing_period_s if change.swing_period_s is None else change.swing_period_s,
+            )
+            self._times.append(change.t_s)
+            self._commands.append(cur)
+        self._stop_s = gait.stop_s
+
+    def command(self, t_s: float, body: BodyPose) -> VelocityCommand:
+        cmd = self._commands[bisect.bisect_right(self._times, t_s) - 1]
+        if self._stop_s is not None and t_s >= self._stop_s:
+            return VelocityCommand(0.0, 0.0, 0.0, cmd.swing_period_s)
+        return cmd
+
+
+class WaypointFollower:
+    """Pure pursuit along the polyline from the start position through the waypoints.
+
+    Stateless in the robot's pose, so previewing future steps cannot disturb it: the
+    target is a look-ahead point past the pose's projection on the path; the robot
+    stops once within ``waypoint_tolerance_m`` of the last waypoint.
+    """
+
+    def __init__(self, gait: GaitConfig, start_world: Vec2) -> None:
+        self._path = [(float(start_world[0]), float(start_world[1]))] + [
+            (float(p[0]), float(p[1])) for p in gait.waypoints
+        ]
+        self._gait = gait
+        self._lookahead_m = max(LOOKAHEAD_STRIDES * abs(gait.speed_mps) * gait.swing_period_s, 0.1)
+
+    def _project(self, p: Vec2) -> tuple[int, float]:
+        """Segment index and its parameter of the path point nearest ``p``."""
+        best = (0, 0.0, math.inf)
+        for i in range(len(self._path) - 1):
+            a, b = self._path[i], self._path[i + 1]
+            ex, ey = b[0] - a[0], b[1] - a[1]
+            den = ex * ex + ey * ey
+            s = 0.0 if den == 0.0 else ((p[0] - a[0]) * ex + (p[1] - a[1]) * ey) / den
+            s = min(1.0, max(0.0, s))
+            d = math.hypot(a[0] + s * ex - p[0], a[1] + s * ey - p[1])
+            if d < best[2]:
+                best = (i, s, d)
+        return best[0], best[1]
+
+    def _lookahead_point(self, p: Vec2) -> Vec2:
+        i, s = self._project(p)
+        remaining = self._lookahead_m
+        a, b = self._path[i], self._path[i + 1]
+        point = (a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1]))
+        while True:
+            seg_len = math.hypot(b[0] - point[0], b[1] - point[1])
+            if seg_len >= remaining or i + 2 >= len(self._path):
+                if seg_len <= 0.0:
+                    return b
+                f = min(1.0, remaining / seg_len)
+                return (point[0] + f * (b[0] - point[0]), point[1] + f * (b[1] - point[1]))
+            remaining -= seg_len
+            i += 1
+            point, b = self._path[i], self._path[i + 1]
+
+    def command(self, t_s: float, body: BodyPose) -> VelocityCommand:
+        gait = self._gait
+        goal = self._path[-1]
+        if (
+            len(self._path) < 2
+            or math.hypot(goal[0] - body.pos_world[0], goal[1] - body.pos_world[1])
+            <= gait.waypoint_tolerance_m
+        ):
+            return VelocityCommand(0.0, 0.0, 0.0, gait.swing_period_s)
+        target = self._lookahead_point(body.pos_world)
+        bearing = math.atan2(target[1] - body.pos_world[1], target[0] - body.pos_world[0])
+        err = wrap_angle(bearing - body.heading_rad)
+        yaw_rate = max(
+            -gait.max_yaw_rate_radps,
+            min(gait.max_yaw_rate_radps, err / HEADING_TIME_CONSTANT_S),
+        )
+        speed = gait.speed_mps * max(0.0, math.cos(err))
+        return VelocityCommand(speed, 0.0, yaw_rate, gait.swing_period_s)
+
+
+def command_source(gait: GaitConfig, start_world: Vec2) -> CommandSource:
+    """Waypoint following when the gait has waypoints, else the velocity schedule."""
+    if gait.waypoints:
+        return WaypointFollower(gait, start_world)
+    return VelocitySchedule(gait)

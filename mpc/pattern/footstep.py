@@ -1,0 +1,50 @@
+"""A footstep of the plan: where a foot goes, its heading, and its target CoP."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import Literal
+
+from mpc.geometry.frames import Vec2, from_frame
+
+FootSide = Literal["left", "right"]
+
+
+def other_side(side: FootSide) -> FootSide:
+    return "right" if side == "left" else "left"
+
+
+def side_sign(side: FootSide) -> float:
+    """+1 for the left foot (it lies at +y of the body), -1 for the right."""
+    return 1.0 if side == "left" else -1.0
+
+
+@dataclass(frozen=True, slots=True)
+class Footstep:
+    """One footstep.
+
+    Attributes:
+        pos_world: foot centre (the ankle's ground projection) [m, world].
+        heading_rad: foot yaw [rad, world].
+        side: which foot.
+        cop_offset_foot: target CoP relative to the foot centre [m, foot frame].
+        stance_s: nominal stance duration on this foot, i.e. the swing period of the
+            step that follows its touchdown [s].
+        is_stop: the last footstep of a walk: the robot comes to rest after it.
+    """
+
+    pos_world: Vec2
+    heading_rad: float
+    side: FootSide
+    cop_offset_foot: Vec2 = (0.0, 0.0)
+    stance_s: float = 0.5
+    is_stop: bool = False
+
+    @property
+    def cop_world(self) -> Vec2:
+        """Target CoP [m, world]."""
+        return from_frame(self.cop_offset_foot, self.pos_world, self.heading_rad)
+
+    def moved_to(self, pos_world: Vec2) -> Footstep:
+        """The same footstep (heading, CoP offset, timing) at another position."""
+        return replace(self, pos_world=(float(pos_world[0]), float(pos_world[1])))

@@ -1,0 +1,74 @@
+"""Push schedule: when each scenario push starts and which force it applies."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from mpc.config.schema import PushConfig
+from mpc.control.controller import ControllerStatus, Phase
+from mpc.geometry.frames import Vec2, rotate
+from mpc.pattern.footstep import side_sign
+
+# Walking-frame angles of the sagittal named directions [deg].
+NAMED_DIRECTION_DEG = {"forward": 0.0, "backward": 180.0}
+
+
+@dataclass(frozen=True, slots=True)
+class AppliedPush:
+    """A push as it was applied."""
+
+    t_s: float
+    force_world_n: Vec2
+    duration_s: float
+    dv_mps: float  # |F| dt / m
+    step_index: int
+    direction: str
+
+
+def walking_frame_angle_deg(push: PushConfig, status: ControllerStatus) -> float:
+    """The push direction as an angle in the walking frame (0 forward, 90 left) [deg]."""
+    if push.direction_deg is not None:
+        return push.direction_deg
+    assert push.direction is not None
+    if push.direction in NAMED_DIRECTION_DEG:
+        return NAMED_DIRECTION_DEG[push.direction]
+    # Lateral: outward points toward the stance foot's side, inward toward the swing foot's.
+    stance_sign = side_sign(status.stance_side or "left")
+    return 90.0 * stance_sign if push.direction == "outward" else -90.0 * stance_sign
+
+
+def push_force_world(push: PushConfig, status: ControllerStatus) -> Vec2:
+    """The push force in the world frame [N]."""
+    if push.force_n is not None:
+        return (float(push.force_n[0]), float(push.force_n[1]))
+    assert push.magnitude_n is not None
+    angle = math.radians(walking_frame_angle_deg(push, status)) + status.stance_heading_rad
+    return rotate((push.magnitude_n, 0.0), angle)
+
+
+class PushSchedule:
+    """Starts each push once its time, or its step and swing phase, comes."""
+
+    def __init__(self, pushes: list[PushConfig], half_tick_s: float) -> None:
+        self._pending = list(pushes)
+        self._half_tick = half_tick_s
+
+    def due(self, t_s: float, status: ControllerStatus) -> list[PushConfig]:
+        """Pushes that start at this tick (removed from the schedule)."""
+        if not self._pending:
+            return []
+        ready = [p for p in self._pending if self._is_due(p, t_s, status)]
+        for p in ready:
+            self._pending.remove(p)
+        return ready
+
+    def _is_due(self, push: PushConfig, t_s: float, status: ControllerStatus) -> bool:
+        if push.t_s is not None:
+            return t_s + self._half_tick >= push.t_s
+        return (
+            status.phase is Phase.WALKING
+            and status.step_index == push.step
+            and status.swing_elapsed_s + self._half_tick
+            >= (push.phase or 0.0) * status.nominal_swing_s
+        )

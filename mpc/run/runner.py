@@ -1,0 +1,224 @@
+"""Run a scenario: build the simulator and controller, close the loop, collect results."""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from mpc.config.schema import Scenario
+from mpc.control.controller import Phase, WalkingController, initial_feet
+from mpc.pattern.commands import BodyPose, command_source
+from mpc.pattern.footstep import Footstep
+from mpc.pattern.planner import FootstepPlanner
+from mpc.run.log import TimeSeriesLog
+from mpc.run.pushes import AppliedPush, PushSchedule, push_force_world
+from mpc.sim.backend import SimulatorBackend, TouchdownEvent
+from mpc.sim.lipm_sim import LipmSimulator
+
+# The robot starts standing here, facing +x. [m], [rad]
+START_POSE = BodyPose((0.0, 0.0), 0.0)
+# Progress callbacks every this many ticks (keeps the loop cheap).
+PROGRESS_EVERY_TICKS = 500
+PHASE_CODE = {Phase.STANDING: 0.0, Phase.INITIATING: 1.0, Phase.WALKING: 2.0}
+STANCE_CODE = {None: -1.0, "left": 0.0, "right": 1.0}
+# A touchdown this far from the pattern's footstep counts as adjusted. [m]
+ADJUSTED_TOLERANCE_M = 1e-3
+
+
+@dataclass
+class Touchdown:
+    """One touchdown as it happened, with what the controller intended."""
+
+    t: float  # contact time [s]
+    foot: str
+    swing_duration_s: float
+    planned_xy: list[float]  # pattern footstep [m]
+    actual_xy: list[float]  # where it landed [m]
+    threshold_xy: list[float]  # threshold in force when touchdown was commanded [m]
+    cp_xy: list[float]  # measured CP then [m]
+    adjusted: bool
+    reach_clipped: bool
+    early_clipped: bool
+    heading_rad: float
+
+
+@dataclass
+class RunResult:
+    """Everything a run produced."""
+
+    scenario: Scenario
+    log: TimeSeriesLog
+    touchdowns: list[Touchdown]
+    pushes: list[AppliedPush]
+    fell: bool
+    fall_reason: str | None
+    sim_time_s: float
+    wall_time_s: float
+    initial_feet: tuple[Footstep, Footstep]
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def realtime_factor(self) -> float:
+        return self.sim_time_s / self.wall_time_s if self.wall_time_s > 0 else math.inf
+
+
+@dataclass
+class Simulation:
+    """A ready-to-run closed loop: controller, backend, push schedule."""
+
+    scenario: Scenario
+    controller: WalkingController
+    backend: SimulatorBackend
+    feet: tuple[Footstep, Footstep]
+
+
+def make_backend(
+    scenario: Scenario, left: Footstep, right: Footstep, com_world: tuple[float, float]
+) -> SimulatorBackend:
+    """The simulator backend the scenario names."""
+    sim = scenario.simulator
+    if sim.backend == "lipm":
+        return LipmSimulator(
+            scenario.robot, sim, scenario.controller.rate_hz, left, right, com_world, scenario.seed
+        )
+    raise ValueError(f"unknown simulator backend {sim.backend!r}")  # validate() prevents this
+
+
+def build_simulation(scenario: Scenario) -> Simulation:
+    """Controller and backend for a validated scenario, the robot standing at the origin."""
+    planner = FootstepPlanner(scenario.gait, command_source(scenario.gait, START_POSE.pos_world))
+    left, right = initial_feet(planner, START_POSE, scenario.gait.swing_period_s)
+    controller = WalkingController(scenario, planner, left, right)
+    backend = make_backend(scenario, left, right, START_POSE.pos_world)
+    return Simulation(scenario, controller, backend, (left, right))
+
+
+def run_simulation(
+    simulation: Simulation, progress: Callable[[float], None] | None = None
+) -> RunResult:
+    """Close the loop for ``scenario.duration_s`` or until the robot falls."""
+    scenario = simulation.scenario
+    ctrl, sim = simulation.controller, simulation.backend
+    dt = sim.control_period_s
+    n_ticks = round(scenario.duration_s / dt)
+    log = TimeSeriesLog(n_ticks + 1)
+    schedule = PushSchedule(scenario.pushes, 0.5 * dt)
+    touchdowns: list[Touchdown] = []
+    applied: list[AppliedPush] = []
+    status = ctrl.status
+    mass = scenario.robot.mass_kg
+    wall0 = time.perf_counter()
+    t = 0.0
+    for tick in range(n_ticks):
+        meas = sim.measure()
+        t = meas.t_s
+        command = ctrl.step(meas)
+        for push in schedule.due(t, status):
+            force = push_force_world(push, status)
+            sim.apply_push(force, push.duration_s)
+            applied.append(
+                AppliedPush(
+                    t,
+                    force,
+                    push.duration_s,
+                    math.hypot(*force) * push.duration_s / mass,
+                    status.step_index,
+                    push.direction
+                    or (
+                        f"{push.direction_deg:g} deg"
+                        if push.direction_deg is not None
+                        else "vector"
+                    ),
+                )
+            )
+        _log_tick(log, meas, status, sim)
+        for event in sim.step(command):
+            touchdowns.append(_touchdown_record(event, ctrl))
+            ctrl.on_touchdown(event)
+        if sim.fell:
+            break
+        if progress is not None and tick % PROGRESS_EVERY_TICKS == 0:
+            progress(t)
+    wall = time.perf_counter() - wall0
+    sim_time = sim.measure().t_s
+    return RunResult(
+        scenario=scenario,
+        log=log,
+        touchdowns=touchdowns,
+        pushes=applied,
+        fell=sim.fell,
+        fall_reason=sim.fall_reason,
+        sim_time_s=sim_time,
+        wall_time_s=wall,
+        initial_feet=simulation.feet,
+    )
+
+
+def run_scenario(scenario: Scenario, progress: Callable[[float], None] | None = None) -> RunResult:
+    """Build and run a validated scenario."""
+    return run_simulation(build_simulation(scenario), progress)
+
+
+def _log_tick(log: TimeSeriesLog, meas, status, sim: SimulatorBackend) -> None:
+    cp = sim.true_cp_world
+    cop = sim.cop_world
+    push = sim.push_force_world_n
+    th, pth, tgt = status.threshold_world, status.pattern_threshold_world, status.swing_target_world
+    walking = status.phase is Phase.WALKING
+    log.append(
+        (
+            meas.t_s,
+            meas.com_world[0],
+            meas.com_world[1],
+            meas.com_vel_world[0],
+            meas.com_vel_world[1],
+            cp[0],
+            cp[1],
+            meas.cp_world[0],
+            meas.cp_world[1],
+            status.cp_est_world[0],
+            status.cp_est_world[1],
+            cop[0],
+            cop[1],
+            th[0],
+            th[1],
+            pth[0] if walking else math.nan,
+            pth[1] if walking else math.nan,
+            tgt[0],
+            tgt[1],
+            status.time_to_threshold_s if walking else math.nan,
+            PHASE_CODE[status.phase],
+            STANCE_CODE[status.stance_side] if walking else -1.0,
+            float(status.step_index),
+            status.swing_elapsed_s if walking else math.nan,
+            push[0],
+            push[1],
+        )
+    )
+
+
+def _touchdown_record(event: TouchdownEvent, ctrl: WalkingController) -> Touchdown:
+    intent = ctrl.pop_intent()
+    planned = ctrl.plan[0].footstep.pos_world if ctrl.plan else event.commanded_world
+    if intent is not None:
+        planned = intent.planned_world
+    actual = event.footstep.pos_world
+    threshold = intent.threshold_world if intent else ctrl.status.threshold_world
+    cp = intent.cp_world if intent else ctrl.status.cp_est_world
+    moved = math.hypot(actual[0] - planned[0], actual[1] - planned[1])
+    return Touchdown(
+        t=event.t_s,
+        foot=event.side,
+        swing_duration_s=event.swing_duration_s,
+        planned_xy=[planned[0], planned[1]],
+        actual_xy=[actual[0], actual[1]],
+        threshold_xy=[threshold[0], threshold[1]],
+        cp_xy=[cp[0], cp[1]],
+        adjusted=moved > ADJUSTED_TOLERANCE_M,
+        reach_clipped=event.reach_clipped,
+        early_clipped=event.early_clipped,
+        heading_rad=event.footstep.heading_rad,
+    )

@@ -1,0 +1,124 @@
+"""The simulator-backend interface: what the controller sees and what it commands.
+
+The controller reads a :class:`Measurement` and returns a :class:`Command` every control
+tick; it never touches a simulator. The fast LIPM simulator implements this interface,
+and the MuJoCo backend will too.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+
+from mpc.geometry.frames import Vec2
+from mpc.pattern.footstep import FootSide, Footstep
+
+
+@dataclass(frozen=True, slots=True)
+class FootState:
+    """Where a foot is and whether it bears weight."""
+
+    pos_world: Vec2  # foot centre [m, world]
+    heading_rad: float  # [rad, world]
+    in_contact: bool
+
+
+@dataclass(frozen=True, slots=True)
+class Measurement:
+    """What the controller measures at a tick.
+
+    ``cp_world`` is the measured capture point (with the backend's sensor noise);
+    ``com_world``/``com_vel_world`` are the estimated CoM state it came from.
+    """
+
+    t_s: float
+    cp_world: Vec2  # [m]
+    com_world: Vec2  # [m]
+    com_vel_world: Vec2  # [m/s]
+    left: FootState
+    right: FootState
+
+    def foot(self, side: FootSide) -> FootState:
+        return self.left if side == "left" else self.right
+
+
+@dataclass(frozen=True, slots=True)
+class Command:
+    """What the controller asks for until the next tick.
+
+    Attributes:
+        cop_world: desired CoP [m, world]; the backend keeps it inside the support polygon.
+        swing_target: where the swing foot is headed (``None`` when both feet are down).
+        touchdown: put the swing foot down at ``swing_target``, making contact
+            ``touchdown_in_s`` from now (the backend adds at least its latency).
+        liftoff: lift this foot now (from double support).
+    """
+
+    cop_world: Vec2
+    swing_target: Footstep | None = None
+    touchdown: bool = False
+    touchdown_in_s: float = 0.0  # [s]
+    liftoff: FootSide | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class TouchdownEvent:
+    """A foot made contact.
+
+    ``pos_world`` is where it landed, ``commanded_world`` where it was asked to;
+    they differ when the backend clipped the step to the leg's reach (``reach_clipped``).
+    ``early_clipped`` is set when the command came sooner than the minimum swing time.
+    """
+
+    t_s: float
+    side: FootSide
+    footstep: Footstep  # the footstep as landed
+    commanded_world: Vec2
+    swing_duration_s: float
+    reach_clipped: bool
+    early_clipped: bool
+
+
+class SimulatorBackend(ABC):
+    """A simulator the walking controller can run on."""
+
+    @property
+    @abstractmethod
+    def control_period_s(self) -> float:
+        """Time advanced by one :meth:`step` [s]."""
+
+    @abstractmethod
+    def measure(self) -> Measurement:
+        """The measurement at the current time."""
+
+    @abstractmethod
+    def step(self, command: Command) -> list[TouchdownEvent]:
+        """Apply ``command`` and advance one control period; the touchdowns it saw."""
+
+    @abstractmethod
+    def apply_push(self, force_world_n: Vec2, duration_s: float) -> None:
+        """Start a horizontal push on the body now, held for ``duration_s``."""
+
+    @property
+    @abstractmethod
+    def fell(self) -> bool:
+        """Whether the robot has fallen (judged by the simulator's own physics rules)."""
+
+    @property
+    @abstractmethod
+    def fall_reason(self) -> str | None: ...
+
+    @property
+    @abstractmethod
+    def true_cp_world(self) -> Vec2:
+        """The CP without sensor noise, for logs only (never for control) [m]."""
+
+    @property
+    @abstractmethod
+    def cop_world(self) -> Vec2:
+        """The CoP the backend applied last [m]."""
+
+    @property
+    @abstractmethod
+    def push_force_world_n(self) -> Vec2:
+        """The push force acting now [N]."""

@@ -1,0 +1,270 @@
+"""Fast LIPM simulator: a point mass at constant height on rectangular feet.
+
+Physics runs at a whole multiple of the control rate (>= ``physics_rate_hz``), each
+physics step integrated exactly (the CoP and any push force are constant over it). The
+simulator enforces the robot's limits itself (math note section 7): the CoP stays in
+the support polygon, a touchdown outside the reach range is clipped to it, a touchdown
+sooner than the minimum swing time waits for it, and a swing longer than the maximum
+comes down where it was headed. It judges falls by its own rule, not the controller's.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+
+from mpc.config.schema import RobotConfig, SimulatorConfig
+from mpc.geometry.frames import Vec2
+from mpc.geometry.polygon import polygon_union_hull
+from mpc.geometry.regions import clip_to_foot, clip_to_reach, foot_polygon_world
+from mpc.lipm.model import omega
+from mpc.pattern.footstep import FootSide, Footstep, other_side
+from mpc.sim.backend import Command, FootState, Measurement, SimulatorBackend, TouchdownEvent
+
+# Slack when comparing event times with the physics clock. [s]
+TIME_EPS_S = 1e-9
+
+
+class LipmSimulator(SimulatorBackend):
+    """Point-mass LIPM with single support and instantaneous double support at touchdown.
+
+    Args:
+        robot: the robot's parameters.
+        sim: simulator settings (physics rate, measurement noise).
+        control_rate_hz: how often :meth:`step` is called [Hz].
+        left, right: initial footsteps (both in contact).
+        com_world: initial CoM [m]; at rest.
+        seed: seeds the measurement noise.
+    """
+
+    def __init__(
+        self,
+        robot: RobotConfig,
+        sim: SimulatorConfig,
+        control_rate_hz: float,
+        left: Footstep,
+        right: Footstep,
+        com_world: Vec2,
+        seed: int = 0,
+    ) -> None:
+        self._robot = robot
+        self._w = omega(robot.com_height_m)
+        self._dt_ctrl = 1.0 / control_rate_hz
+        self._n_sub = max(1, math.ceil(sim.physics_rate_hz * self._dt_ctrl - 1e-9))
+        self._dt = self._dt_ctrl / self._n_sub
+        wdt = self._w * self._dt
+        self._ch, self._sh = math.cosh(wdt), math.sinh(wdt)
+        self._noise = sim.cp_noise_std_m
+        self._rng = random.Random(seed)
+        self._max_lean_m = math.sqrt(robot.leg_length_m**2 - robot.com_height_m**2)
+        self._inv_mw2 = 1.0 / (robot.mass_kg * self._w * self._w)
+
+        self._t = 0.0
+        self._cx, self._cy = float(com_world[0]), float(com_world[1])
+        self._vx = self._vy = 0.0
+        self._feet: dict[FootSide, Footstep] = {"left": left, "right": right}
+        self._contact: dict[FootSide, bool] = {"left": True, "right": True}
+        self._liftoff_t: float | None = None
+        self._swing_target: Footstep | None = None
+        self._touchdown_at: float | None = None  # scheduled contact time [s]
+        self._touchdown_target: Footstep | None = None
+        self._early_clipped = False
+        self._cop: Vec2 = (self._cx, self._cy)
+        self._push: tuple[float, float, float, float] | None = None  # fx, fy, t0, t1
+        self._fell = False
+        self._fall_reason: str | None = None
+
+    # -- SimulatorBackend -------------------------------------------------------------
+    @property
+    def control_period_s(self) -> float:
+        return self._dt_ctrl
+
+    @property
+    def physics_period_s(self) -> float:
+        return self._dt
+
+    @property
+    def t_s(self) -> float:
+        return self._t
+
+    @property
+    def fell(self) -> bool:
+        return self._fell
+
+    @property
+    def fall_reason(self) -> str | None:
+        return self._fall_reason
+
+    @property
+    def true_cp_world(self) -> Vec2:
+        return (self._cx + self._vx / self._w, self._cy + self._vy / self._w)
+
+    @property
+    def cop_world(self) -> Vec2:
+        return self._cop
+
+    @property
+    def push_force_world_n(self) -> Vec2:
+        p = self._push
+        if p is None or not (p[2] - TIME_EPS_S <= self._t < p[3] - TIME_EPS_S):
+            return (0.0, 0.0)
+        return (p[0], p[1])
+
+    def com_state(self) -> tuple[Vec2, Vec2]:
+        """True CoM position [m] and velocity [m/s] (for tests and logs)."""
+        return (self._cx, self._cy), (self._vx, self._vy)
+
+    def set_com_state(self, com_world: Vec2, com_vel_world: Vec2) -> None:
+        """Place the CoM (tests, and trials that start from a given state)."""
+        self._cx, self._cy = float(com_world[0]), float(com_world[1])
+        self._vx, self._vy = float(com_vel_world[0]), float(com_vel_world[1])
+
+    def measure(self) -> Measurement:
+        cpx, cpy = self.true_cp_world
+        if self._noise > 0.0:
+            cpx += self._rng.gauss(0.0, self._noise)
+            cpy += self._rng.gauss(0.0, self._noise)
+        left, right = self._feet["left"], self._feet["right"]
+        return Measurement(
+            t_s=self._t,
+            cp_world=(cpx, cpy),
+            com_world=(self._cx, self._cy),
+            com_vel_world=(self._vx, self._vy),
+            left=FootState(left.pos_world, left.heading_rad, self._contact["left"]),
+            right=FootState(right.pos_world, right.heading_rad, self._contact["right"]),
+        )
+
+    def apply_push(self, force_world_n: Vec2, duration_s: float) -> None:
+        self._push = (
+            float(force_world_n[0]),
+            float(force_world_n[1]),
+            self._t,
+            self._t + duration_s,
+        )
+
+    def step(self, command: Command) -> list[TouchdownEvent]:
+        events: list[TouchdownEvent] = []
+        if self._fell:
+            self._t += self._dt_ctrl
+            return events
+        self._handle_liftoff(command)
+        swing = self._swing_side()
+        if swing is not None:
+            if command.swing_target is not None:
+                self._swing_target = command.swing_target
+            if command.touchdown and self._touchdown_at is None:
+                self._schedule_touchdown(command.touchdown_in_s)
+        self._cop = self._clip_cop(command.cop_world)
+        for _ in range(self._n_sub):
+            self._maybe_force_touchdown()
+            if self._touchdown_at is not None and self._touchdown_at <= self._t + TIME_EPS_S:
+                events.append(self._land())
+            self._integrate()
+            if self._check_fall():
+                break
+        return events
+
+    # -- internals ----------------------------------------------------------------------
+    def _swing_side(self) -> FootSide | None:
+        for side in ("left", "right"):
+            if not self._contact[side]:
+                return side  # type: ignore[return-value]
+        return None
+
+    def _stance(self) -> Footstep:
+        swing = self._swing_side()
+        assert swing is not None
+        return self._feet[other_side(swing)]
+
+    def _handle_liftoff(self, command: Command) -> None:
+        side = command.liftoff
+        if side is None or not (self._contact["left"] and self._contact["right"]):
+            return
+        self._contact[side] = False
+        self._liftoff_t = self._t
+        self._swing_target = command.swing_target
+
+    def _schedule_touchdown(self, delay_s: float) -> None:
+        assert self._liftoff_t is not None
+        asked = self._t + max(delay_s, self._robot.touchdown_latency_s)
+        earliest = self._liftoff_t + self._robot.min_swing_s
+        self._early_clipped = asked < earliest - TIME_EPS_S
+        self._touchdown_at = max(asked, earliest)
+
+    def _maybe_force_touchdown(self) -> None:
+        """A swing past the maximum swing time comes down where it was headed."""
+        if self._liftoff_t is None or self._touchdown_at is not None:
+            return
+        if self._t - self._liftoff_t >= self._robot.max_swing_s - TIME_EPS_S:
+            self._early_clipped = False
+            self._touchdown_at = self._t
+
+    def _land(self) -> TouchdownEvent:
+        swing = self._swing_side()
+        assert swing is not None and self._liftoff_t is not None
+        stance = self._stance()
+        target = self._swing_target or self._feet[swing]
+        pos, clipped = clip_to_reach(self._robot.reach, stance, target.pos_world)
+        landed = target.moved_to(pos)
+        event = TouchdownEvent(
+            t_s=self._t,
+            side=swing,
+            footstep=landed,
+            commanded_world=target.pos_world,
+            swing_duration_s=self._t - self._liftoff_t,
+            reach_clipped=clipped,
+            early_clipped=self._early_clipped,
+        )
+        self._feet[swing] = landed
+        self._contact[swing] = True
+        self._touchdown_at = None
+        self._swing_target = None
+        if landed.is_stop:
+            self._liftoff_t = None  # both feet stay down
+        else:
+            self._contact[other_side(swing)] = False
+            self._liftoff_t = self._t
+        self._cop = self._clip_cop(landed.cop_world)
+        return event
+
+    def _clip_cop(self, cop_world: Vec2) -> Vec2:
+        swing = self._swing_side()
+        if swing is None:
+            hull = polygon_union_hull(
+                [
+                    foot_polygon_world(self._robot, f.pos_world, f.heading_rad)
+                    for f in self._feet.values()
+                ]
+            )
+            return hull.closest_point(cop_world)
+        stance = self._feet[other_side(swing)]
+        return clip_to_foot(self._robot, stance.pos_world, stance.heading_rad, cop_world)
+
+    def _integrate(self) -> None:
+        px, py = self._cop
+        p = self._push
+        if p is not None and p[2] - TIME_EPS_S <= self._t < p[3] - TIME_EPS_S:
+            px -= p[0] * self._inv_mw2
+            py -= p[1] * self._inv_mw2
+        ch, sh, w = self._ch, self._sh, self._w
+        rx, ry = self._cx - px, self._cy - py
+        self._cx = px + rx * ch + self._vx * sh / w
+        self._cy = py + ry * ch + self._vy * sh / w
+        self._vx = rx * w * sh + self._vx * ch
+        self._vy = ry * w * sh + self._vy * ch
+        self._t += self._dt
+
+    def _check_fall(self) -> bool:
+        """Fallen when the CoM is beyond what every stance leg can support at z0."""
+        best = math.inf
+        for side in ("left", "right"):
+            if self._contact[side]:
+                f = self._feet[side].pos_world  # type: ignore[index]
+                best = min(best, math.hypot(self._cx - f[0], self._cy - f[1]))
+        if best > self._max_lean_m:
+            self._fell = True
+            self._fall_reason = (
+                f"CoM {best:.3f} m from the nearest stance foot exceeds the leg's reach "
+                f"{self._max_lean_m:.3f} m at t={self._t:.3f} s"
+            )
+        return self._fell
