@@ -78,7 +78,7 @@ class RobotConfig:
     foot_width_m: float = 0.10  # sole width [m]
     reach: ReachConfig = field(default_factory=ReachConfig)
     min_swing_s: float = 0.25  # quickest executable swing [s]
-    max_swing_s: float = 1.0  # longest swing before the foot must come down [s]
+    max_swing_s: float = 0.8  # longest swing before the foot must come down [s]
     touchdown_latency_s: float = 0.0  # from touchdown command to contact [s]
 
     def validate(self) -> None:

@@ -76,7 +76,6 @@ class TouchdownIntent:
     planned_world: Vec2  # the pattern's footstep [m]
     target_world: Vec2  # the footstep commanded [m]
     threshold_world: Vec2  # threshold in force [m]
-    cp_world: Vec2  # measured CP [m]
     adjusted: bool
 
 
@@ -161,7 +160,7 @@ class WalkingController:
         st.cp_est_world = cp
         phase = st.phase
         if phase is Phase.WALKING:
-            cmd = self._walk(meas.t_s, cp, meas.cp_world)
+            cmd = self._walk(meas.t_s, cp)
         elif phase is Phase.INITIATING:
             cmd = self._initiate(meas.t_s, cp)
         else:
@@ -236,12 +235,13 @@ class WalkingController:
         st.phase = Phase.WALKING
         self._liftoff_t = t
         st.step_index += 1
-        cmd = self._walk(t, cp, cp)
+        self._cop_applied = self._p0  # the CP ray now starts at the stance foot's CoP
+        cmd = self._walk(t, cp)
         return Command(
             cop_world=cmd.cop_world, swing_target=cmd.swing_target, liftoff=self._next_swing
         )
 
-    def _walk(self, t: float, cp: Vec2, cp_measured: Vec2) -> Command:
+    def _walk(self, t: float, cp: Vec2) -> Command:
         st = self.status
         w = self._w
         elapsed = t - self._liftoff_t
@@ -288,7 +288,6 @@ class WalkingController:
                     planned_world=planned.pos_world,
                     target_world=target.pos_world,
                     threshold_world=threshold,
-                    cp_world=cp_measured,
                     adjusted=adjusted,
                 )
         st.swing_target_world = target.pos_world

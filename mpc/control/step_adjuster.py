@@ -32,6 +32,8 @@ PATTERN_DEVIATION_WEIGHT = 1.0  # [1/m^2]
 TIMING_DEVIATION_WEIGHT = 1e-3  # [1/s^2]
 # A footstep moved more than this from the pattern counts as adjusted. [m]
 ADJUSTED_TOLERANCE_M = 1e-3
+# A candidate whose ideal footstep is this close to reachable lies in the region. [m]
+REGION_TOLERANCE_M = 1e-9
 
 
 @dataclass(frozen=True, slots=True)
@@ -73,7 +75,7 @@ class StepCandidate:
     @property
     def in_region(self) -> bool:
         """Inside the step constraint region: reachable and returns the CP in one step."""
-        return self.cp_error_m <= ADJUSTED_TOLERANCE_M
+        return self.cp_error_m <= REGION_TOLERANCE_M
 
 
 def step_candidates(request: StepRequest, reach: ReachConfig) -> list[StepCandidate]:

@@ -35,10 +35,11 @@ class Touchdown:
     t: float  # contact time [s]
     foot: str
     swing_duration_s: float
+    nominal_swing_s: float  # the pattern's swing period for this step [s]
     planned_xy: list[float]  # pattern footstep [m]
     actual_xy: list[float]  # where it landed [m]
     threshold_xy: list[float]  # threshold in force when touchdown was commanded [m]
-    cp_xy: list[float]  # measured CP then [m]
+    cp_xy: list[float]  # measured CP at contact [m]
     adjusted: bool
     reach_clipped: bool
     early_clipped: bool
@@ -207,12 +208,13 @@ def _touchdown_record(event: TouchdownEvent, ctrl: WalkingController) -> Touchdo
         planned = intent.planned_world
     actual = event.footstep.pos_world
     threshold = intent.threshold_world if intent else ctrl.status.threshold_world
-    cp = intent.cp_world if intent else ctrl.status.cp_est_world
+    cp = event.cp_world
     moved = math.hypot(actual[0] - planned[0], actual[1] - planned[1])
     return Touchdown(
         t=event.t_s,
         foot=event.side,
         swing_duration_s=event.swing_duration_s,
+        nominal_swing_s=ctrl.status.nominal_swing_s,
         planned_xy=[planned[0], planned[1]],
         actual_xy=[actual[0], actual[1]],
         threshold_xy=[threshold[0], threshold[1]],

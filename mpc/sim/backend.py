@@ -74,6 +74,7 @@ class TouchdownEvent:
     side: FootSide
     footstep: Footstep  # the footstep as landed
     commanded_world: Vec2
+    cp_world: Vec2  # measured CP at contact [m]
     swing_duration_s: float
     reach_clipped: bool
     early_clipped: bool

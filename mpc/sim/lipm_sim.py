@@ -119,15 +119,18 @@ class LipmSimulator(SimulatorBackend):
         self._cx, self._cy = float(com_world[0]), float(com_world[1])
         self._vx, self._vy = float(com_vel_world[0]), float(com_vel_world[1])
 
-    def measure(self) -> Measurement:
+    def _measured_cp(self) -> Vec2:
         cpx, cpy = self.true_cp_world
         if self._noise > 0.0:
             cpx += self._rng.gauss(0.0, self._noise)
             cpy += self._rng.gauss(0.0, self._noise)
+        return (cpx, cpy)
+
+    def measure(self) -> Measurement:
         left, right = self._feet["left"], self._feet["right"]
         return Measurement(
             t_s=self._t,
-            cp_world=(cpx, cpy),
+            cp_world=self._measured_cp(),
             com_world=(self._cx, self._cy),
             com_vel_world=(self._vx, self._vy),
             left=FootState(left.pos_world, left.heading_rad, self._contact["left"]),
@@ -211,6 +214,7 @@ class LipmSimulator(SimulatorBackend):
             side=swing,
             footstep=landed,
             commanded_world=target.pos_world,
+            cp_world=self._measured_cp(),
             swing_duration_s=self._t - self._liftoff_t,
             reach_clipped=clipped,
             early_clipped=self._early_clipped,

@@ -1,0 +1,132 @@
+"""The footstep view of patent figure 6: footsteps, CoPs, CP path, thresholds, targets."""
+
+from __future__ import annotations
+
+import itertools
+import math
+from pathlib import Path
+
+import numpy as np
+from matplotlib.patches import Polygon as PolygonPatch
+
+from mpc.plots.rundata import RunData
+from mpc.plots.style import (
+    COM_COLOR,
+    COP_COLOR,
+    CP_COLOR,
+    DPI,
+    FOOT_COLORS,
+    PUSH_COLOR,
+    THRESHOLD_COLOR,
+    plt,
+)
+
+# Figure width [in]; the height follows the walked area's aspect, within limits.
+FIG_WIDTH_IN = 14.0
+FIG_HEIGHT_LIMITS_IN = (3.5, 11.0)
+# Push arrows: this long per newton-second of impulse [m / (N s)].
+PUSH_ARROW_M_PER_NS = 0.01
+
+
+def _foot_corners(center, heading: float, length: float, width: float) -> np.ndarray:
+    c, s = math.cos(heading), math.sin(heading)
+    hl, hw = 0.5 * length, 0.5 * width
+    local = np.array([[-hl, -hw], [hl, -hw], [hl, hw], [-hl, hw]])
+    rot = np.array([[c, -s], [s, c]])
+    return local @ rot.T + np.asarray(center)
+
+
+def plot_footsteps(data: RunData, path: Path) -> None:
+    """Draw the top view of a run to ``path`` (PNG)."""
+    robot = data.scenario["robot"]
+    foot_l, foot_w = robot["foot_length_m"], robot["foot_width_m"]
+    ts = data.series
+    touchdowns = data.summary["touchdowns"]
+
+    xs = np.concatenate([ts["com_x_m"], ts["cp_x_m"][np.isfinite(ts["cp_x_m"])]])
+    ys = np.concatenate([ts["com_y_m"], ts["cp_y_m"][np.isfinite(ts["cp_y_m"])]])
+    span_x = max(float(np.ptp(xs)), 0.5) + 0.6
+    span_y = max(float(np.ptp(ys)), 0.5) + 0.6
+    height = min(
+        max(FIG_WIDTH_IN * span_y / span_x + 1.0, FIG_HEIGHT_LIMITS_IN[0]), FIG_HEIGHT_LIMITS_IN[1]
+    )
+    fig, ax = plt.subplots(figsize=(FIG_WIDTH_IN, height), dpi=DPI)
+
+    for side, foot in data.initial_feet.items():
+        corners = _foot_corners(foot["pos_world"], foot["heading_rad"], foot_l, foot_w)
+        ax.add_patch(
+            PolygonPatch(
+                corners, closed=True, fc=FOOT_COLORS[side], alpha=0.15, ec=FOOT_COLORS[side]
+            )
+        )
+    for i, td in enumerate(touchdowns):
+        color = FOOT_COLORS[td["foot"]]
+        corners = _foot_corners(td["actual_xy"], td["heading_rad"], foot_l, foot_w)
+        ax.add_patch(PolygonPatch(corners, closed=True, fc=color, alpha=0.25, ec=color, lw=1.0))
+        if td["adjusted"]:
+            planned = _foot_corners(td["planned_xy"], td["heading_rad"], foot_l, foot_w)
+            ax.add_patch(PolygonPatch(planned, closed=True, fill=False, ec=color, ls="--", lw=1.0))
+            ax.annotate(
+                "",
+                xy=td["actual_xy"],
+                xytext=td["planned_xy"],
+                arrowprops={"arrowstyle": "->", "color": color, "lw": 1.2},
+            )
+        ax.text(
+            td["actual_xy"][0], td["actual_xy"][1], str(i), fontsize=6, ha="center", va="center"
+        )
+
+    ax.plot(ts["com_x_m"], ts["com_y_m"], color=COM_COLOR, lw=0.8, label="CoM")
+    ax.plot(ts["cop_x_m"], ts["cop_y_m"], ".", color=COP_COLOR, ms=1.5, label="CoP")
+    ax.plot(ts["cp_x_m"], ts["cp_y_m"], color=CP_COLOR, lw=1.2, label="capture point")
+
+    # Target trajectories (611): from the CoP after each touchdown to the next threshold.
+    t = ts["t_s"]
+    for cur, nxt in itertools.pairwise(touchdowns):
+        k = min(int(np.searchsorted(t, cur["t"])) + 1, len(t) - 1)
+        cop = (ts["cop_x_m"][k], ts["cop_y_m"][k])
+        th = nxt["threshold_xy"]
+        if th[0] is None:
+            continue
+        ax.plot([cop[0], th[0]], [cop[1], th[1]], color=THRESHOLD_COLOR, lw=0.6, ls=":", alpha=0.8)
+    th = np.array([td["threshold_xy"] for td in touchdowns if td["threshold_xy"][0] is not None])
+    if len(th):
+        ax.plot(
+            th[:, 0], th[:, 1], "x", color=THRESHOLD_COLOR, ms=6, label="threshold at touchdown"
+        )
+    cps = np.array([td["cp_xy"] for td in touchdowns])
+    if len(cps):
+        ax.plot(
+            cps[:, 0], cps[:, 1], "o", mfc="none", color=CP_COLOR, ms=5, label="CP at touchdown"
+        )
+
+    for push in data.summary["pushes"]:
+        k = int(np.searchsorted(t, push["t_s"]))
+        k = min(k, len(t) - 1)
+        origin = (ts["com_x_m"][k], ts["com_y_m"][k])
+        fx, fy = push["force_world_n"]
+        scale = PUSH_ARROW_M_PER_NS * push["duration_s"]
+        ax.annotate(
+            f"push {push['dv_mps']:.2f} m/s",
+            xy=origin,
+            xytext=(origin[0] - fx * scale, origin[1] - fy * scale),
+            arrowprops={"arrowstyle": "-|>", "color": PUSH_COLOR, "lw": 1.5},
+            fontsize=8,
+            ha="center",
+            va="center",
+        )
+
+    s = data.summary
+    title = (
+        f"{s['scenario']}: {s['timing']} timing on {s['sim']}, {s['steps']} steps, "
+        f"{'FELL' if s['fell'] else 'no fall'}"
+    )
+    ax.set_title(title)
+    ax.set_xlabel("x [m] (world)")
+    ax.set_ylabel("y [m] (world)")
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.grid(True, lw=0.3)
+    ax.legend(loc="upper left", fontsize=8, ncol=5)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)

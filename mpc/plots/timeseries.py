@@ -1,0 +1,67 @@
+"""Time-series view: CP, CoM and CoP in x and y, touchdowns, swing durations."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from mpc.plots.rundata import RunData
+from mpc.plots.style import COM_COLOR, COP_COLOR, CP_COLOR, DPI, FOOT_COLORS, THRESHOLD_COLOR, plt
+
+
+def plot_timeseries(data: RunData, path: Path) -> None:
+    """Draw x(t), y(t) and the swing durations of a run to ``path`` (PNG)."""
+    ts = data.series
+    t = ts["t_s"]
+    tds = data.summary["touchdowns"]
+    fig, axes = plt.subplots(3, 1, figsize=(12, 9), dpi=DPI, sharex=True)
+    for ax, axis in zip(axes[:2], ("x", "y"), strict=True):
+        ax.plot(t, ts[f"cp_{axis}_m"], color=CP_COLOR, lw=1.2, label="capture point")
+        ax.plot(t, ts[f"com_{axis}_m"], color=COM_COLOR, lw=1.0, label="CoM")
+        ax.plot(t, ts[f"cop_{axis}_m"], color=COP_COLOR, lw=0.8, label="CoP")
+        ax.plot(
+            t, ts[f"threshold_{axis}_m"], color=THRESHOLD_COLOR, lw=0.8, ls="--", label="threshold"
+        )
+        for td in tds:
+            ax.axvline(td["t"], color=FOOT_COLORS[td["foot"]], lw=0.5, alpha=0.5)
+        ax.set_ylabel(f"{axis} [m] (world)")
+        ax.grid(True, lw=0.3)
+        _shade_pushes(ax, data)
+    axes[0].legend(loc="upper left", fontsize=8, ncol=4)
+    axes[0].set_title(
+        f"{data.summary['scenario']}: {data.summary['timing']} timing; vertical lines: touchdowns "
+        "(blue left, red right); grey bands: pushes"
+    )
+
+    ax = axes[2]
+    if tds:
+        t_td = np.array([td["t"] for td in tds])
+        dur = np.array([td["swing_duration_s"] for td in tds])
+        nominal = np.array([td["nominal_swing_s"] for td in tds])
+        colors = [FOOT_COLORS[td["foot"]] for td in tds]
+        ax.step(t_td, nominal, where="pre", color="0.5", lw=1.0, label="nominal swing period")
+        ax.scatter(t_td, dur, c=colors, s=18, zorder=3, label="actual swing duration")
+        adjusted = np.array([td["adjusted"] for td in tds])
+        if adjusted.any():
+            ax.scatter(
+                t_td[adjusted],
+                dur[adjusted],
+                s=70,
+                facecolors="none",
+                edgecolors="k",
+                label="step adjusted",
+            )
+    ax.set_xlabel("time [s]")
+    ax.set_ylabel("swing duration [s]")
+    ax.grid(True, lw=0.3)
+    ax.legend(loc="lower left", fontsize=8)
+    _shade_pushes(ax, data)
+    fig.tight_layout()
+    fig.savefig(path)
+    plt.close(fig)
+
+
+def _shade_pushes(ax, data: RunData) -> None:
+    for push in data.summary["pushes"]:
+        ax.axvspan(push["t_s"], push["t_s"] + push["duration_s"], color="0.6", alpha=0.35, lw=0)

@@ -1,0 +1,62 @@
+"""``summary.json``: the figures of a run, documented in ``docs/cli.md``."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from typing import Any
+
+import numpy as np
+
+from mpc.run.runner import RunResult
+
+# Fields that depend on the machine, not the scenario (excluded when comparing runs).
+WALL_CLOCK_FIELDS = ("wall_time_s", "realtime_factor")
+
+
+def _finite_or_none(v: float) -> float | None:
+    return float(v) if math.isfinite(v) else None
+
+
+def _clean(obj: Any) -> Any:
+    """JSON-safe: NaN/inf become null, tuples lists."""
+    if isinstance(obj, float):
+        return _finite_or_none(obj)
+    if isinstance(obj, dict):
+        return {k: _clean(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [_clean(v) for v in obj]
+    return obj
+
+
+def build_summary(result: RunResult) -> dict[str, Any]:
+    """The summary of a run as plain data."""
+    sc = result.scenario
+    log = result.log
+    com_x, com_y = log.column("com_x_m"), log.column("com_y_m")
+    distance = float(np.hypot(com_x[-1] - com_x[0], com_y[-1] - com_y[0])) if len(com_x) else 0.0
+    durations = [td.swing_duration_s for td in result.touchdowns]
+    summary: dict[str, Any] = {
+        "scenario": sc.name,
+        "sim": sc.simulator.backend,
+        "timing": sc.controller.timing,
+        "seed": sc.seed,
+        "sim_time_s": result.sim_time_s,
+        "wall_time_s": result.wall_time_s,
+        "realtime_factor": result.realtime_factor,
+        "control_rate_hz": sc.controller.rate_hz,
+        "fell": result.fell,
+        "fall_reason": result.fall_reason,
+        "steps": len(result.touchdowns),
+        "distance_m": distance,
+        "adjusted_steps": sum(td.adjusted for td in result.touchdowns),
+        "reach_clipped_steps": sum(td.reach_clipped for td in result.touchdowns),
+        "swing_duration_s": {
+            "min": min(durations) if durations else None,
+            "mean": float(np.mean(durations)) if durations else None,
+            "max": max(durations) if durations else None,
+        },
+        "pushes": [dataclasses.asdict(p) for p in result.pushes],
+        "touchdowns": [dataclasses.asdict(td) for td in result.touchdowns],
+    }
+    return _clean(summary)

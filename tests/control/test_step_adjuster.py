@@ -1,0 +1,80 @@
+"""The analytic step chooser: footsteps stay reachable, one-step recovery holds."""
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from mpc.config.schema import ReachConfig
+from mpc.control.step_adjuster import AnalyticStepChooser, StepRequest, step_candidates
+from mpc.geometry.regions import reach_polygon_world
+from mpc.lipm.estimator import CpRay
+from mpc.lipm.model import omega, propagate_cp
+from mpc.lipm.nominal import nominal_offsets
+from mpc.pattern.footstep import Footstep
+
+W = omega(0.85)
+T = 0.5
+REACH = ReachConfig()
+STANCE = Footstep((0.0, -0.1), 0.0, "right", stance_s=T)
+PLANNED = Footstep((0.25, 0.1), 0.0, "left", stance_s=T)
+OFF = nominal_offsets(0.25, 0.2, T, W)
+B_START = (OFF.forward_start_m, -OFF.lateral_start_m)  # threshold minus next CoP
+THETA0 = (PLANNED.pos_world[0] + B_START[0], PLANNED.pos_world[1] + B_START[1])
+
+
+def request(cp, elapsed=0.2, times=None):
+    remaining = times or list(np.linspace(max(0.25 - elapsed, 0.0), 0.8 - elapsed, 31))
+    return StepRequest(
+        ray=CpRay(STANCE.cop_world, cp),
+        w=W,
+        stance=STANCE,
+        planned=PLANNED,
+        b_start_world=B_START,
+        remaining_s=remaining,
+        nominal_remaining_s=T - elapsed,
+    )
+
+
+def nominal_cp(elapsed):
+    p = np.array(STANCE.cop_world)
+    return tuple(p + (np.array(THETA0) - p) * math.exp(-W * (T - elapsed)))
+
+
+def test_nominal_state_keeps_planned_footstep():
+    elapsed = 0.2
+    choice = AnalyticStepChooser(REACH).choose(request(nominal_cp(elapsed), elapsed, [T - elapsed]))
+    assert not choice.adjusted
+    assert choice.footstep.pos_world == pytest.approx(PLANNED.pos_world, abs=1e-9)
+    assert choice.threshold_world == pytest.approx(THETA0, abs=1e-9)
+
+
+@given(dx=st.floats(-0.3, 0.6), dy=st.floats(-0.4, 0.4), elapsed=st.floats(0.0, 0.79))
+def test_chosen_footstep_is_reachable_and_finite(dx, dy, elapsed):
+    cp0 = nominal_cp(min(elapsed, T))
+    cp = (cp0[0] + dx, cp0[1] + dy)
+    choice = AnalyticStepChooser(REACH).choose(request(cp, elapsed))
+    assert all(math.isfinite(v) for v in (*choice.footstep.pos_world, *choice.threshold_world))
+    assert reach_polygon_world(REACH, STANCE).contains(choice.footstep.pos_world, tol_m=1e-9)
+
+
+@given(dx=st.floats(-0.05, 0.15), dy=st.floats(-0.05, 0.1))
+def test_candidates_in_region_return_cp_in_one_step(dx, dy):
+    cp0 = nominal_cp(0.2)
+    req = request((cp0[0] + dx, cp0[1] + dy))
+    for cand in step_candidates(req, REACH):
+        if not cand.in_region:
+            continue
+        # Land at the candidate at its threshold; hold the CoP there for one nominal step.
+        cop = np.array(cand.foot_world)  # PLANNED has a zero CoP offset
+        xi_end = propagate_cp(np.array(cand.threshold_world), cop, W, T)
+        b_end = np.array(B_START) * math.exp(W * T)
+        np.testing.assert_allclose(xi_end - cop, b_end, atol=1e-9)
+
+
+def test_forward_push_chooses_earlier_touchdown():
+    cp0 = nominal_cp(0.2)
+    choice = AnalyticStepChooser(REACH).choose(request((cp0[0] + 0.08, cp0[1])))
+    assert choice.remaining_s < T - 0.2

@@ -1,0 +1,58 @@
+"""Convex polygons: containment and nearest points against brute force."""
+
+import math
+
+import numpy as np
+from hypothesis import given
+from hypothesis import strategies as st
+
+from mpc.geometry.frames import from_frame, rotate, to_frame
+from mpc.geometry.polygon import ConvexPolygon, convex_hull
+
+coord = st.floats(-1.0, 1.0)
+point = st.tuples(coord, coord)
+
+
+def test_rectangle_contains_and_clips():
+    r = ConvexPolygon.rectangle(-0.1, 0.1, -0.05, 0.05)
+    assert r.contains((0.0, 0.0))
+    assert not r.contains((0.2, 0.0))
+    assert r.closest_point((0.3, 0.3)) == (0.1, 0.05)
+    assert r.closest_point((0.0, -1.0)) == (0.0, -0.05)
+
+
+@given(st.lists(point, min_size=3, max_size=12), point)
+def test_closest_point_is_nearest(points, p):
+    hull = convex_hull(points)
+    if len(hull) < 3:
+        return
+    poly = ConvexPolygon(tuple(hull))
+    q = poly.closest_point(p)
+    assert poly.contains(q, tol_m=1e-9)
+    # Brute force over a fine sampling of the boundary and the inside.
+    samples = []
+    for a, b in poly.edges():
+        for s in np.linspace(0, 1, 50):
+            samples.append((a[0] + s * (b[0] - a[0]), a[1] + s * (b[1] - a[1])))
+    best = min(math.dist(p, x) for x in samples)
+    if poly.contains(p):
+        assert q == (float(p[0]), float(p[1]))
+    else:
+        assert math.dist(p, q) <= best + 1e-9
+
+
+@given(point, point, st.floats(-math.pi, math.pi))
+def test_frames_round_trip(p, origin, heading):
+    back = from_frame(to_frame(p, origin, heading), origin, heading)
+    np.testing.assert_allclose(back, p, atol=1e-12)
+    assert math.isclose(math.hypot(*rotate(p, heading)), math.hypot(*p), abs_tol=1e-12)
+
+
+def test_halfspaces_describe_polygon():
+    poly = ConvexPolygon.from_points([(0, 0), (1, 0), (1, 1), (0, 1), (0.5, 0.5)])
+    normals, offsets = poly.halfspaces()
+    for p, inside in [((0.5, 0.5), True), ((1.5, 0.5), False), ((0.0, 0.0), True)]:
+        ok = all(
+            n[0] * p[0] + n[1] * p[1] <= b + 1e-12 for n, b in zip(normals, offsets, strict=True)
+        )
+        assert ok == inside

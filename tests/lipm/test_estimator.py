@@ -1,0 +1,63 @@
+"""CP trajectory estimation from noisy samples ([0104])."""
+
+import math
+import random
+
+import numpy as np
+import pytest
+
+from mpc.lipm.estimator import CpRay, CpTrajectoryEstimator, fit_cp_ray
+from mpc.lipm.model import omega, propagate_cp
+
+W = omega(0.85)
+DT = 1.0 / 333.0
+
+
+def true_cp(t, cop, cp0):
+    return propagate_cp(np.array(cp0), np.array(cop), W, t)
+
+
+def test_noise_free_estimate_is_exact_across_cop_switch():
+    est = CpTrajectoryEstimator(W, window_samples=6)
+    cop_a, cop_b = (0.0, -0.1), (0.25, 0.1)
+    cp = np.array([0.05, -0.02])
+    cop_before = cop_a
+    for k in range(200):
+        got = est.update(k * DT, tuple(cp), cop_before)
+        np.testing.assert_allclose(got, cp, atol=1e-12)
+        cop_before = cop_a if k < 100 else cop_b  # held over [k, k + 1]
+        cp = propagate_cp(cp, np.array(cop_before), W, DT)
+
+
+def test_window_reduces_noise():
+    rng = random.Random(3)
+    sigma = 0.005
+    cop, cp0 = (0.0, 0.0), (0.02, 0.01)
+    est = CpTrajectoryEstimator(W, window_samples=6)
+    raw_err, est_err = [], []
+    for k in range(150):
+        t = k * DT
+        cp = true_cp(t, cop, cp0)
+        meas = (cp[0] + rng.gauss(0, sigma), cp[1] + rng.gauss(0, sigma))
+        got = est.update(t, meas, cop)
+        if k > 20:
+            raw_err.append(math.dist(meas, cp))
+            est_err.append(math.dist(got, cp))
+    assert np.sqrt(np.mean(np.square(est_err))) < 0.75 * np.sqrt(np.mean(np.square(raw_err)))
+
+
+def test_batch_fit_recovers_cop_and_cp():
+    cop, cp0 = (0.1, -0.05), (0.2, 0.03)
+    times = np.arange(30) * DT
+    cps = np.array([true_cp(t, cop, cp0) for t in times])
+    ray = fit_cp_ray(times, cps, W)
+    np.testing.assert_allclose(ray.origin, cop, atol=1e-9)
+    np.testing.assert_allclose(ray.cp, cps[-1], atol=1e-9)
+    assert isinstance(ray, CpRay)
+    np.testing.assert_allclose(ray.at(0.1, W), true_cp(times[-1] + 0.1, cop, cp0), atol=1e-9)
+
+
+def test_window_one_passes_measurements_through():
+    est = CpTrajectoryEstimator(W, window_samples=1)
+    est.update(0.0, (0.0, 0.0), (0.0, 0.0))
+    assert est.update(DT, (0.3, -0.2), (0.0, 0.0)) == pytest.approx((0.3, -0.2))

@@ -1,0 +1,149 @@
+"""Closed-loop walking on the LIPM simulator: periodicity, timing under pushes, recovery."""
+
+import copy
+import math
+
+import numpy as np
+import pytest
+
+from mpc.analysis.push_limit import PushTrial, max_survivable_push
+from mpc.config.loader import load_scenario
+from mpc.config.schema import PushConfig, Scenario
+from mpc.geometry.frames import to_frame
+from mpc.lipm.model import omega
+from mpc.lipm.nominal import nominal_offsets
+from mpc.run.runner import run_scenario
+
+PERIODIC_STEPS = 30
+PERIOD_TOLERANCE = 0.01  # 1% of the nominal swing period
+CP_OFFSET_DRIFT_TOL_M = 1e-3
+
+
+def plain_walk(duration_s=18.0, **gait) -> Scenario:
+    sc = Scenario(name="plain", duration_s=duration_s)
+    for k, v in gait.items():
+        setattr(sc.gait, k, v)
+    sc.validate()
+    return sc
+
+
+def cp_offsets_stance(result):
+    """CP at each touchdown from the stance CoP, in its frame (y toward the swing side)."""
+    feet = {f.side: f for f in result.initial_feet}
+    out = []
+    for td in result.touchdowns:
+        stance = feet["right" if td.foot == "left" else "left"]
+        off = to_frame(td.cp_xy, stance.cop_world, stance.heading_rad)
+        out.append((off[0], off[1] if td.foot == "left" else -off[1]))
+        feet[td.foot] = feet[td.foot].moved_to(td.actual_xy)
+    return np.array(out)
+
+
+def test_nominal_walking_is_periodic():
+    sc = plain_walk()
+    result = run_scenario(sc)
+    assert not result.fell
+    assert len(result.touchdowns) >= PERIODIC_STEPS
+    tds = result.touchdowns[:PERIODIC_STEPS]
+    durations = np.array([td.swing_duration_s for td in tds])
+    np.testing.assert_allclose(durations, sc.gait.swing_period_s, rtol=PERIOD_TOLERANCE)
+    assert not any(td.adjusted for td in tds)
+    # No drift: the CP offset from the stance CoP at touchdown is the closed form, every step.
+    offsets = cp_offsets_stance(result)[:PERIODIC_STEPS]
+    w = omega(sc.robot.com_height_m)
+    off = nominal_offsets(
+        sc.gait.speed_mps * sc.gait.swing_period_s, sc.gait.step_width_m, sc.gait.swing_period_s, w
+    )
+    np.testing.assert_allclose(offsets[:, 0], off.forward_end_m, atol=CP_OFFSET_DRIFT_TOL_M)
+    np.testing.assert_allclose(offsets[:, 1], off.lateral_end_m, atol=CP_OFFSET_DRIFT_TOL_M)
+    slope = np.polyfit(np.arange(PERIODIC_STEPS), offsets[:, 0], 1)[0]
+    assert abs(slope) < 1e-5
+
+
+def test_walks_with_measurement_noise():
+    sc = plain_walk()
+    sc.simulator.cp_noise_std_m = 0.003
+    result = run_scenario(sc)
+    assert not result.fell
+    durations = np.array([td.swing_duration_s for td in result.touchdowns])
+    np.testing.assert_allclose(durations, sc.gait.swing_period_s, rtol=0.1)
+    assert np.all(np.isfinite(result.log.data[:, :13]))
+
+
+def with_push(sc: Scenario, push: PushConfig) -> Scenario:
+    sc = copy.deepcopy(sc)
+    sc.pushes = [push]
+    sc.validate()
+    return sc
+
+
+def touchdown_times(sc):
+    return np.array([td.t for td in run_scenario(sc).touchdowns])
+
+
+@pytest.mark.parametrize("timing", ["mechanical", "clock"])
+def test_forward_push_moves_touchdown_only_under_mechanical_timing(timing):
+    base = plain_walk(duration_s=8.0)
+    base.controller.timing = timing
+    push = PushConfig(step=6, phase=0.4, direction="forward", magnitude_n=200.0, duration_s=0.1)
+    t_nominal = touchdown_times(base)
+    t_pushed = touchdown_times(with_push(base, push))
+    k = 6  # touchdown that ends step 6
+    if timing == "mechanical":
+        assert t_pushed[k] < t_nominal[k] - 0.02
+        np.testing.assert_allclose(t_pushed[:k], t_nominal[:k], atol=1e-12)
+    else:
+        n = min(len(t_pushed), len(t_nominal))
+        np.testing.assert_allclose(t_pushed[:n], t_nominal[:n], atol=1e-9)
+
+
+def test_mechanical_survives_larger_pushes_than_clock_in_8_directions(capsys):
+    base = plain_walk(duration_s=10.0)
+    rows = []
+    for direction in range(0, 360, 45):
+        trial = PushTrial(direction_deg=float(direction))
+        mech = max_survivable_push(base, trial, "mechanical", resolution_mps=0.02)
+        clock = max_survivable_push(base, trial, "clock", resolution_mps=0.02)
+        rows.append((direction, mech, clock))
+    with capsys.disabled():
+        print("\ndirection_deg  mechanical_dv_mps  clock_dv_mps")
+        for d, m, c in rows:
+            print(f"{d:13d}  {m:17.2f}  {c:12.2f}")
+    for d, m, c in rows:
+        assert m > c, f"direction {d} deg: mechanical {m} <= clock {c}"
+
+
+def test_push_scenarios_survive_mechanical_and_fall_clock():
+    for name in ("push_forward", "push_backward", "push_inward", "push_outward"):
+        mech = run_scenario(load_scenario(name))
+        clock = run_scenario(load_scenario(name, ["controller.timing=clock"]))
+        assert not mech.fell, name
+        assert any(td.adjusted for td in mech.touchdowns), name
+        assert clock.fell, name
+
+
+def test_stop_and_go_stands_still_then_walks_again():
+    result = run_scenario(load_scenario("stop_and_go"))
+    assert not result.fell
+    t = result.log.column("t_s")
+    vx = result.log.column("com_vx_mps")
+    standing = (t > 6.0) & (t < 7.0)  # stopped by 4 s + a step, restarts at 7 s
+    assert np.max(np.abs(vx[standing])) < 0.02
+    walking_again = (t > 9.0) & (t < 11.0)
+    assert np.mean(vx[walking_again]) > 0.4
+    phase = result.log.column("phase")
+    assert np.any(phase[standing] == 0)
+
+
+def test_turn_reaches_ninety_degrees():
+    result = run_scenario(load_scenario("turn"))
+    assert not result.fell
+    assert result.touchdowns[-1].heading_rad == pytest.approx(math.pi / 2, abs=0.05)
+
+
+def test_path_reaches_last_waypoint():
+    sc = load_scenario("path")
+    result = run_scenario(sc)
+    assert not result.fell
+    end = (result.log.column("com_x_m")[-1], result.log.column("com_y_m")[-1])
+    assert math.dist(end, sc.gait.waypoints[-1]) < sc.gait.waypoint_tolerance_m + 0.15

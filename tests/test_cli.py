@@ -1,0 +1,122 @@
+"""The command line: runs write what they promise; bad input exits 2 with one message."""
+
+import json
+import subprocess
+import sys
+
+import pytest
+
+from mpc.cli import main
+from mpc.run.summary import WALL_CLOCK_FIELDS
+
+SUMMARY_KEYS = {
+    "scenario", "sim", "timing", "sim_time_s", "wall_time_s", "realtime_factor", "fell",
+    "steps", "distance_m", "pushes", "touchdowns",
+}  # fmt: skip
+TOUCHDOWN_KEYS = {
+    "t", "foot", "swing_duration_s", "planned_xy", "actual_xy", "threshold_xy", "cp_xy", "adjusted",
+}  # fmt: skip
+
+
+def test_run_writes_run_directory(tmp_path, capsys):
+    out = tmp_path / "run"
+    assert main(["run", "walk", "--out", str(out)]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert set(summary) >= SUMMARY_KEYS
+    assert summary["fell"] is False and summary["steps"] > 20
+    assert set(summary["touchdowns"][0]) >= TOUCHDOWN_KEYS
+    assert any(td["adjusted"] for td in summary["touchdowns"])
+    for name in ("timeseries.csv", "scenario.yaml", "footsteps.png", "timeseries.png"):
+        assert (out / name).stat().st_size > 0
+    header = (out / "timeseries.csv").read_text().splitlines()[0]
+    assert header.startswith("t_s,com_x_m")
+    assert "no fall" in capsys.readouterr().out
+
+
+def test_same_seed_same_summary(tmp_path):
+    runs = []
+    for k in range(2):
+        out = tmp_path / f"r{k}"
+        assert main(["run", "walk", "--seed", "7", "--set", "simulator.cp_noise_std_m=0.002",
+                     "--out", str(out), "--no-plots"]) == 0  # fmt: skip
+        s = json.loads((out / "summary.json").read_text())
+        for key in WALL_CLOCK_FIELDS:
+            s.pop(key)
+        runs.append(s)
+    assert runs[0] == runs[1]
+    out = tmp_path / "other"
+    main(["run", "walk", "--seed", "8", "--set", "simulator.cp_noise_std_m=0.002",
+          "--out", str(out), "--no-plots"])  # fmt: skip
+    other = json.loads((out / "summary.json").read_text())
+    assert other["touchdowns"] != runs[0]["touchdowns"]
+
+
+def test_fall_is_a_result(tmp_path):
+    out = tmp_path / "fall"
+    assert main(["run", "push_forward", "--timing", "clock", "--out", str(out), "--no-plots"]) == 0
+    assert json.loads((out / "summary.json").read_text())["fell"] is True
+
+
+BAD_YAML = {
+    "unknown_key.yaml": ("gait:\n  sped_mps: 0.3\n", "gait.sped_mps"),
+    "wrong_type.yaml": ("duration_s: long\n", "duration_s"),
+    "negative_height.yaml": ("robot:\n  com_height_m: -1\n", "robot.com_height_m"),
+    "reach.yaml": ("robot:\n  reach: {lateral_max_m: 0.15}\n", "gait.step_width_m"),
+    "broken.yaml": ("gait: {speed_mps: 0.3\n", "not valid YAML"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(BAD_YAML))
+def test_bad_files_exit_2_and_leave_nothing(tmp_path, capsys, name):
+    text, needle = BAD_YAML[name]
+    path = tmp_path / name
+    path.write_text(text)
+    out = tmp_path / "never"
+    assert main(["run", str(path), "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert needle in err and name in err and err.count("\n") == 1
+    assert not out.exists()
+    assert [p.name for p in tmp_path.iterdir()] == [name]
+
+
+@pytest.mark.parametrize(
+    "argv, needle",
+    [
+        (["run", "nonexistent"], "unknown scenario 'nonexistent'"),
+        (["run", "walk", "--set", "gait.speed_mps"], "FIELD=VALUE"),
+        (["run", "walk", "--set", "gait.nope=1"], "gait.nope"),
+        (["run", "walk", "--set", "controller.rate_hz=5"], "controller.rate_hz"),
+        (["show", "walk", "--set", "robot.mass_kg=-3"], "robot.mass_kg"),
+    ],
+)
+def test_bad_flags_exit_2(tmp_path, capsys, argv, needle):
+    assert main([*argv]) == 2
+    err = capsys.readouterr().err
+    assert needle in err and "Traceback" not in err
+
+
+def test_bad_choice_flag_exits_2():
+    proc = subprocess.run(
+        [sys.executable, "-m", "mpc", "run", "--timing", "sometimes"],
+        capture_output=True,
+        text=True,
+    )
+    assert proc.returncode == 2 and "mechanical" in proc.stderr and "Traceback" not in proc.stderr
+
+
+def test_show_prints_every_default(capsys):
+    assert main(["show", "turn"]) == 0
+    text = capsys.readouterr().out
+    for key in ("mass_kg", "lateral_min_m", "lead_s", "cp_noise_std_m", "yaw_rate_radps"):
+        assert key in text
+
+
+def test_list_and_plot(tmp_path, capsys):
+    assert main(["list"]) == 0
+    assert "push_outward" in capsys.readouterr().out
+    out = tmp_path / "r"
+    main(["run", "turn", "--out", str(out), "--no-plots"])
+    assert not (out / "footsteps.png").exists()
+    assert main(["plot", str(out)]) == 0
+    assert (out / "footsteps.png").exists()
+    assert main(["plot", str(tmp_path / "missing")]) == 2

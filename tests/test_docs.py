@@ -1,0 +1,38 @@
+"""The examples in README and docs run, and the documented log columns are the real ones."""
+
+import re
+from pathlib import Path
+
+import pytest
+
+from mpc.run.log import COLUMN_NAMES
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def python_blocks(path: Path) -> list[str]:
+    return re.findall(r"```python\n(.*?)```", path.read_text(), flags=re.S)
+
+
+@pytest.mark.parametrize("doc", ["README.md", "docs/api.md"])
+def test_examples_run(doc, capsys):
+    blocks = python_blocks(ROOT / doc)
+    assert blocks, f"{doc} has no python example"
+    for code in blocks:
+        exec(compile(code, doc, "exec"), {})
+    assert capsys.readouterr().out.strip()
+
+
+def test_every_column_is_documented():
+    text = (ROOT / "docs/cli.md").read_text()
+    missing = [c for c in COLUMN_NAMES if f"`{c}`" not in text]
+    assert not missing
+
+
+def test_readme_quick_start_matches_ci():
+    readme = (ROOT / "README.md").read_text()
+    ci = (ROOT / ".ci/run").read_text()
+    test_cmd = (
+        'python3 -m venv .venv && .venv/bin/pip install -e ".[test]" && .venv/bin/python -m pytest'
+    )
+    assert test_cmd in readme and test_cmd in ci
