@@ -91,7 +91,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
         f"{result.sim_time_s:.2f} s simulated in {result.wall_time_s:.2f} s "
         f"({result.realtime_factor:.0f}x real time)"
     )
-    print(f"wrote {out}/ (summary.json, timeseries.csv, scenario.yaml, plots)")
+    files = "summary.json, timeseries.csv, scenario.yaml" + ("" if args.no_plots else ", plots")
+    print(f"wrote {out}/ ({files})")
     return EXIT_OK
 
 

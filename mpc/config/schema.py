@@ -242,7 +242,7 @@ class ControllerConfig:
     """Capture-point controller: timing rule, rates and gains."""
 
     timing: TimingMode = "mechanical"  # touchdown rule: CP threshold, or the clock ([0021])
-    lead_s: float = 0.0  # command touchdown this long before the CP reaches the threshold [s]
+    lead_s: float = 0.0  # contact this long before the CP reaches the threshold [s]
     rate_hz: float = 333.0  # control rate (patent: 100-1000 Hz, 333 Hz) [Hz]
     horizon_steps: int = 6  # footsteps planned ahead for the threshold recursion
     cp_window_samples: int = 4  # effective window of the CP trajectory estimator

@@ -7,6 +7,9 @@ from mpc.geometry.frames import Vec2, from_frame, to_frame
 from mpc.geometry.polygon import ConvexPolygon
 from mpc.pattern.footstep import FootSide, Footstep, side_sign
 
+# A point moved less than this by clipping counts as already inside (round-off). [m]
+CLIP_TOLERANCE_M = 1e-9
+
 
 def foot_polygon_foot(robot: RobotConfig) -> ConvexPolygon:
     """The sole as a rectangle centred on the foot [m, foot frame]."""
@@ -49,7 +52,8 @@ def clip_to_rectangle_in_frame(
     cx, cy = min(x_hi, max(x_lo, x)), min(y_hi, max(y_lo, y))
     if cx == x and cy == y:
         return (float(p_world[0]), float(p_world[1])), False
-    return from_frame((cx, cy), origin_world, heading_rad), True
+    moved = abs(cx - x) > CLIP_TOLERANCE_M or abs(cy - y) > CLIP_TOLERANCE_M
+    return from_frame((cx, cy), origin_world, heading_rad), moved
 
 
 def clip_to_reach(reach: ReachConfig, stance: Footstep, foot_world: Vec2) -> tuple[Vec2, bool]:

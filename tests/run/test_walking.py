@@ -147,3 +147,39 @@ def test_path_reaches_last_waypoint():
     assert not result.fell
     end = (result.log.column("com_x_m")[-1], result.log.column("com_y_m")[-1])
     assert math.dist(end, sc.gait.waypoints[-1]) < sc.gait.waypoint_tolerance_m + 0.15
+
+
+def test_sidestepping_follows_lateral_speed():
+    sc = plain_walk(duration_s=10.0, speed_mps=0.2, lateral_speed_mps=0.1)
+    result = run_scenario(sc)
+    assert not result.fell
+    t, y = result.log.column("t_s"), result.log.column("com_y_m")
+    walking = (t > 3.0) & (t < 9.0)
+    vy = np.polyfit(t[walking], y[walking], 1)[0]
+    assert vy == pytest.approx(0.1, abs=0.01)
+
+
+def test_latency_is_compensated_by_prediction():
+    """The touchdown is commanded ahead by the contact latency: periods stay nominal."""
+    sc = plain_walk(duration_s=10.0)
+    sc.robot.touchdown_latency_s = 0.05
+    result = run_scenario(sc)
+    assert not result.fell
+    durations = np.array([td.swing_duration_s for td in result.touchdowns])
+    np.testing.assert_allclose(durations, sc.gait.swing_period_s, rtol=PERIOD_TOLERANCE)
+
+
+def test_lead_time_brings_contact_forward():
+    """[0092]: contact a lead time before the CP reaches the threshold."""
+    lead = 0.05
+    sc = plain_walk(duration_s=10.0)
+    sc.controller.lead_s = lead
+    result = run_scenario(sc)
+    assert not result.fell
+    durations = np.array([td.swing_duration_s for td in result.touchdowns])
+    # The first step starts exactly on the pattern, so it is one lead short of nominal.
+    assert durations[0] == pytest.approx(sc.gait.swing_period_s - lead, abs=2e-3)
+    # Touching down early every step gives a steady, slower gait: the CP starts each step
+    # short of the pattern and takes longer to reach the threshold.
+    assert np.ptp(durations[-6:]) < 5e-3
+    assert durations[-1] > sc.gait.swing_period_s
