@@ -66,8 +66,14 @@ class CpTrajectoryEstimator:
     def update(self, t_s: float, cp_measured: Vec2, cop_applied: Vec2) -> Vec2:
         """Fold in a sample taken at ``t_s``; ``cop_applied`` held since the previous one.
 
-        Returns the estimated CP at ``t_s`` [m, world].
+        Returns the estimated CP at ``t_s`` [m, world]. A non-finite sample is skipped
+        (the estimate is carried forward without it), so a bad reading never poisons it.
         """
+        if not (math.isfinite(cp_measured[0]) and math.isfinite(cp_measured[1])):
+            if self._t is not None:
+                self.propagate(t_s, cop_applied)
+                return (self._x, self._y)
+            raise MpcError("the first CP sample must be finite")
         if self._t is None:
             self._x, self._y = float(cp_measured[0]), float(cp_measured[1])
         else:

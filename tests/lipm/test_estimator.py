@@ -61,3 +61,10 @@ def test_window_one_passes_measurements_through():
     est = CpTrajectoryEstimator(W, window_samples=1)
     est.update(0.0, (0.0, 0.0), (0.0, 0.0))
     assert est.update(DT, (0.3, -0.2), (0.0, 0.0)) == pytest.approx((0.3, -0.2))
+
+
+def test_non_finite_sample_is_skipped():
+    est = CpTrajectoryEstimator(W, window_samples=4)
+    est.update(0.0, (0.1, 0.0), (0.0, 0.0))
+    got = est.update(DT, (math.nan, 0.0), (0.0, 0.0))
+    assert got == pytest.approx(tuple(true_cp(DT, (0.0, 0.0), (0.1, 0.0))))
