@@ -128,7 +128,6 @@ class WalkingController:
         self._b_start: Vec2 = NAN2
         self._intent: TouchdownIntent | None = None
         self._fired_target: Footstep | None = None
-        self.intents: list[TouchdownIntent] = []
 
     # -- public ---------------------------------------------------------------------
     @property
