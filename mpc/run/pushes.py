@@ -38,6 +38,15 @@ def walking_frame_angle_deg(push: PushConfig, status: ControllerStatus) -> float
     return 90.0 * stance_sign if push.direction == "outward" else -90.0 * stance_sign
 
 
+def push_label(push: PushConfig) -> str:
+    """How a push's direction was given, for the summary."""
+    if push.direction is not None:
+        return push.direction
+    if push.direction_deg is not None:
+        return f"{push.direction_deg:g} deg"
+    return "vector"
+
+
 def push_force_world(push: PushConfig, status: ControllerStatus) -> Vec2:
     """The push force in the world frame [N]."""
     if push.force_n is not None:

@@ -14,7 +14,7 @@ from mpc.pattern.commands import BodyPose, command_source
 from mpc.pattern.footstep import Footstep
 from mpc.pattern.planner import FootstepPlanner
 from mpc.run.log import TimeSeriesLog
-from mpc.run.pushes import AppliedPush, PushSchedule, push_force_world
+from mpc.run.pushes import AppliedPush, PushSchedule, push_force_world, push_label
 from mpc.sim.backend import SimulatorBackend, TouchdownEvent
 from mpc.sim.lipm_sim import LipmSimulator
 
@@ -127,12 +127,7 @@ def run_simulation(
                     push.duration_s,
                     math.hypot(*force) * push.duration_s / mass,
                     status.step_index,
-                    push.direction
-                    or (
-                        f"{push.direction_deg:g} deg"
-                        if push.direction_deg is not None
-                        else "vector"
-                    ),
+                    push_label(push),
                 )
             )
         _log_tick(log, meas, status, sim)
