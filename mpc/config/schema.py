@@ -18,7 +18,12 @@ SimBackendName = Literal["lipm"]
 FootSide = Literal["left", "right"]
 PushDirection = Literal["forward", "backward", "inward", "outward"]
 
+StepChooserName = Literal["mpc", "analytic"]
+QpSolverName = Literal["osqp", "daqp"]
+
 TIMING_MODES: tuple[str, ...] = ("mechanical", "clock")
+STEP_CHOOSERS: tuple[str, ...] = ("mpc", "analytic")
+QP_SOLVERS: tuple[str, ...] = ("osqp", "daqp")
 SIM_BACKENDS: tuple[str, ...] = ("lipm",)
 
 # Control rates the patent allows: each tick the CP is measured (patent [0070]). [Hz]
@@ -238,6 +243,32 @@ class PushConfig:
 
 
 @dataclass
+class MpcConfig:
+    """The footstep MPC: horizon, QP solver and cost weights."""
+
+    horizon_steps: int = 3  # footsteps optimised each tick
+    solver: QpSolverName = "osqp"
+    track_weight: float = 1.0  # pattern footstep tracking [1/m^2]
+    cp_weight: float = 100.0  # CP on its target trajectory at each touchdown [1/m^2]
+    cop_weight: float = 1.0  # CoP near its target in the foot [1/m^2]
+    smooth_weight: float = 0.1  # footstep change from the previous tick [1/m^2]
+    slack_weight: float = 1000.0  # violation of the terminal capturability box [1/m^2]
+
+    def validate(self) -> None:
+        _require(
+            self.horizon_steps >= 1, "horizon_steps", f"must be >= 1, got {self.horizon_steps}"
+        )
+        _require(
+            self.solver in QP_SOLVERS,
+            "solver",
+            f"must be one of {', '.join(QP_SOLVERS)}, got {self.solver!r}",
+        )
+        for name in ("track_weight", "cp_weight", "smooth_weight", "slack_weight"):
+            _positive(getattr(self, name), name)
+        _positive(self.cop_weight, "cop_weight")
+
+
+@dataclass
 class ControllerConfig:
     """Capture-point controller: timing rule, rates and gains."""
 
@@ -252,6 +283,8 @@ class ControllerConfig:
     cop_gain_1ps: float = 4.0  # decay rate of the CP's sideways error by CoP shift [1/s]
     standing_gain_1ps: float = 3.0  # decay rate of the CP error while standing [1/s]
     adjust_candidates: int = 31  # candidate touchdown times tried by the step adjuster
+    step_chooser: StepChooserName = "mpc"  # footstep MPC, or the analytic chooser alone
+    mpc: MpcConfig = field(default_factory=MpcConfig)
 
     def validate(self) -> None:
         _require(
@@ -284,6 +317,18 @@ class ControllerConfig:
             self.adjust_candidates >= 2,
             "adjust_candidates",
             f"must be >= 2, got {self.adjust_candidates}",
+        )
+        _require(
+            self.step_chooser in STEP_CHOOSERS,
+            "step_chooser",
+            f"must be one of {', '.join(STEP_CHOOSERS)}, got {self.step_chooser!r}",
+        )
+        _wrap(self.mpc.validate, "mpc")
+        _require(
+            self.mpc.horizon_steps <= self.horizon_steps,
+            "mpc.horizon_steps",
+            f"must be <= controller.horizon_steps ({self.horizon_steps}), "
+            f"got {self.mpc.horizon_steps}",
         )
 
 

@@ -66,6 +66,7 @@ class ControllerStatus:
     swing_target_world: Vec2 = NAN2  # where the swing foot is headed [m]
     time_to_threshold_s: float = math.inf
     adjusted: bool = False
+    fallbacks: int = 0  # optimiser failures replaced by the analytic choice
 
 
 @dataclass(frozen=True, slots=True)
@@ -127,6 +128,9 @@ class WalkingController:
         self._p1: Vec2 = NAN2
         self._b_start: Vec2 = NAN2
         self._intent: TouchdownIntent | None = None
+        self._cop_override: Vec2 | None = None
+        self._plan_feet: tuple[Footstep, ...] = ()
+        self._b_all: tuple[Vec2, ...] = ()
         self._fired_target: Footstep | None = None
 
     # -- public ---------------------------------------------------------------------
@@ -137,6 +141,10 @@ class WalkingController:
     @property
     def timing(self) -> TimingRule:
         return self._timing
+
+    @property
+    def chooser(self) -> StepChooser:
+        return self._chooser
 
     @property
     def plan(self) -> list[PlannedStep]:
@@ -174,6 +182,7 @@ class WalkingController:
         self._feet[event.side] = landed
         self._stance = landed
         self._fired_target = None
+        self._cop_override = None
         # The CoP switched at contact, inside the last tick: carry the estimate there first.
         self._estimator.propagate(event.t_s, self._cop_applied)
         self._cop_applied = landed.cop_world
@@ -235,6 +244,7 @@ class WalkingController:
         self._liftoff_t = t
         st.step_index += 1
         self._cop_applied = self._p0  # the CP ray now starts at the stance foot's CoP
+        self._cop_override = None
         cmd = self._walk(t, cp)
         return Command(
             cop_world=cmd.cop_world, swing_target=cmd.swing_target, liftoff=self._next_swing
@@ -254,28 +264,41 @@ class WalkingController:
             # Touchdown already commanded; the foot is on its way down.
             target = self._fired_target
         else:
-            threshold = self._keep_planned(cp, cop) if self._mechanical else None
-            if threshold is not None:
-                target, adjusted, st.rule = planned, False, Rule.CROSSING
+            keep = self._keep_planned(cp, cop) if self._mechanical else None
+            chooser = self._chooser
+            if keep is not None and not chooser.every_tick:
+                threshold, target, adjusted, st.rule = keep[0], planned, False, Rule.CROSSING
             else:
+                if keep is not None:  # the crossing fixes the time; the chooser places the step
+                    remaining = [self._timing.clip_remaining(elapsed, keep[1])]
+                else:
+                    remaining = self._timing.landing_times(
+                        elapsed, nominal, self._ctrl.adjust_candidates
+                    )
                 request = StepRequest(
                     ray=CpRay(cop, cp),
                     w=w,
                     stance=self._stance,
                     planned=planned,
                     b_start_world=self._b_start,
-                    remaining_s=self._timing.landing_times(
-                        elapsed, nominal, self._ctrl.adjust_candidates
-                    ),
+                    remaining_s=remaining,
                     nominal_remaining_s=nominal - elapsed,
+                    plan=self._plan_feet,
+                    b_world=self._b_all,
                 )
-                choice = self._chooser.choose(request)
+                choice = chooser.choose(request)
                 target, adjusted = choice.footstep, choice.adjusted
-                if self._mechanical:
-                    threshold, st.rule = choice.threshold_world, Rule.ADJUST
-                else:
+                self._cop_override = choice.cop_world
+                if choice.fallback:
+                    st.fallbacks += 1
+                if not self._mechanical:
                     threshold, st.rule = self._theta0, Rule.CLOCK
-            tau = time_to_threshold(cp, cop, threshold, w) if self._mechanical else math.inf
+                else:
+                    threshold = choice.threshold_world
+                    st.rule = Rule.CROSSING if keep is not None else Rule.ADJUST
+            # The CP ray from the CoP to be applied: an optimiser may move it.
+            ray_origin = self._cop_override if self._cop_override is not None else cop
+            tau = time_to_threshold(cp, ray_origin, threshold, w) if self._mechanical else math.inf
             st.time_to_threshold_s = tau
             st.threshold_world = threshold
             st.adjusted = adjusted
@@ -290,10 +313,15 @@ class WalkingController:
                     adjusted=adjusted,
                 )
         st.swing_target_world = target.pos_world
-        cop_cmd = sideways_correction_cop(cp, self._p0, self._theta0, w, self._ctrl.cop_gain_1ps)
-        cop_cmd = clip_to_foot(
-            self._robot, self._stance.pos_world, self._stance.heading_rad, cop_cmd
-        )
+        if self._cop_override is not None:
+            cop_cmd = self._cop_override
+        else:
+            cop_cmd = clip_to_foot(
+                self._robot,
+                self._stance.pos_world,
+                self._stance.heading_rad,
+                sideways_correction_cop(cp, self._p0, self._theta0, w, self._ctrl.cop_gain_1ps),
+            )
         return Command(
             cop_world=cop_cmd,
             swing_target=target,
@@ -302,14 +330,17 @@ class WalkingController:
         )
 
     # -- helpers ----------------------------------------------------------------------
-    def _keep_planned(self, cp: Vec2, cop: Vec2) -> Vec2 | None:
-        """[0096]: the crossing of the CP ray with the target trajectory, if close enough."""
+    def _keep_planned(self, cp: Vec2, cop: Vec2) -> tuple[Vec2, float] | None:
+        """[0096]: the crossing of the CP ray with the target trajectory, if close enough.
+
+        Returns the crossing (the threshold) and the time until the CP gets there [s].
+        """
         tol = self._ctrl.crossing_tolerance_m
         th = self._theta0
         hit = crossing_rule(cp, cop, self._p1, self._theta1, self._w)
         if hit is not None:
-            pt = hit[1]
-            return pt if math.hypot(pt[0] - th[0], pt[1] - th[1]) <= tol else None
+            tau, pt = hit
+            return (pt, tau) if math.hypot(pt[0] - th[0], pt[1] - th[1]) <= tol else None
         # Degenerate target trajectory (a stop: the next target is the next CoP): keep the
         # footstep when the ray passes within tolerance of the threshold, ahead of the CoP.
         rx, ry = cp[0] - cop[0], cp[1] - cop[1]
@@ -319,7 +350,9 @@ class WalkingController:
         tx, ty = th[0] - cop[0], th[1] - cop[1]
         along = (tx * rx + ty * ry) / norm
         across = abs(tx * ry - ty * rx) / norm
-        return th if along > 0.0 and across <= tol else None
+        if along > 0.0 and across <= tol:
+            return th, time_to_threshold(cp, cop, th, self._w)
+        return None
 
     def _replan(self, t_swing_start: float) -> None:
         """Plan from the stance foot and run the threshold recursion."""
@@ -332,6 +365,10 @@ class WalkingController:
         self._theta0 = (float(thetas[0, 0]), float(thetas[0, 1]))
         self._theta1 = (float(thetas[1, 0]), float(thetas[1, 1]))
         self._b_start = (self._theta0[0] - self._p1[0], self._theta0[1] - self._p1[1])
+        self._plan_feet = tuple(ps.footstep for ps in self._plan)
+        self._b_all = tuple(
+            (float(thetas[j, 0] - c[0]), float(thetas[j, 1] - c[1])) for j, c in enumerate(cops)
+        )
         self.status.pattern_threshold_world = self._theta0
         self.status.stance_side = self._stance.side
         self.status.stance_heading_rad = self._stance.heading_rad

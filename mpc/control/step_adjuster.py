@@ -45,6 +45,8 @@ class StepChoice:
     remaining_s: float  # from now to contact [s]
     cp_error_m: float  # how far the CP misses its target trajectory after it [m]
     adjusted: bool  # moved from the pattern
+    cop_world: Vec2 | None = None  # CoP for the stance foot until touchdown (None: caller's law)
+    fallback: bool = False  # an optimising chooser failed and the analytic choice stands
 
 
 @dataclass(frozen=True, slots=True)
@@ -58,6 +60,8 @@ class StepRequest:
     b_start_world: Vec2  # threshold minus the next CoP in the pattern [m]
     remaining_s: Sequence[float]  # candidate times to contact [s]
     nominal_remaining_s: float  # time to the nominal touchdown [s]
+    plan: Sequence[Footstep] = ()  # the pattern's next footsteps, ``planned`` first
+    b_world: Sequence[Vec2] = ()  # per planned footstep: its threshold minus its CoP [m]
 
 
 @dataclass(frozen=True, slots=True)
@@ -101,7 +105,13 @@ def step_candidates(request: StepRequest, reach: ReachConfig) -> list[StepCandid
 
 
 class StepChooser(ABC):
-    """Chooses the next footstep and its threshold."""
+    """Chooses the next footstep and its threshold.
+
+    ``every_tick``: run at every tick, also when the CP follows its target trajectory
+    (an optimiser that also sets the CoP); otherwise only on a disturbance.
+    """
+
+    every_tick: bool = False
 
     @abstractmethod
     def choose(self, request: StepRequest) -> StepChoice: ...

@@ -66,6 +66,12 @@ class TimingRule(ABC):
             return max(delay, self.limits.latency_s)
         return None
 
+    def clip_remaining(self, elapsed_s: float, remaining_s: float) -> float:
+        """A time to contact [s] limited to what the swing limits allow."""
+        return min(
+            max(remaining_s, self._earliest_remaining(elapsed_s)), self._latest_remaining(elapsed_s)
+        )
+
     def _earliest_remaining(self, elapsed_s: float) -> float:
         lim = self.limits
         return max(lim.min_swing_s - elapsed_s, lim.latency_s)

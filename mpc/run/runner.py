@@ -8,8 +8,11 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
+
 from mpc.config.schema import Scenario
 from mpc.control.controller import Phase, WalkingController, initial_feet
+from mpc.footstep_mpc.chooser import MpcStepChooser, make_step_chooser
 from mpc.pattern.commands import BodyPose, command_source
 from mpc.pattern.footstep import Footstep
 from mpc.pattern.planner import FootstepPlanner
@@ -92,7 +95,9 @@ def build_simulation(scenario: Scenario) -> Simulation:
     """Controller and backend for a validated scenario, the robot standing at the origin."""
     planner = FootstepPlanner(scenario.gait, command_source(scenario.gait, START_POSE.pos_world))
     left, right = initial_feet(planner, START_POSE, scenario.gait.swing_period_s)
-    controller = WalkingController(scenario, planner, left, right)
+    controller = WalkingController(
+        scenario, planner, left, right, chooser=make_step_chooser(scenario)
+    )
     backend = make_backend(scenario, left, right, START_POSE.pos_world)
     return Simulation(scenario, controller, backend, (left, right))
 
@@ -150,7 +155,31 @@ def run_simulation(
         sim_time_s=sim_time,
         wall_time_s=wall,
         initial_feet=simulation.feet,
+        extra=_chooser_stats(ctrl),
     )
+
+
+def _percentiles_us(samples_s: list[float]) -> dict[str, float] | None:
+    if not samples_s:
+        return None
+    us = np.asarray(samples_s) * 1e6
+    return {
+        "p50": float(np.percentile(us, 50)),
+        "p99": float(np.percentile(us, 99)),
+        "max": float(us.max()),
+    }
+
+
+def _chooser_stats(ctrl: WalkingController) -> dict[str, Any]:
+    """Step-chooser figures for the summary: fallbacks and MPC timing."""
+    chooser = ctrl.chooser
+    stats: dict[str, Any] = {"fallbacks": ctrl.status.fallbacks}
+    if isinstance(chooser, MpcStepChooser):
+        stats["qp_solver"] = chooser.mpc.solver_name
+        stats["mpc_solve_us"] = _percentiles_us(chooser.solve_wall_s)
+        stats["qp_solver_time_us"] = _percentiles_us(chooser.solver_time_s)
+        stats["mpc_last_error"] = chooser.last_error
+    return stats
 
 
 def run_scenario(scenario: Scenario, progress: Callable[[float], None] | None = None) -> RunResult:

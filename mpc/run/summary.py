@@ -11,7 +11,7 @@ import numpy as np
 from mpc.run.runner import RunResult
 
 # Fields that depend on the machine, not the scenario (excluded when comparing runs).
-WALL_CLOCK_FIELDS = ("wall_time_s", "realtime_factor")
+WALL_CLOCK_FIELDS = ("wall_time_s", "realtime_factor", "mpc_solve_us", "qp_solver_time_us")
 
 
 def _finite_or_none(v: float) -> float | None:
@@ -56,6 +56,11 @@ def build_summary(result: RunResult) -> dict[str, Any]:
             "mean": float(np.mean(durations)) if durations else None,
             "max": max(durations) if durations else None,
         },
+        "step_chooser": sc.controller.step_chooser,
+        "fallbacks": result.extra.get("fallbacks", 0),
+        "mpc_solve_us": result.extra.get("mpc_solve_us"),
+        "qp_solver": result.extra.get("qp_solver"),
+        "qp_solver_time_us": result.extra.get("qp_solver_time_us"),
         "pushes": [dataclasses.asdict(p) for p in result.pushes],
         "touchdowns": [dataclasses.asdict(td) for td in result.touchdowns],
     }

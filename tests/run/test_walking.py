@@ -174,6 +174,7 @@ def test_lead_time_brings_contact_forward():
     lead = 0.05
     sc = plain_walk(duration_s=10.0)
     sc.controller.lead_s = lead
+    sc.controller.step_chooser = "analytic"  # the timing rule alone: no CoP optimisation
     result = run_scenario(sc)
     assert not result.fell
     durations = np.array([td.swing_duration_s for td in result.touchdowns])

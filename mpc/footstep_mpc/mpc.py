@@ -1,0 +1,218 @@
+"""The footstep MPC: fills the QP's parameters from a step request, solves, checks.
+
+Per tick the time to touchdown ``r`` is given (by the CP-triggered timing); the QP then
+places the next ``N`` footsteps and the CoPs, and the CP it predicts at touchdown is the
+threshold mechanical timing fires on.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass
+
+import numpy as np
+
+from mpc.config.schema import MpcConfig, RobotConfig
+from mpc.control.step_adjuster import StepRequest
+from mpc.errors import SolverError
+from mpc.footstep_mpc.formulation import INFINITE_BOUND, QpStructure, build_structure
+from mpc.footstep_mpc.solvers import QpSolver, make_solver
+from mpc.geometry.frames import Vec2, rotate
+from mpc.geometry.regions import clip_to_foot, clip_to_reach
+from mpc.lipm.model import omega
+from mpc.pattern.footstep import Footstep, side_sign
+
+# Free-region half-planes per footstep in the QP (unused rows are inactive).
+FREE_HALFSPACES = 4
+# An inactive half-plane row: 0 . f <= 1.
+INACTIVE_B = 1.0
+# Below this ``E_0 - 1`` (about 0.3 ms to touchdown) the stance CoP has no lever on the CP.
+MIN_COP_LEVER = 1e-3
+
+
+@dataclass(frozen=True)
+class MpcSolution:
+    """The optimised first footstep, stance CoP and predicted CPs."""
+
+    footstep: Footstep
+    cop_world: Vec2  # stance CoP until touchdown [m]
+    threshold_world: Vec2  # CP predicted at touchdown [m]
+    feet_world: np.ndarray  # (N, 2) optimised footsteps [m]
+    x: np.ndarray  # the QP's primal solution
+    solver_time_s: float  # the QP solver's own time [s]
+    wall_time_s: float  # whole call: parameters, evaluation, solve, checks [s]
+
+
+class FootstepMpc:
+    """A footstep MPC for one robot, set up once and updated every tick."""
+
+    def __init__(self, robot: RobotConfig, config: MpcConfig, solver: QpSolver | None = None):
+        self._robot = robot
+        self._cfg = config
+        self._w = omega(robot.com_height_m)
+        self.n_steps = config.horizon_steps
+        self.qp: QpStructure = build_structure(self.n_steps, FREE_HALFSPACES)
+        qp = self.qp
+        self.params = np.zeros(qp.params.size)
+        self._p = qp.params.views(self.params)
+        self._q = np.zeros(qp.n)
+        self._Px = np.zeros(qp.P_pattern.nnz)
+        self._Ax = np.zeros(qp.A_pattern.nnz)
+        self._l = np.zeros(qp.m)
+        self._u = np.zeros(qp.m)
+        buf, self._eval = qp.evaluate.buffer()
+        buf.set_arg(0, memoryview(self.params))
+        for i, out in enumerate((self._q, self._Px, self._Ax, self._l, self._u)):
+            buf.set_res(i, memoryview(out))
+        self._buf = buf  # keep the buffer alive
+        self._solver = solver or make_solver(config.solver)
+        self._is_setup = False
+        self._f_view = qp.variables.blocks["f"]
+        self._xi_view = qp.variables.blocks["xi"]
+        self._plan_key: tuple | None = None
+        self._prev_feet: np.ndarray | None = None
+        self._fill_constants()
+
+    @property
+    def solver_name(self) -> str:
+        return self._solver.name
+
+    def _fill_constants(self) -> None:
+        p, cfg = self._p, self._cfg
+        p["weights"][0, :] = (
+            cfg.track_weight,
+            cfg.cp_weight,
+            cfg.cop_weight,
+            cfg.smooth_weight,
+            cfg.slack_weight,
+        )
+        p["free_a"][:] = 0.0
+        p["free_b"][:] = INACTIVE_B
+        reach = self._robot.reach
+        exp_min = math.exp(self._w * self._robot.min_swing_s) - 1.0
+        half_l, half_w = 0.5 * self._robot.foot_length_m, 0.5 * self._robot.foot_width_m
+        # N-step capturable offsets (capture-point note section 6), as a box.
+        p["term_half"][0, :] = (
+            half_l + reach.forward_m / exp_min,
+            half_w + reach.lateral_max_m / exp_min,
+        )
+
+    def set_free_regions(self, regions: list[tuple[list[Vec2], list[float]]]) -> None:
+        """Half-planes ``a . f <= b`` per footstep (``[]`` for none); at most FREE_HALFSPACES."""
+        p = self._p
+        p["free_a"][:] = 0.0
+        p["free_b"][:] = INACTIVE_B
+        for j, (normals, offsets) in enumerate(regions[: self.n_steps]):
+            for k, (a, b) in enumerate(zip(normals[:FREE_HALFSPACES], offsets, strict=False)):
+                p["free_a"][j, 2 * k : 2 * k + 2] = a
+                p["free_b"][j, k] = b
+
+    def predicted_cps(self, x: np.ndarray) -> np.ndarray:
+        """``(N + 1, 2)`` CP at each touchdown and at the horizon's end for a solution ``x``
+        and the current parameters (for plots and tests; not on the hot path) [m]."""
+        return np.asarray(self.qp.xi_of_x(x, self.params)).T
+
+    def solve(self, request: StepRequest, remaining_s: float) -> MpcSolution:
+        """Optimise for contact after ``remaining_s``; raises SolverError on failure."""
+        t0 = time.perf_counter()
+        new_plan = self._fill(request, remaining_s)
+        self._eval()
+        if not (math.isfinite(float(self._q.sum())) and math.isfinite(float(self._l.sum()))):
+            raise SolverError("QP data is not finite")
+        if not self._is_setup:
+            P = self.qp.P_pattern.copy()
+            P.data[:] = self._Px
+            A = self.qp.A_pattern.copy()
+            A.data[:] = self._Ax
+            self._solver.setup(P, self._q, A, self._l, self._u)
+            self._is_setup = True
+        elif new_plan:  # P and A depend on the plan only: the solver refactorises once
+            self._solver.update(self._q, self._Px, self._Ax, self._l, self._u)
+        else:
+            self._solver.update(self._q, None, None, self._l, self._u)
+        sol = self._solver.solve()
+        if not sol.ok or sol.x is None or not np.all(np.isfinite(sol.x)):
+            raise SolverError(f"QP not solved: {sol.status}")
+        return self._extract(request, remaining_s, sol.x, sol.solve_time_s, t0)
+
+    def _fill(self, request: StepRequest, remaining_s: float) -> bool:
+        """Fill the parameters; True when the plan (hence ``P`` and ``A``) changed."""
+        p = self._p
+        p["xi_now"][0, :] = request.ray.cp
+        p["E"][0, 0] = math.exp(self._w * max(remaining_s, 0.0))
+        # The rest changes only with the plan (new tuples at every replan).
+        key = (id(request.plan), id(request.stance), request.planned.pos_world)
+        if key == self._plan_key:
+            if self._prev_feet is not None:
+                p["f_prev"][:] = self._prev_feet
+            return False
+        self._plan_key = key
+        self._fill_plan(request)
+        return True
+
+    def _fill_plan(self, request: StepRequest) -> None:
+        p, n = self._p, self.n_steps
+        robot, reach = self._robot, self._robot.reach
+        plan = list(request.plan) or [request.planned]
+        b_world = list(request.b_world) or [request.b_start_world]
+        stance = request.stance
+        p["f0"][0, :] = stance.pos_world
+        E = p["E"][0]
+        p["heading"][0, :] = (math.cos(stance.heading_rad), math.sin(stance.heading_rad))
+        p["d_ref"][0, :] = rotate(stance.cop_offset_foot, stance.heading_rad)
+        half_l, half_w = 0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m
+        p["foot_half"][0, :] = (half_l, half_w)
+        prev = stance
+        self._prev_feet = None
+        for j in range(n):
+            real = j < len(plan)
+            foot = plan[j] if real else plan[-1]
+            E[j + 1] = math.exp(self._w * foot.stance_s)
+            p["heading"][j + 1, :] = (math.cos(foot.heading_rad), math.sin(foot.heading_rad))
+            p["f_ref"][j, :] = foot.pos_world
+            p["f_prev"][j, :] = foot.pos_world
+            p["d_ref"][j + 1, :] = rotate(foot.cop_offset_foot, foot.heading_rad)
+            p["b"][j, :] = b_world[j] if real and j < len(b_world) else (0.0, 0.0)
+            if real:
+                s = -side_sign(prev.side)
+                y_lo, y_hi = sorted((s * reach.lateral_min_m, s * reach.lateral_max_m))
+                p["reach_lo"][j, :] = (-reach.backward_m, y_lo)
+                p["reach_hi"][j, :] = (reach.forward_m, y_hi)
+            else:  # past a stop: nothing to constrain
+                p["reach_lo"][j, :] = (-INFINITE_BOUND, -INFINITE_BOUND)
+                p["reach_hi"][j, :] = (INFINITE_BOUND, INFINITE_BOUND)
+            # A stop's CoP lies between the feet: the double-support box in its frame.
+            wide = foot.is_stop or not real
+            extra = abs(foot.cop_offset_foot[1]) if wide else 0.0
+            p["foot_half"][j + 1, :] = (half_l, half_w + extra)
+            prev = foot
+
+    def _extract(self, request, remaining_s, x, solver_time_s, t0) -> MpcSolution:
+        off, rows, cols = self._f_view
+        feet = x[off : off + rows * cols].reshape(cols, rows).copy()
+        stance = request.stance
+        self._prev_feet = feet
+        # OSQP is approximate: put the first footstep and the CoP exactly inside their sets.
+        first, _ = clip_to_reach(self._robot.reach, stance, (float(feet[0, 0]), float(feet[0, 1])))
+        e0 = math.exp(self._w * max(remaining_s, 0.0))
+        xi = request.ray.cp
+        off_xi = self._xi_view[0]
+        xi1 = (float(x[off_xi]), float(x[off_xi + 1]))
+        if e0 - 1.0 > MIN_COP_LEVER:
+            # c_0 = (xi_1 - E_0 xi_now) / (1 - E_0)
+            raw = ((xi1[0] - e0 * xi[0]) / (1.0 - e0), (xi1[1] - e0 * xi[1]) / (1.0 - e0))
+        else:  # touchdown is now: the CoP no longer matters; keep it on target
+            raw = stance.cop_world
+        cop = clip_to_foot(self._robot, stance.pos_world, stance.heading_rad, raw)
+        threshold = (cop[0] + (xi[0] - cop[0]) * e0, cop[1] + (xi[1] - cop[1]) * e0)
+        planned = request.plan[0] if request.plan else request.planned
+        return MpcSolution(
+            footstep=planned.moved_to(first),
+            cop_world=cop,
+            threshold_world=threshold,
+            feet_world=feet,
+            x=x,
+            solver_time_s=solver_time_s,
+            wall_time_s=time.perf_counter() - t0,
+        )

@@ -1,0 +1,180 @@
+"""QP solvers behind one small interface: OSQP (default) and DAQP (optional).
+
+A solver is set up once with the problem's sparsity and then updated with new vectors
+and matrix values every tick. Solver exceptions are wrapped in
+:class:`~mpc.errors.SolverError`; a failed solve is a status, not an exception.
+"""
+
+from __future__ import annotations
+
+import time
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+
+import numpy as np
+import scipy.sparse as sp
+
+from mpc.errors import ConfigError, SolverError
+
+# OSQP settings: accurate to a tenth of a millimetre on footsteps, few iterations warm.
+OSQP_EPS_ABS = 1e-5
+OSQP_EPS_REL = 1e-5
+OSQP_MAX_ITER = 4000
+# OSQP's status value for a solved problem.
+OSQP_SOLVED = 1
+
+
+@dataclass(frozen=True)
+class QpSolution:
+    """What a solve returned."""
+
+    x: np.ndarray | None  # primal solution, None on failure
+    ok: bool
+    status: str
+    solve_time_s: float  # the solver's own time (wall clock where it reports none)
+    iterations: int
+
+
+class QpSolver(ABC):
+    """``min 1/2 x'Px + q'x  s.t.  l <= Ax <= u`` with a fixed sparsity."""
+
+    name: str
+
+    @abstractmethod
+    def setup(
+        self, P_upper: sp.csc_matrix, q: np.ndarray, A: sp.csc_matrix, l: np.ndarray, u: np.ndarray
+    ) -> None:
+        """Set the problem up; ``P_upper`` is the upper triangle of ``P``."""
+
+    @abstractmethod
+    def update(
+        self,
+        q: np.ndarray,
+        Px: np.ndarray | None,
+        Ax: np.ndarray | None,
+        l: np.ndarray,
+        u: np.ndarray,
+    ) -> None:
+        """New vectors, and new matrix values when given (same sparsity as at setup)."""
+
+    @abstractmethod
+    def solve(self) -> QpSolution: ...
+
+
+class OsqpSolver(QpSolver):
+    """OSQP with warm starting (the previous tick's solution starts the next)."""
+
+    name = "osqp"
+
+    def __init__(self) -> None:
+        import osqp
+
+        self._osqp = osqp
+        self._solver = osqp.OSQP()
+
+    def setup(self, P_upper, q, A, l, u) -> None:
+        try:
+            self._solver.setup(
+                P=P_upper,
+                q=q,
+                A=A,
+                l=l,
+                u=u,
+                verbose=False,
+                warm_starting=True,
+                polishing=False,
+                eps_abs=OSQP_EPS_ABS,
+                eps_rel=OSQP_EPS_REL,
+                max_iter=OSQP_MAX_ITER,
+            )
+        except Exception as err:  # OSQPException, ValueError: wrap, never leak
+            raise SolverError(f"OSQP setup failed: {err}") from err
+
+    def update(self, q, Px, Ax, l, u) -> None:
+        try:
+            if Px is None:
+                self._solver.update(q=q, l=l, u=u)
+            else:
+                self._solver.update(q=q, Px=Px, Ax=Ax, l=l, u=u)
+        except Exception as err:
+            raise SolverError(f"OSQP update failed: {err}") from err
+
+    def solve(self) -> QpSolution:
+        try:
+            res = self._solver.solve(raise_error=False)
+        except Exception as err:
+            raise SolverError(f"OSQP solve failed: {err}") from err
+        ok = res.info.status_val == OSQP_SOLVED
+        return QpSolution(
+            x=np.array(res.x) if ok else None,
+            ok=ok,
+            status=str(res.info.status),
+            solve_time_s=float(res.info.solve_time),
+            iterations=int(res.info.iter),
+        )
+
+
+class DaqpSolver(QpSolver):
+    """DAQP, a dual active-set solver on the dense problem (``pip install daqp``)."""
+
+    name = "daqp"
+
+    def __init__(self) -> None:
+        try:
+            import daqp
+        except ImportError as err:
+            raise ConfigError(
+                "the daqp solver is not installed (pip install daqp); available: osqp",
+                field="controller.mpc.solver",
+            ) from err
+        self._daqp = daqp
+        self._P_upper: sp.csc_matrix | None = None
+        self._A: sp.csc_matrix | None = None
+
+    def setup(self, P_upper, q, A, l, u) -> None:
+        self._P_upper, self._A = P_upper.copy(), A.copy()
+        self._q, self._l, self._u = q.copy(), l.copy(), u.copy()
+
+    def update(self, q, Px, Ax, l, u) -> None:
+        assert self._P_upper is not None and self._A is not None
+        if Px is not None:
+            self._P_upper.data[:] = Px
+        if Ax is not None:
+            self._A.data[:] = Ax
+        self._q, self._l, self._u = q, l, u
+
+    def solve(self) -> QpSolution:
+        assert self._P_upper is not None and self._A is not None
+        upper = self._P_upper.toarray()
+        H = upper + upper.T - np.diag(np.diag(upper))
+        t0 = time.perf_counter()
+        try:
+            x, _, exitflag, info = self._daqp.solve(
+                H, np.ascontiguousarray(self._q), self._A.toarray(), self._u, self._l
+            )
+        except Exception as err:
+            raise SolverError(f"DAQP solve failed: {err}") from err
+        elapsed = time.perf_counter() - t0
+        ok = exitflag >= 1
+        return QpSolution(
+            x=np.array(x) if ok else None,
+            ok=ok,
+            status=f"exitflag {exitflag}",
+            solve_time_s=float(info.get("solve_time", elapsed))
+            if isinstance(info, dict)
+            else elapsed,
+            iterations=int(info.get("iterations", 0)) if isinstance(info, dict) else 0,
+        )
+
+
+SOLVERS: dict[str, type[QpSolver]] = {"osqp": OsqpSolver, "daqp": DaqpSolver}
+
+
+def make_solver(name: str) -> QpSolver:
+    """A solver by name; the error lists the names there are."""
+    if name not in SOLVERS:
+        raise ConfigError(
+            f"unknown QP solver {name!r}; available: {', '.join(SOLVERS)}",
+            field="controller.mpc.solver",
+        )
+    return SOLVERS[name]()
