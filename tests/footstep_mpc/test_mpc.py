@@ -1,0 +1,206 @@
+"""The footstep MPC against independent solves, its invariants, and its fallback."""
+
+import copy
+import math
+
+import numpy as np
+import pytest
+import scipy.optimize as so
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from mpc.config.loader import load_scenario
+from mpc.config.schema import PushConfig, Scenario
+from mpc.errors import SolverError
+from mpc.footstep_mpc import FootstepMpc, MpcStepChooser, QpSolution, QpSolver
+from mpc.geometry.regions import reach_polygon_world
+from mpc.pattern.footstep import Footstep
+from mpc.run.runner import build_simulation, run_scenario
+
+# OSQP is approximate (eps 1e-5): footsteps agree with an exact solve to 1 mm; constraint
+# violation is checked on its own.
+FOOTSTEP_TOL_M = 1e-3
+VIOLATION_TOL = 1e-4
+
+
+def dense_qp(mpc: FootstepMpc):
+    qp = mpc.qp
+    P = qp.P_pattern.copy()
+    P.data[:] = mpc._Px
+    P = P.toarray()
+    P = P + P.T - np.diag(np.diag(P))
+    A = qp.A_pattern.copy()
+    A.data[:] = mpc._Ax
+    return P, mpc._q.copy(), A.toarray(), mpc._l.copy(), mpc._u.copy()
+
+
+def slsqp(P, q, A, l, u, x0):
+    """An independent solve of the same QP (scipy's SLSQP, exact active set)."""
+    finite_u, finite_l = u < 1e19, l > -1e19
+    cons = [
+        {"type": "ineq", "fun": lambda x: (u - A @ x)[finite_u], "jac": lambda x: -A[finite_u]},
+        {"type": "ineq", "fun": lambda x: (A @ x - l)[finite_l], "jac": lambda x: A[finite_l]},
+    ]
+    res = so.minimize(
+        lambda x: 0.5 * x @ P @ x + q @ x,
+        x0,
+        jac=lambda x: P @ x + q,
+        constraints=cons,
+        method="SLSQP",
+        options={"ftol": 1e-14, "maxiter": 1000},
+    )
+    assert res.success, res.message
+    return res.x
+
+
+def walk_until(sc: Scenario, t_s: float):
+    """A simulation advanced to ``t_s``, its MPC holding that tick's problem."""
+    sim = build_simulation(sc)
+    ctrl, backend = sim.controller, sim.backend
+    for _ in range(round(t_s / backend.control_period_s)):
+        cmd = ctrl.step(backend.measure())
+        for ev in backend.step(cmd):
+            ctrl.on_touchdown(ev)
+    return sim
+
+
+def pushed(dv_mps, direction_deg, phase=0.5, step=3, duration_s=5.0):
+    sc = Scenario(name="mpc-test", duration_s=duration_s)
+    sc.pushes = [
+        PushConfig(
+            step=step,
+            phase=phase,
+            direction_deg=direction_deg,
+            magnitude_n=dv_mps * 600.0,
+            duration_s=0.1,
+        )
+    ]
+    sc.validate()
+    return sc
+
+
+@pytest.mark.parametrize(
+    "t_s, dv, direction", [(2.0, 0.0, 0.0), (2.62, 0.6, 0.0), (2.62, 0.5, 90.0), (2.62, 0.4, 250.0)]
+)
+def test_matches_independent_solver(t_s, dv, direction):
+    sim = walk_until(pushed(dv, direction), t_s)
+    mpc = sim.controller.chooser.mpc
+    sol = mpc._solver.solve()  # the tick's problem, warm
+    P, q, A, l, u = dense_qp(mpc)
+    x_ref = slsqp(P, q, A, l, u, np.zeros(mpc.qp.n))
+    n_f = 2 * mpc.n_steps
+    np.testing.assert_allclose(sol.x[:n_f], x_ref[:n_f], atol=FOOTSTEP_TOL_M)
+    # Optimality: OSQP's cost is no worse than the exact one beyond its tolerance.
+    cost = lambda x: 0.5 * x @ P @ x + q @ x  # noqa: E731
+    assert cost(sol.x) <= cost(x_ref) + 1e-3 * (1 + abs(cost(x_ref)))
+    # Feasibility, separately.
+    ax = A @ sol.x
+    assert np.max(np.maximum(ax - u, 0) + np.maximum(l - ax, 0)) <= VIOLATION_TOL
+
+
+def test_daqp_matches_osqp():
+    pytest.importorskip("daqp")
+    from mpc.footstep_mpc.solvers import DaqpSolver
+
+    sim = walk_until(pushed(0.6, 30.0), 2.62)
+    mpc = sim.controller.chooser.mpc
+    _, q, _, l, u = dense_qp(mpc)
+    daqp = DaqpSolver()
+    daqp.setup(mpc.qp.P_pattern.copy(), q, mpc.qp.A_pattern.copy(), l, u)
+    daqp.update(q, mpc._Px, mpc._Ax, l, u)
+    got = daqp.solve()
+    assert got.ok
+    ref = mpc._solver.solve()
+    np.testing.assert_allclose(
+        got.x[: 2 * mpc.n_steps], ref.x[: 2 * mpc.n_steps], atol=FOOTSTEP_TOL_M
+    )
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(dv=st.floats(0.0, 1.5), direction=st.floats(0.0, 360.0), phase=st.floats(0.0, 1.0))
+def test_footsteps_in_reach_and_finite(dv, direction, phase):
+    sc = pushed(dv, direction, phase)
+    result = run_scenario(sc)
+    assert np.all(np.isfinite(result.log.data[:, :13]))
+    feet = {f.side: f for f in result.initial_feet}
+    for td in result.touchdowns:
+        assert not td.reach_clipped
+        stance = feet["right" if td.foot == "left" else "left"]
+        assert reach_polygon_world(sc.robot.reach, stance).contains(tuple(td.actual_xy), tol_m=1e-9)
+        feet[td.foot] = feet[td.foot].moved_to(td.actual_xy)
+
+
+def test_reproduces_nominal_pattern_without_disturbance():
+    sc = Scenario(name="nominal", duration_s=12.0)
+    sc.validate()
+    result = run_scenario(sc)
+    assert result.extra["fallbacks"] == 0
+    for td in result.touchdowns:
+        assert math.dist(td.actual_xy, td.planned_xy) < FOOTSTEP_TOL_M
+        assert td.swing_duration_s == pytest.approx(sc.gait.swing_period_s, rel=0.01)
+
+
+def test_turn_reach_regions_rotate_with_heading():
+    sc = load_scenario("turn")
+    result = run_scenario(sc)
+    assert not result.fell
+    feet = {f.side: f for f in result.initial_feet}
+    rotated_needed = False
+    for td in result.touchdowns:
+        stance = feet["right" if td.foot == "left" else "left"]
+        assert reach_polygon_world(sc.robot.reach, stance).contains(tuple(td.actual_xy), tol_m=1e-9)
+        unrotated = reach_polygon_world(
+            sc.robot.reach, Footstep(stance.pos_world, 0.0, stance.side)
+        )
+        rotated_needed |= not unrotated.contains(tuple(td.actual_xy), tol_m=1e-9)
+        feet[td.foot] = Footstep(tuple(td.actual_xy), td.heading_rad, td.foot)
+    # After the turn the footsteps lie where an unrotated reach box would not allow them.
+    assert rotated_needed
+
+
+class FailingSolver(QpSolver):
+    """Fails every other solve: raises, or reports an unsolved status."""
+
+    name = "failing"
+
+    def __init__(self):
+        self.calls = 0
+
+    def setup(self, P_upper, q, A, l, u):
+        pass
+
+    def update(self, q, Px, Ax, l, u):
+        pass
+
+    def solve(self):
+        self.calls += 1
+        if self.calls % 2:
+            raise SolverError("injected failure")
+        return QpSolution(None, False, "injected infeasible", 0.0, 0)
+
+
+def test_injected_failure_falls_back_and_keeps_walking():
+    sc = pushed(0.5, 0.0, duration_s=8.0)
+    sim = build_simulation(sc)
+    chooser = sim.controller.chooser
+    assert isinstance(chooser, MpcStepChooser)
+    chooser.mpc._solver = FailingSolver()
+    from mpc.run.runner import run_simulation
+
+    result = run_simulation(sim)
+    assert not result.fell
+    assert result.extra["fallbacks"] > 100
+    assert len(result.touchdowns) >= 12
+    assert np.all(np.isfinite(result.log.data[:, :13]))
+
+
+def test_solver_names_are_checked():
+    from mpc.errors import ConfigError
+    from mpc.footstep_mpc.solvers import make_solver
+
+    with pytest.raises(ConfigError, match="available: osqp, daqp"):
+        make_solver("gurobi")
+    sc = copy.deepcopy(Scenario())
+    sc.controller.mpc.solver = "cvx"  # type: ignore[assignment]
+    with pytest.raises(ConfigError, match=r"controller\.mpc\.solver"):
+        sc.validate()
