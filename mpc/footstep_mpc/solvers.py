@@ -22,6 +22,8 @@ OSQP_EPS_REL = 1e-5
 OSQP_MAX_ITER = 4000
 # OSQP's status value for a solved problem.
 OSQP_SOLVED = 1
+# DAQP constraint sense for an equality (active and immutable).
+DAQP_EQUALITY = 5
 
 
 @dataclass(frozen=True)
@@ -115,7 +117,11 @@ class OsqpSolver(QpSolver):
 
 
 class DaqpSolver(QpSolver):
-    """DAQP, a dual active-set solver on the dense problem (``pip install daqp``)."""
+    """DAQP, a dual active-set solver, on the dense problem (``pip install daqp``).
+
+    Each solve starts from the previous active set. Its own time is the wall time of the
+    ``daqp.solve`` call (setup included), as DAQP's reported times are not comparable.
+    """
 
     name = "daqp"
 
@@ -128,41 +134,52 @@ class DaqpSolver(QpSolver):
                 field="controller.mpc.solver",
             ) from err
         self._daqp = daqp
-        self._P_upper: sp.csc_matrix | None = None
-        self._A: sp.csc_matrix | None = None
+        self._H = np.zeros((0, 0))
+        self._A = np.zeros((0, 0))
+        self._sense: np.ndarray | None = None
 
     def setup(self, P_upper, q, A, l, u) -> None:
-        self._P_upper, self._A = P_upper.copy(), A.copy()
-        self._q, self._l, self._u = q.copy(), l.copy(), u.copy()
+        upper = P_upper.tocoo()
+        self._p_rows, self._p_cols = upper.row, upper.col
+        a = A.tocoo()
+        self._a_rows, self._a_cols = a.row, a.col
+        self._H = np.zeros(P_upper.shape)
+        self._A = np.zeros(A.shape)
+        self._sense = np.zeros(A.shape[0], dtype=np.int32)
+        self.update(q, P_upper.tocsc().data, A.tocsc().data, l, u)
 
     def update(self, q, Px, Ax, l, u) -> None:
-        assert self._P_upper is not None and self._A is not None
+        # CSC data order equals the COO order of a CSC matrix's tocoo().
         if Px is not None:
-            self._P_upper.data[:] = Px
+            self._H[self._p_rows, self._p_cols] = Px
+            self._H[self._p_cols, self._p_rows] = Px
         if Ax is not None:
-            self._A.data[:] = Ax
-        self._q, self._l, self._u = q, l, u
+            self._A[self._a_rows, self._a_cols] = Ax
+        self._q, self._l, self._u = np.ascontiguousarray(q), l, u
+        if self._sense is not None:
+            eq = l == u
+            self._sense[eq] = DAQP_EQUALITY
+            self._sense[~eq & (self._sense == DAQP_EQUALITY)] = 0
 
     def solve(self) -> QpSolution:
-        assert self._P_upper is not None and self._A is not None
-        upper = self._P_upper.toarray()
-        H = upper + upper.T - np.diag(np.diag(upper))
         t0 = time.perf_counter()
         try:
             x, _, exitflag, info = self._daqp.solve(
-                H, np.ascontiguousarray(self._q), self._A.toarray(), self._u, self._l
+                self._H, self._q, self._A, self._u, self._l, self._sense
             )
         except Exception as err:
             raise SolverError(f"DAQP solve failed: {err}") from err
         elapsed = time.perf_counter() - t0
         ok = exitflag >= 1
+        if ok and isinstance(info, dict) and "lam" in info and self._sense is not None:
+            # Warm start: the constraints active now start the next solve; equalities stay.
+            active = np.abs(info["lam"][-len(self._sense) :]) > 0.0
+            self._sense[:] = np.where(self._l == self._u, DAQP_EQUALITY, active.astype(np.int32))
         return QpSolution(
             x=np.array(x) if ok else None,
             ok=ok,
             status=f"exitflag {exitflag}",
-            solve_time_s=float(info.get("solve_time", elapsed))
-            if isinstance(info, dict)
-            else elapsed,
+            solve_time_s=elapsed,
             iterations=int(info.get("iterations", 0)) if isinstance(info, dict) else 0,
         )
 
