@@ -31,6 +31,10 @@ from mpc.pattern.planner import FootstepPlanner, PlannedStep
 from mpc.sim.backend import Command, Measurement, TouchdownEvent
 
 NAN2: Vec2 = (math.nan, math.nan)
+# Region snapshots kept per run (one per disturbed step, for logs and figure 8).
+MAX_REGION_SNAPSHOTS = 20
+# Candidate touchdown times drawn in a region snapshot.
+SNAPSHOT_CANDIDATES = 25
 
 
 class Phase(Enum):
@@ -130,6 +134,8 @@ class WalkingController:
         self._intent: TouchdownIntent | None = None
         self._cop_override: Vec2 | None = None
         self._plan_feet: tuple[Footstep, ...] = ()
+        self.region_snapshots: list = []  # RegionSnapshot, at the first adjusted tick of a step
+        self._snapshot_step = -1
         self._b_all: tuple[Vec2, ...] = ()
         self._fired_target: Footstep | None = None
 
@@ -288,6 +294,8 @@ class WalkingController:
                 )
                 choice = chooser.choose(request)
                 target, adjusted = choice.footstep, choice.adjusted
+                if adjusted:
+                    self._snapshot(t, request, choice, elapsed, nominal)
                 self._cop_override = choice.cop_world
                 if choice.fallback:
                     st.fallbacks += 1
@@ -330,6 +338,30 @@ class WalkingController:
         )
 
     # -- helpers ----------------------------------------------------------------------
+    def _snapshot(self, t, request, choice, elapsed, nominal) -> None:
+        """Keep the regions of the first adjusted tick of a step (figure 8)."""
+        st = self.status
+        if (
+            st.step_index == self._snapshot_step
+            or len(self.region_snapshots) >= MAX_REGION_SNAPSHOTS
+        ):
+            return
+        from mpc.regions.step_region import region_snapshot  # only on disturbed steps
+
+        self._snapshot_step = st.step_index
+        times = self._timing.landing_times(elapsed, nominal, SNAPSHOT_CANDIDATES)
+        self.region_snapshots.append(
+            region_snapshot(
+                t,
+                st.step_index,
+                request,
+                choice,
+                self._robot,
+                times,
+                self._timing.earliest_remaining(elapsed),
+            )
+        )
+
     def _keep_planned(self, cp: Vec2, cop: Vec2) -> tuple[Vec2, float] | None:
         """[0096]: the crossing of the CP ray with the target trajectory, if close enough.
 

@@ -60,7 +60,7 @@ class TimingRule(ABC):
         """
         wanted = self.wanted_contact_s(elapsed_s, nominal_s, time_to_threshold_s)
         delay = min(
-            max(wanted, self._earliest_remaining(elapsed_s)), self._latest_remaining(elapsed_s)
+            max(wanted, self.earliest_remaining(elapsed_s)), self._latest_remaining(elapsed_s)
         )
         if delay < self.limits.latency_s + self.control_period_s:
             return max(delay, self.limits.latency_s)
@@ -69,15 +69,15 @@ class TimingRule(ABC):
     def clip_remaining(self, elapsed_s: float, remaining_s: float) -> float:
         """A time to contact [s] limited to what the swing limits allow."""
         return min(
-            max(remaining_s, self._earliest_remaining(elapsed_s)), self._latest_remaining(elapsed_s)
+            max(remaining_s, self.earliest_remaining(elapsed_s)), self._latest_remaining(elapsed_s)
         )
 
-    def _earliest_remaining(self, elapsed_s: float) -> float:
+    def earliest_remaining(self, elapsed_s: float) -> float:
         lim = self.limits
         return max(lim.min_swing_s - elapsed_s, lim.latency_s)
 
     def _latest_remaining(self, elapsed_s: float) -> float:
-        return max(self.limits.max_swing_s - elapsed_s, self._earliest_remaining(elapsed_s))
+        return max(self.limits.max_swing_s - elapsed_s, self.earliest_remaining(elapsed_s))
 
 
 class MechanicalTiming(TimingRule):
@@ -93,7 +93,7 @@ class MechanicalTiming(TimingRule):
         self.lead_s = lead_s
 
     def landing_times(self, elapsed_s: float, nominal_s: float, count: int) -> list[float]:
-        lo, hi = self._earliest_remaining(elapsed_s), self._latest_remaining(elapsed_s)
+        lo, hi = self.earliest_remaining(elapsed_s), self._latest_remaining(elapsed_s)
         if hi - lo <= 0.0 or count < 2:
             return [lo]
         step = (hi - lo) / (count - 1)
@@ -113,7 +113,7 @@ class ClockTiming(TimingRule):
     def landing_times(self, elapsed_s: float, nominal_s: float, count: int) -> list[float]:
         wanted = self.wanted_contact_s(elapsed_s, nominal_s, math.inf)
         return [
-            min(max(wanted, self._earliest_remaining(elapsed_s)), self._latest_remaining(elapsed_s))
+            min(max(wanted, self.earliest_remaining(elapsed_s)), self._latest_remaining(elapsed_s))
         ]
 
     def wanted_contact_s(

@@ -35,6 +35,13 @@ def convex_hull(points: Iterable[Vec2]) -> list[Vec2]:
     return lower[:-1] + upper[:-1]
 
 
+def _line_cut(p: Vec2, q: Vec2, a: Vec2, b: Vec2) -> Vec2:
+    """Where segment ``p q`` crosses the line through ``a`` and ``b``."""
+    dp, dq = _cross(a, b, p), _cross(a, b, q)
+    s = dp / (dp - dq)
+    return (p[0] + s * (q[0] - p[0]), p[1] + s * (q[1] - p[1]))
+
+
 def _closest_on_segment(p: Vec2, a: Vec2, b: Vec2) -> Vec2:
     ex, ey = b[0] - a[0], b[1] - a[1]
     den = ex * ex + ey * ey
@@ -111,6 +118,34 @@ class ConvexPolygon:
             normals.append(n)
             offsets.append(n[0] * a[0] + n[1] * a[1])
         return normals, offsets
+
+    def intersection(self, other: ConvexPolygon) -> ConvexPolygon | None:
+        """The intersection with another convex polygon (Sutherland-Hodgman); ``None`` if
+        it has no area."""
+        pts = list(self.vertices)
+        for a, b in other.edges():
+            if not pts:
+                break
+            out: list[Vec2] = []
+            for i, cur in enumerate(pts):
+                prev = pts[i - 1]
+                cur_in = _cross(a, b, cur) >= -EDGE_TOLERANCE_M
+                prev_in = _cross(a, b, prev) >= -EDGE_TOLERANCE_M
+                if cur_in != prev_in:
+                    out.append(_line_cut(prev, cur, a, b))
+                if cur_in:
+                    out.append(cur)
+            pts = out
+        hull = convex_hull(pts)
+        return ConvexPolygon(tuple(hull)) if len(hull) >= 3 else None
+
+    def area(self) -> float:
+        """[m^2]"""
+        v = self.vertices
+        return 0.5 * sum(
+            v[i][0] * v[(i + 1) % len(v)][1] - v[(i + 1) % len(v)][0] * v[i][1]
+            for i in range(len(v))
+        )
 
     def centroid(self) -> Vec2:
         """Vertex average (inside for a convex polygon). [m]"""

@@ -12,7 +12,7 @@ import yaml
 
 from mpc.errors import MpcError
 from mpc.run.log import read_csv
-from mpc.run.output import FEET_FILE, SCENARIO_FILE, SUMMARY_FILE, TIMESERIES_FILE
+from mpc.run.output import FEET_FILE, REGIONS_FILE, SCENARIO_FILE, SUMMARY_FILE, TIMESERIES_FILE
 
 
 @dataclass
@@ -21,6 +21,7 @@ class RunData:
     series: dict[str, np.ndarray]
     scenario: dict[str, Any]
     initial_feet: dict[str, Any]
+    regions: list[dict[str, Any]]
 
 
 def load_run_dir(run_dir: Path) -> RunData:
@@ -33,9 +34,11 @@ def load_run_dir(run_dir: Path) -> RunData:
     ]
     if missing:
         raise MpcError(f"{run_dir}: not a run directory (missing {', '.join(missing)})")
+    regions = run_dir / REGIONS_FILE
     return RunData(
         summary=json.loads((run_dir / SUMMARY_FILE).read_text()),
         series=read_csv(run_dir / TIMESERIES_FILE),
         scenario=yaml.safe_load((run_dir / SCENARIO_FILE).read_text()),
         initial_feet=json.loads((run_dir / FEET_FILE).read_text())["initial"],
+        regions=json.loads(regions.read_text()) if regions.is_file() else [],
     )

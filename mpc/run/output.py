@@ -6,6 +6,7 @@ a failed run leaves nothing behind.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import shutil
 import tempfile
@@ -19,6 +20,7 @@ SUMMARY_FILE = "summary.json"
 TIMESERIES_FILE = "timeseries.csv"
 SCENARIO_FILE = "scenario.yaml"
 FEET_FILE = "feet.json"
+REGIONS_FILE = "regions.json"
 
 
 def write_run(result: RunResult, out_dir: Path, plots: bool = True) -> Path:
@@ -37,6 +39,8 @@ def write_run(result: RunResult, out_dir: Path, plots: bool = True) -> Path:
             for f in (left, right)
         }
         (tmp / FEET_FILE).write_text(json.dumps({"initial": feet}, indent=2) + "\n")
+        regions = [dataclasses.asdict(r) for r in result.extra.get("region_snapshots", [])]
+        (tmp / REGIONS_FILE).write_text(json.dumps(regions) + "\n")
         if plots:
             from mpc.plots import plot_run_dir
 

@@ -173,7 +173,10 @@ def _percentiles_us(samples_s: list[float]) -> dict[str, float] | None:
 def _chooser_stats(ctrl: WalkingController) -> dict[str, Any]:
     """Step-chooser figures for the summary: fallbacks and MPC timing."""
     chooser = ctrl.chooser
-    stats: dict[str, Any] = {"fallbacks": ctrl.status.fallbacks}
+    stats: dict[str, Any] = {
+        "fallbacks": ctrl.status.fallbacks,
+        "region_snapshots": ctrl.region_snapshots,
+    }
     if isinstance(chooser, MpcStepChooser):
         stats["qp_solver"] = chooser.mpc.solver_name
         stats["mpc_solve_us"] = _percentiles_us(chooser.solve_wall_s)

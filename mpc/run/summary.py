@@ -57,6 +57,7 @@ def build_summary(result: RunResult) -> dict[str, Any]:
             "max": max(durations) if durations else None,
         },
         "step_chooser": sc.controller.step_chooser,
+        "region_snapshots": len(result.extra.get("region_snapshots", [])),
         "fallbacks": result.extra.get("fallbacks", 0),
         "mpc_solve_us": result.extra.get("mpc_solve_us"),
         "qp_solver": result.extra.get("qp_solver"),
