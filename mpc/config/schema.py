@@ -269,6 +269,31 @@ class MpcConfig:
 
 
 @dataclass
+class ObstacleConfig:
+    """A keep-out patch on the ground: no part of a foot may touch it."""
+
+    vertices: list[list[float]]  # convex polygon [[x, y], ...] world [m]
+    name: str = ""
+
+    def validate(self) -> None:
+        _require(
+            len(self.vertices) >= 3
+            and all(len(v) == 2 and all(math.isfinite(c) for c in v) for v in self.vertices),
+            "vertices",
+            f"must be at least 3 points [x, y] in metres, got {self.vertices}",
+        )
+        from mpc.geometry.polygon import convex_hull
+
+        hull = convex_hull((v[0], v[1]) for v in self.vertices)
+        _require(
+            len(hull) == len(self.vertices),
+            "vertices",
+            "must be the corners of a convex polygon with area (no repeated, collinear or "
+            "inner points); split a concave patch into convex ones",
+        )
+
+
+@dataclass
 class ControllerConfig:
     """Capture-point controller: timing rule, rates and gains."""
 
@@ -367,6 +392,7 @@ class Scenario:
     robot: RobotConfig = field(default_factory=RobotConfig)
     gait: GaitConfig = field(default_factory=GaitConfig)
     pushes: list[PushConfig] = field(default_factory=list)
+    obstacles: list[ObstacleConfig] = field(default_factory=list)
     controller: ControllerConfig = field(default_factory=ControllerConfig)
     simulator: SimulatorConfig = field(default_factory=SimulatorConfig)
 
@@ -376,6 +402,8 @@ class Scenario:
         _wrap(self.gait.validate, "gait")
         for i, push in enumerate(self.pushes):
             _wrap(push.validate, f"pushes[{i}]")
+        for i, obstacle in enumerate(self.obstacles):
+            _wrap(obstacle.validate, f"obstacles[{i}]")
         _wrap(self.controller.validate, "controller")
         _wrap(self.simulator.validate, "simulator")
         self._validate_pattern_fits_robot()

@@ -134,6 +134,7 @@ class WalkingController:
         self._intent: TouchdownIntent | None = None
         self._cop_override: Vec2 | None = None
         self._plan_feet: tuple[Footstep, ...] = ()
+        self._planned_blocked = False
         self.region_snapshots: list = []  # RegionSnapshot, at the first adjusted tick of a step
         self._snapshot_step = -1
         self._b_all: tuple[Vec2, ...] = ()
@@ -270,8 +271,10 @@ class WalkingController:
             # Touchdown already commanded; the foot is on its way down.
             target = self._fired_target
         else:
-            keep = self._keep_planned(cp, cop) if self._mechanical else None
             chooser = self._chooser
+            keep = None
+            if self._mechanical and not self._planned_blocked:
+                keep = self._keep_planned(cp, cop)
             if keep is not None and not chooser.every_tick:
                 threshold, target, adjusted, st.rule = keep[0], planned, False, Rule.CROSSING
             else:
@@ -398,6 +401,7 @@ class WalkingController:
         self._theta1 = (float(thetas[1, 0]), float(thetas[1, 1]))
         self._b_start = (self._theta0[0] - self._p1[0], self._theta0[1] - self._p1[1])
         self._plan_feet = tuple(ps.footstep for ps in self._plan)
+        self._planned_blocked = self._chooser.blocked(self._plan[0].footstep)
         self._b_all = tuple(
             (float(thetas[j, 0] - c[0]), float(thetas[j, 1] - c[1])) for j, c in enumerate(cops)
         )

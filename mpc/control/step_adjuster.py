@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 from mpc.config.schema import ReachConfig
 from mpc.geometry.frames import Vec2, rotate
+from mpc.geometry.keepout import KeepOut, push_out
 from mpc.geometry.regions import clip_to_reach
 from mpc.lipm.estimator import CpRay
 from mpc.pattern.footstep import Footstep
@@ -34,6 +35,8 @@ TIMING_DEVIATION_WEIGHT = 1e-3  # [1/s^2]
 ADJUSTED_TOLERANCE_M = 1e-3
 # A candidate whose ideal footstep is this close to reachable lies in the region. [m]
 REGION_TOLERANCE_M = 1e-9
+# Added cost of a candidate that would still touch a keep-out patch. [-]
+BLOCKED_PENALTY = 1e6
 
 
 @dataclass(frozen=True, slots=True)
@@ -75,14 +78,54 @@ class StepCandidate:
     cp_error_m: float  # |ideal - reachable|: how far the CP misses [m]
     deviation_m: float  # distance of the reachable foot from the pattern's [m]
     cost: float
+    free: bool = True  # off every keep-out patch
 
     @property
     def in_region(self) -> bool:
-        """Inside the step constraint region: reachable and returns the CP in one step."""
-        return self.cp_error_m <= REGION_TOLERANCE_M
+        """Inside the step constraint region: reachable, off keep-outs, and returns the CP
+        in one step."""
+        return self.free and self.cp_error_m <= REGION_TOLERANCE_M
 
 
-def step_candidates(request: StepRequest, reach: ReachConfig) -> list[StepCandidate]:
+@dataclass(frozen=True)
+class Terrain:
+    """Keep-out patches and the sole's half-sizes [m] (to keep the whole sole off them)."""
+
+    keepouts: tuple[KeepOut, ...] = ()
+    half_length_m: float = 0.0
+    half_width_m: float = 0.0
+
+    def blocks(self, footstep: Footstep) -> bool:
+        return any(
+            k.blocks(
+                footstep.pos_world, footstep.heading_rad, self.half_length_m, self.half_width_m
+            )
+            for k in self.keepouts
+        )
+
+    def free(
+        self, foot: Vec2, heading_rad: float, reach: ReachConfig, stance: Footstep
+    ) -> tuple[Vec2, bool]:
+        """A reachable foot position off every patch near ``foot``; False if none found."""
+        if not self.keepouts:
+            return foot, True
+        out, moved = push_out(
+            list(self.keepouts), foot, heading_rad, self.half_length_m, self.half_width_m
+        )
+        if moved:
+            out, _ = clip_to_reach(reach, stance, out)
+        ok = not any(
+            k.blocks(out, heading_rad, self.half_length_m, self.half_width_m) for k in self.keepouts
+        )
+        return out, ok
+
+
+NO_TERRAIN = Terrain()
+
+
+def step_candidates(
+    request: StepRequest, reach: ReachConfig, terrain: Terrain = NO_TERRAIN
+) -> list[StepCandidate]:
     """Every candidate the request allows; those ``in_region`` sample region 811."""
     planned = request.planned
     off = rotate(planned.cop_offset_foot, planned.heading_rad)
@@ -92,6 +135,7 @@ def step_candidates(request: StepRequest, reach: ReachConfig) -> list[StepCandid
         xi = request.ray.at(r, request.w)
         ideal = (xi[0] - bx - off[0], xi[1] - by - off[1])
         foot, _ = clip_to_reach(reach, request.stance, ideal)
+        foot, free = terrain.free(foot, planned.heading_rad, reach, request.stance)
         err = math.hypot(ideal[0] - foot[0], ideal[1] - foot[1])
         dev = math.hypot(foot[0] - planned.pos_world[0], foot[1] - planned.pos_world[1])
         dt = r - request.nominal_remaining_s
@@ -99,8 +143,9 @@ def step_candidates(request: StepRequest, reach: ReachConfig) -> list[StepCandid
             CP_ERROR_WEIGHT * err * err
             + PATTERN_DEVIATION_WEIGHT * dev * dev
             + TIMING_DEVIATION_WEIGHT * dt * dt
+            + (0.0 if free else BLOCKED_PENALTY)
         )
-        out.append(StepCandidate(r, xi, ideal, foot, err, dev, cost))
+        out.append(StepCandidate(r, xi, ideal, foot, err, dev, cost, free))
     return out
 
 
@@ -116,15 +161,23 @@ class StepChooser(ABC):
     @abstractmethod
     def choose(self, request: StepRequest) -> StepChoice: ...
 
+    def blocked(self, footstep: Footstep) -> bool:
+        """Whether the terrain forbids this footstep (then the pattern's cannot be kept)."""
+        return False
+
 
 class AnalyticStepChooser(StepChooser):
     """Best of the touchdown times the timing rule allows, each footstep clipped to reach."""
 
-    def __init__(self, reach: ReachConfig) -> None:
+    def __init__(self, reach: ReachConfig, terrain: Terrain = NO_TERRAIN) -> None:
         self._reach = reach
+        self.terrain = terrain
+
+    def blocked(self, footstep: Footstep) -> bool:
+        return self.terrain.blocks(footstep)
 
     def choose(self, request: StepRequest) -> StepChoice:
-        cands = step_candidates(request, self._reach)
+        cands = step_candidates(request, self._reach, self.terrain)
         if not cands:
             raise ValueError("no candidate touchdown times")
         best = min(cands, key=lambda c: c.cost)

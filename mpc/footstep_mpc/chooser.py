@@ -18,10 +18,19 @@ from mpc.control.step_adjuster import (
     StepChoice,
     StepChooser,
     StepRequest,
+    Terrain,
 )
 from mpc.errors import SolverError
 from mpc.footstep_mpc.mpc import FootstepMpc
 from mpc.footstep_mpc.solvers import QpSolver
+from mpc.geometry.keepout import keepouts_of
+
+# Keep-outs closer than this to a pattern footstep constrain it. [m]
+NEAR_KEEPOUT_M = 0.6
+# Most free-region combinations solved for the first footstep in one tick.
+MAX_REGION_SOLVES = 16
+# Free regions are tightened by this, so an approximate QP solution stays clear. [m]
+KEEPOUT_CLEARANCE_M = 0.01
 
 
 class MpcStepChooser(StepChooser):
@@ -43,13 +52,20 @@ class MpcStepChooser(StepChooser):
         self.solver_time_s: list[float] = []  # the QP solver's own time per tick [s]
         self.last_error: str | None = None
 
+    def blocked(self, footstep) -> bool:
+        return self.fallback.blocked(footstep)
+
     def choose(self, request: StepRequest) -> StepChoice:
         analytic = self.fallback.choose(request)
         try:
-            sol = self.mpc.solve(request, analytic.remaining_s)
+            sol = self._solve_over_free_regions(request, analytic.remaining_s)
         except SolverError as err:
             self.fallbacks += 1
             self.last_error = str(err)
+            return replace(analytic, fallback=True)
+        if sol is None:  # every free region infeasible
+            self.fallbacks += 1
+            self.last_error = "no free region admits a solution"
             return replace(analytic, fallback=True)
         self.solve_wall_s.append(sol.wall_time_s)
         self.solver_time_s.append(sol.solver_time_s)
@@ -66,10 +82,74 @@ class MpcStepChooser(StepChooser):
             cop_world=sol.cop_world,
         )
 
+    def _solve_over_free_regions(self, request: StepRequest, remaining_s: float):
+        """One solve without keep-outs nearby; else one per free region of the first
+        footstep (later footsteps take the region their pattern footstep is in), the
+        cheapest kept (method documented in docs/math.md)."""
+        terrain = getattr(self.fallback, "terrain", None)
+        plan = list(request.plan) or [request.planned]
+        if terrain is None or not terrain.keepouts:
+            return self.mpc.solve(request, remaining_s)
+        near = [
+            [k for k in terrain.keepouts if _near(k, f.pos_world)] for f in plan[: self.mpc.n_steps]
+        ]
+        if not any(near):
+            self.mpc.set_free_regions([])
+            return self.mpc.solve(request, remaining_s)
+        half = (terrain.half_length_m, terrain.half_width_m)
+        later = [
+            [_leq(_best_plane(k, f, half)) for k in ks]
+            for f, ks in zip(plan[1:], near[1:], strict=False)
+        ]
+        first_options: list[list] = [[]]
+        for k in near[0]:
+            planes = [_leq(h) for h in k.free_halfplanes(plan[0].heading_rad, *half)]
+            first_options = [[*opt, pl] for opt in first_options for pl in planes]
+            first_options = first_options[:MAX_REGION_SOLVES]
+        best = None
+        total_s = 0.0
+        for option in first_options:
+            regions = [_split(option)] + [_split(r) for r in later]
+            self.mpc.set_free_regions(regions)
+            try:
+                sol = self.mpc.solve(request, remaining_s)
+            except SolverError:
+                continue
+            total_s += sol.wall_time_s
+            if best is None or sol.objective < best.objective:
+                best = sol
+        if best is not None:
+            best = replace(best, wall_time_s=total_s)
+        return best
+
+
+def _leq(plane) -> tuple[tuple[float, float], float]:
+    """``a . f <= b`` of a free half-plane, tightened by the clearance."""
+    a, b = plane.as_leq()
+    return a, b - KEEPOUT_CLEARANCE_M
+
+
+def _split(planes: list[tuple[tuple[float, float], float]]) -> tuple[list, list]:
+    return [a for a, _ in planes], [b for _, b in planes]
+
+
+def _near(keepout, pos) -> bool:
+    q = keepout.polygon.closest_point(pos)
+    return math.hypot(q[0] - pos[0], q[1] - pos[1]) <= NEAR_KEEPOUT_M
+
+
+def _best_plane(keepout, footstep, half):
+    planes = keepout.free_halfplanes(footstep.heading_rad, *half)
+    return max(planes, key=lambda h: h.margin(footstep.pos_world))
+
 
 def make_step_chooser(scenario: Scenario) -> StepChooser:
     """The step chooser a scenario asks for (the MPC keeps the analytic one as fallback)."""
-    analytic = AnalyticStepChooser(scenario.robot.reach)
+    robot = scenario.robot
+    terrain = Terrain(
+        tuple(keepouts_of(scenario.obstacles)), 0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m
+    )
+    analytic = AnalyticStepChooser(robot.reach, terrain)
     if scenario.controller.step_chooser == "mpc":
-        return MpcStepChooser(scenario.robot, scenario.controller.mpc, analytic)
+        return MpcStepChooser(robot, scenario.controller.mpc, analytic)
     return analytic

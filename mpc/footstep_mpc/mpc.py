@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -42,6 +42,7 @@ class MpcSolution:
     x: np.ndarray  # the QP's primal solution
     solver_time_s: float  # the QP solver's own time [s]
     wall_time_s: float  # whole call: parameters, evaluation, solve, checks [s]
+    objective: float = 0.0  # QP cost (comparable between free regions)
 
 
 class FootstepMpc:
@@ -71,6 +72,7 @@ class FootstepMpc:
         self._f_view = qp.variables.blocks["f"]
         self._xi_view = qp.variables.blocks["xi"]
         self._plan_key: tuple | None = None
+        self._regions_changed = False
         self._prev_feet: np.ndarray | None = None
         self._fill_constants()
 
@@ -100,13 +102,18 @@ class FootstepMpc:
 
     def set_free_regions(self, regions: list[tuple[list[Vec2], list[float]]]) -> None:
         """Half-planes ``a . f <= b`` per footstep (``[]`` for none); at most FREE_HALFSPACES."""
-        p = self._p
-        p["free_a"][:] = 0.0
-        p["free_b"][:] = INACTIVE_B
+        free_a = np.zeros_like(self._p["free_a"])
+        free_b = np.full_like(self._p["free_b"], INACTIVE_B)
         for j, (normals, offsets) in enumerate(regions[: self.n_steps]):
             for k, (a, b) in enumerate(zip(normals[:FREE_HALFSPACES], offsets, strict=False)):
-                p["free_a"][j, 2 * k : 2 * k + 2] = a
-                p["free_b"][j, k] = b
+                free_a[j, 2 * k : 2 * k + 2] = a
+                free_b[j, k] = b
+        if not (
+            np.array_equal(free_a, self._p["free_a"]) and np.array_equal(free_b, self._p["free_b"])
+        ):
+            self._p["free_a"][:] = free_a
+            self._p["free_b"][:] = free_b
+            self._regions_changed = True
 
     def predicted_cps(self, x: np.ndarray) -> np.ndarray:
         """``(N + 1, 2)`` CP at each touchdown and at the horizon's end for a solution ``x``
@@ -127,14 +134,17 @@ class FootstepMpc:
             A.data[:] = self._Ax
             self._solver.setup(P, self._q, A, self._l, self._u)
             self._is_setup = True
-        elif new_plan:  # P and A depend on the plan only: the solver refactorises once
+        elif new_plan or self._regions_changed:
+            # P and A depend on the plan and free regions only: refactorise then.
             self._solver.update(self._q, self._Px, self._Ax, self._l, self._u)
+            self._regions_changed = False
         else:
             self._solver.update(self._q, None, None, self._l, self._u)
         sol = self._solver.solve()
         if not sol.ok or sol.x is None or not np.all(np.isfinite(sol.x)):
             raise SolverError(f"QP not solved: {sol.status}")
-        return self._extract(request, remaining_s, sol.x, sol.solve_time_s, t0)
+        out = self._extract(request, remaining_s, sol.x, sol.solve_time_s, t0)
+        return replace(out, objective=sol.objective)
 
     def _fill(self, request: StepRequest, remaining_s: float) -> bool:
         """Fill the parameters; True when the plan (hence ``P`` and ``A``) changed."""

@@ -35,6 +35,7 @@ class QpSolution:
     status: str
     solve_time_s: float  # the solver's own time (wall clock where it reports none)
     iterations: int
+    objective: float = 0.0  # 1/2 x'Px + q'x at the solution
 
 
 class QpSolver(ABC):
@@ -113,6 +114,7 @@ class OsqpSolver(QpSolver):
             status=str(res.info.status),
             solve_time_s=float(res.info.solve_time),
             iterations=int(res.info.iter),
+            objective=float(res.info.obj_val),
         )
 
 
@@ -164,7 +166,7 @@ class DaqpSolver(QpSolver):
     def solve(self) -> QpSolution:
         t0 = time.perf_counter()
         try:
-            x, _, exitflag, info = self._daqp.solve(
+            x, fval, exitflag, info = self._daqp.solve(
                 self._H, self._q, self._A, self._u, self._l, self._sense
             )
         except Exception as err:
@@ -181,6 +183,7 @@ class DaqpSolver(QpSolver):
             status=f"exitflag {exitflag}",
             solve_time_s=elapsed,
             iterations=int(info.get("iterations", 0)) if isinstance(info, dict) else 0,
+            objective=float(fval) if ok else 0.0,
         )
 
 

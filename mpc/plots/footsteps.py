@@ -52,6 +52,17 @@ def plot_footsteps(data: RunData, path: Path) -> None:
     )
     fig, ax = plt.subplots(figsize=(FIG_WIDTH_IN, height), dpi=DPI)
 
+    for obstacle in data.scenario.get("obstacles", []):
+        ax.add_patch(
+            PolygonPatch(
+                np.asarray(obstacle["vertices"]),
+                closed=True,
+                fc="0.75",
+                ec="0.3",
+                hatch="//",
+                label="keep-out",
+            )
+        )
     for side, foot in data.initial_feet.items():
         corners = _foot_corners(foot["pos_world"], foot["heading_rad"], foot_l, foot_w)
         ax.add_patch(

@@ -13,6 +13,7 @@ import numpy as np
 from mpc.config.schema import Scenario
 from mpc.control.controller import Phase, WalkingController, initial_feet
 from mpc.footstep_mpc.chooser import MpcStepChooser, make_step_chooser
+from mpc.geometry.keepout import keepouts_of
 from mpc.pattern.commands import BodyPose, command_source
 from mpc.pattern.footstep import Footstep
 from mpc.pattern.planner import FootstepPlanner
@@ -86,7 +87,14 @@ def make_backend(
     sim = scenario.simulator
     if sim.backend == "lipm":
         return LipmSimulator(
-            scenario.robot, sim, scenario.controller.rate_hz, left, right, com_world, scenario.seed
+            scenario.robot,
+            sim,
+            scenario.controller.rate_hz,
+            left,
+            right,
+            com_world,
+            scenario.seed,
+            keepouts_of(scenario.obstacles),
         )
     raise ValueError(f"unknown simulator backend {sim.backend!r}")  # validate() prevents this
 

@@ -15,6 +15,7 @@ import random
 
 from mpc.config.schema import RobotConfig, SimulatorConfig
 from mpc.geometry.frames import Vec2
+from mpc.geometry.keepout import KeepOut
 from mpc.geometry.polygon import polygon_union_hull
 from mpc.geometry.regions import clip_to_foot, clip_to_reach, foot_polygon_world
 from mpc.lipm.model import omega
@@ -35,6 +36,7 @@ class LipmSimulator(SimulatorBackend):
         left, right: initial footsteps (both in contact).
         com_world: initial CoM [m]; at rest.
         seed: seeds the measurement noise.
+        keepouts: patches a foot must not land on (landing on one is a fall).
     """
 
     def __init__(
@@ -46,8 +48,10 @@ class LipmSimulator(SimulatorBackend):
         right: Footstep,
         com_world: Vec2,
         seed: int = 0,
+        keepouts: list[KeepOut] | None = None,
     ) -> None:
         self._robot = robot
+        self._keepouts = keepouts or []
         self._w = omega(robot.com_height_m)
         self._dt_ctrl = 1.0 / control_rate_hz
         self._n_sub = max(1, math.ceil(sim.physics_rate_hz * self._dt_ctrl - 1e-9))
@@ -229,6 +233,12 @@ class LipmSimulator(SimulatorBackend):
             self._contact[other_side(swing)] = False
             self._liftoff_t = self._t
         self._cop = self._clip_cop(landed.cop_world)
+        for k in self._keepouts:
+            if k.overlaps_foot(self._robot, landed.pos_world, landed.heading_rad):
+                self._fell = True
+                self._fall_reason = (
+                    f"{swing} foot landed on keep-out {k.name or 'patch'} at t={self._t:.3f} s"
+                )
         return event
 
     def _clip_cop(self, cop_world: Vec2) -> Vec2:
