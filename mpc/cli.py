@@ -10,9 +10,10 @@ import argparse
 import sys
 from pathlib import Path
 
+from mpc.analysis.sweep import DEFAULT_PHASES
 from mpc.config.loader import DEFAULT_SCENARIO, list_scenarios, load_scenario, scenario_to_yaml
 from mpc.config.schema import SIM_BACKENDS, TIMING_MODES, Scenario
-from mpc.errors import MpcError
+from mpc.errors import ConfigError, MpcError
 
 EXIT_OK = 0
 EXIT_USAGE = 2
@@ -53,6 +54,29 @@ def _parser() -> argparse.ArgumentParser:
     show = sub.add_parser("show", help="print a scenario with every default filled in")
     show.add_argument("scenario", nargs="?", default=DEFAULT_SCENARIO)
     _add_scenario_args(show)
+
+    sweep = sub.add_parser(
+        "sweep", help="largest survivable push per direction and phase, against the ceiling"
+    )
+    sweep.add_argument("scenario", nargs="?", default=DEFAULT_SCENARIO)
+    sweep.add_argument(
+        "--directions", type=_positive_int, default=8, help="push directions (default 8)"
+    )
+    sweep.add_argument("--out", type=Path, help="output folder (default: runs/sweep-NAME)")
+    sweep.add_argument(
+        "--timing", choices=(*TIMING_MODES, "both"), default="both", help="timing rules to sweep"
+    )
+    sweep.add_argument("--sim", choices=SIM_BACKENDS, help="simulator backend")
+    sweep.add_argument("--jobs", type=_positive_int, help="parallel processes (default: all cores)")
+    sweep.add_argument(
+        "--phases",
+        type=float,
+        nargs="+",
+        default=list(DEFAULT_PHASES),
+        help="swing phases of the push",
+    )
+    sweep.add_argument("--step", type=int, default=8, help="index of the pushed step (default 8)")
+    _add_scenario_args(sweep)
 
     plot = sub.add_parser("plot", help="(re)draw the plots of a run directory")
     plot.add_argument("run_dir", type=Path)
@@ -96,6 +120,57 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from mpc.analysis.sweep import run_sweep, write_sweep
+    from mpc.run.progress import ProgressBar
+
+    # The sweep's own push replaces the scenario's pushes; the walk must not stop.
+    args.overrides = ["pushes=[]", "gait.stop_s=null", *args.overrides]
+    args.seed = None
+    args.timing_rule = args.timing
+    args.timing = None
+    scenario = _load(args)
+    for ph in args.phases:
+        if not 0.0 <= ph <= 1.0:
+            raise ConfigError(f"swing phases must be in [0, 1], got {ph}", source="--phases")
+    timings = list(TIMING_MODES) if args.timing_rule == "both" else [args.timing_rule]
+    out = args.out or DEFAULT_RUNS_DIR / f"sweep-{scenario.name}"
+    bar = ProgressBar(1.0, label="sweep", unit="trials")
+    records = run_sweep(
+        scenario,
+        args.directions,
+        timings,
+        tuple(args.phases),
+        step=args.step,
+        jobs=args.jobs,
+        progress=lambda done, total: bar.update_count(done, total),
+    )
+    bar.close()
+    write_sweep(records, out, f"{scenario.name}: 0.1 s pushes at step {args.step}")
+    print(
+        "phase direction_deg " + " ".join(f"{t}_dv_mps" for t in timings) + " ceiling_dv_mps ratios"
+    )
+    for ph in args.phases:
+        for d in sorted({r.direction_deg for r in records}):
+            sel = {r.timing: r for r in records if r.phase == ph and r.direction_deg == d}
+            dvs = " ".join(f"{sel[t].max_dv_mps:8.2f}" for t in timings)
+            ceiling = next(iter(sel.values())).ceiling_dv_mps
+            ratios = " ".join(f"{t}/ceiling {sel[t].ratio:.2f}" for t in timings)
+            if len(timings) == 2 and sel["clock"].max_dv_mps > 0:
+                vs_clock = sel["mechanical"].max_dv_mps / sel["clock"].max_dv_mps
+                ratios += f", mechanical/clock {vs_clock:.2f}"
+            print(f"{ph:5.2f} {d:13.1f} {dvs} {ceiling:8.2f}  {ratios}")
+    print(f"wrote {out}/ (sweep.json, sweep.csv, sweep.png)")
+    return EXIT_OK
+
+
+def _positive_int(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
+    return value
+
+
 def _cmd_show(args: argparse.Namespace) -> int:
     sys.stdout.write(scenario_to_yaml(_load(args)))
     return EXIT_OK
@@ -119,7 +194,13 @@ def _cmd_list(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-COMMANDS = {"run": _cmd_run, "show": _cmd_show, "plot": _cmd_plot, "list": _cmd_list}
+COMMANDS = {
+    "run": _cmd_run,
+    "sweep": _cmd_sweep,
+    "show": _cmd_show,
+    "plot": _cmd_plot,
+    "list": _cmd_list,
+}
 
 
 def main(argv: list[str] | None = None) -> int:

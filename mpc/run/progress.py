@@ -41,6 +41,11 @@ class ProgressBar:
         )
         self._stream.flush()
 
+    def update_count(self, done: int, total: int) -> None:
+        """Progress as ``done`` of ``total`` items."""
+        self._total = max(float(total), 1e-12)
+        self.update(float(done))
+
     def close(self) -> None:
         if self._shown:
             self.update_final()

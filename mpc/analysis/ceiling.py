@@ -1,0 +1,193 @@
+"""The capturability ceiling of a push: the largest push any controller could survive.
+
+From the state at the push's start (the unpushed run's, at the same step and phase),
+a push of ``dv = F dt / m`` is survivable only if some sequence of footsteps (alternating
+legs, each inside the previous foot's reach range), stance times (>= the minimum swing
+time; the first one also >= what is left of it) and CoPs (inside each foot) brings the
+CP into the last foot's sole. With the stance times fixed that is a linear feasibility
+problem (a constant CoP per stance loses nothing: the CP at the end of a stance depends
+on the CoP only through a weighted average, which lies in the sole). The ceiling is
+found by bisection on ``dv``, trying a grid of stance times. Constraints the real robot
+has and this ignores (the leg-length fall rule, a finite number of time choices) can
+only make the true ceiling lower, except for the time grid, which makes it slightly
+conservative.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.optimize import linprog
+
+from mpc.analysis.push_limit import DV_RESOLUTION_MPS, PushTrial
+from mpc.config.schema import Scenario
+from mpc.control.controller import Phase
+from mpc.lipm.model import omega
+from mpc.pattern.footstep import Footstep, side_sign
+from mpc.run.runner import build_simulation
+
+# Bisection bracket of the ceiling: above any controller's (push_limit.DV_MAX_MPS). [m/s]
+CEILING_DV_MAX_MPS = 6.0
+# Steps the ideal controller may take to come to rest.
+CAPTURE_STEPS = 6
+# Candidate first-step times (from push start) and later stance times per LP.
+FIRST_STEP_CANDIDATES = 8
+LATER_STEP_FRACTIONS = (0.0, 0.5, 1.0)  # between the minimum swing time and nominal
+
+
+@dataclass(frozen=True)
+class PushState:
+    """The robot at the start of a push."""
+
+    cp_world: tuple[float, float]
+    stance: Footstep
+    swing_elapsed_s: float
+    heading_rad: float
+
+
+def state_at_push(scenario: Scenario, trial: PushTrial) -> PushState:
+    """Run the unpushed scenario to the trial's push time and read the state."""
+    sc = copy.deepcopy(scenario)
+    sc.pushes = []
+    sim = build_simulation(sc)
+    ctrl, backend = sim.controller, sim.backend
+    st = ctrl.status
+    half = 0.5 * backend.control_period_s
+    for _ in range(round(sc.duration_s / backend.control_period_s)):
+        meas = backend.measure()
+        cmd = ctrl.step(meas)
+        if (
+            st.phase is Phase.WALKING
+            and st.step_index == trial.step
+            and st.swing_elapsed_s + half >= trial.phase * st.nominal_swing_s
+        ):
+            return PushState(
+                backend.true_cp_world, ctrl.stance, st.swing_elapsed_s, ctrl.stance.heading_rad
+            )
+        for ev in backend.step(cmd):
+            ctrl.on_touchdown(ev)
+    raise ValueError(f"the scenario never reaches step {trial.step} phase {trial.phase}")
+
+
+def _push_gain(w: float, seg_start: float, seg_end: float, push_end: float) -> float:
+    """CP displacement per unit ``F / (m w^2)`` a push over ``[0, push_end]`` adds by the
+    end of the segment ``[seg_start, seg_end]`` (times from push start) [-]."""
+    a, b = seg_start, min(seg_end, push_end)
+    if b <= a:
+        return 0.0
+    return math.exp(w * (seg_end - a)) - math.exp(w * (seg_end - b))
+
+
+def capturable(
+    scenario: Scenario, state: PushState, direction_deg: float, dv_mps: float, duration_s: float
+) -> bool:
+    """Whether some footstep/timing/CoP plan captures the pushed state (LP per timing)."""
+    robot = scenario.robot
+    w = omega(robot.com_height_m)
+    n = CAPTURE_STEPS
+    ang = math.radians(direction_deg) + state.heading_rad
+    force_over_m = dv_mps / duration_s  # F / m [m/s^2]
+    shift = (force_over_m / (w * w) * math.cos(ang), force_over_m / (w * w) * math.sin(ang))
+    first_lo = max(robot.min_swing_s - state.swing_elapsed_s, 0.0)
+    first_hi = max(robot.max_swing_s - state.swing_elapsed_s, first_lo)
+    firsts = np.linspace(first_lo, first_hi, FIRST_STEP_CANDIDATES)
+    nominal = scenario.gait.swing_period_s
+    laters = [robot.min_swing_s + f * (nominal - robot.min_swing_s) for f in LATER_STEP_FRACTIONS]
+    return any(
+        _feasible(robot, state, w, shift, duration_s, [t0] + [tl] * (n - 1))
+        for t0 in firsts
+        for tl in laters
+    )
+
+
+def _feasible(
+    robot, state: PushState, w: float, shift, push_s: float, stance_s: list[float]
+) -> bool:
+    """LP: variables p_0..p_{n-1} (CoPs), f_1..f_n (feet); 2 each per axis, world frame."""
+    n = len(stance_s)
+    reach = robot.reach
+    hl, hw = 0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m
+    c, s = math.cos(state.heading_rad), math.sin(state.heading_rad)
+    rot_t = np.array([[c, s], [-s, c]])  # world -> walking frame (heading fixed)
+    n_var = 2 * n + 2 * n
+    P = lambda j: slice(2 * j, 2 * j + 2)  # noqa: E731  CoP of stance j (0: current foot)
+    F = lambda j: slice(2 * n + 2 * (j - 1), 2 * n + 2 * j)  # noqa: E731  foot j = 1..n
+    # CP at the end of stance j as  xi_j = M_j x + k_j.
+    M = np.zeros((2, n_var))
+    k = np.array(state.cp_world, dtype=float)
+    t = 0.0
+    rows, rhs = [], []
+
+    def box(sel_var, centre_var, centre_const, lo, hi):
+        # lo <= R^T (v - centre) <= hi  for v = sel_var x (2 x n_var) etc.
+        A_rel = rot_t @ (sel_var - centre_var)
+        b_rel = rot_t @ centre_const
+        for i in range(2):
+            rows.append(A_rel[i])
+            rhs.append(hi[i] + b_rel[i])
+            rows.append(-A_rel[i])
+            rhs.append(-(lo[i] + b_rel[i]))
+
+    def pick(sl):
+        m = np.zeros((2, n_var))
+        m[0, sl.start], m[1, sl.start + 1] = 1.0, 1.0
+        return m
+
+    zero = np.zeros((2, n_var))
+    stance_pos = np.array(state.stance.pos_world)
+    side = state.stance.side
+    for j in range(n):
+        e = math.exp(w * stance_s[j])
+        g = _push_gain(w, t, t + stance_s[j], push_s)
+        # xi_end = e xi_start + (1 - e) p_j + g * shift
+        M = e * M + (1.0 - e) * pick(P(j))
+        k = e * k + g * np.array(shift)
+        # p_j inside foot j (foot 0 is the fixed stance foot).
+        if j == 0:
+            box(pick(P(0)), zero, stance_pos, (-hl, -hw), (hl, hw))
+        else:
+            box(pick(P(j)), pick(F(j)), np.zeros(2), (-hl, -hw), (hl, hw))
+        # foot j + 1 inside the reach box of foot j.
+        sgn = -side_sign(side)
+        y_lo, y_hi = sorted((sgn * reach.lateral_min_m, sgn * reach.lateral_max_m))
+        prev_var, prev_const = (zero, stance_pos) if j == 0 else (pick(F(j)), np.zeros(2))
+        box(
+            pick(F(j + 1)), prev_var, prev_const, (-reach.backward_m, y_lo), (reach.forward_m, y_hi)
+        )
+        side = "right" if side == "left" else "left"
+        t += stance_s[j]
+    # Captured: the CP at the last touchdown lies in the last foot's sole.
+    box(M, pick(F(n)), -k, (-hl, -hw), (hl, hw))
+    res = linprog(
+        np.zeros(n_var),
+        A_ub=np.array(rows),
+        b_ub=np.array(rhs),
+        bounds=[(None, None)] * n_var,
+        method="highs",
+    )
+    return res.status == 0
+
+
+def capturability_ceiling(
+    scenario: Scenario,
+    trial: PushTrial,
+    dv_max_mps: float = CEILING_DV_MAX_MPS,
+    resolution_mps: float = DV_RESOLUTION_MPS,
+) -> float:
+    """Largest capturable ``dv`` [m/s] for the trial's push (bisection)."""
+    state = state_at_push(scenario, trial)
+    lo, hi = 0.0, dv_max_mps
+    if capturable(scenario, state, trial.direction_deg, hi, trial.duration_s):
+        return hi
+    if not capturable(scenario, state, trial.direction_deg, 0.0, trial.duration_s):
+        return 0.0
+    while hi - lo > resolution_mps:
+        mid = 0.5 * (lo + hi)
+        if capturable(scenario, state, trial.direction_deg, mid, trial.duration_s):
+            lo = mid
+        else:
+            hi = mid
+    return lo
