@@ -6,11 +6,12 @@ legs, each inside the previous foot's reach range), stance times (>= the minimum
 time; the first one also >= what is left of it) and CoPs (inside each foot) brings the
 CP into the last foot's sole. With the stance times fixed that is a linear feasibility
 problem (a constant CoP per stance loses nothing: the CP at the end of a stance depends
-on the CoP only through a weighted average, which lies in the sole). The ceiling is
-found by bisection on ``dv``, trying a grid of stance times. Constraints the real robot
-has and this ignores (the leg-length fall rule, a finite number of time choices) can
-only make the true ceiling lower, except for the time grid, which makes it slightly
-conservative.
+on the CoP only through a weighted average, which lies in the sole). The simulator's
+fall rule (the CoM within ``sqrt(l^2 - z0^2)`` of the stance foot) enters at sampled
+times of each stance as a polygon that contains that disc, so the problem stays linear
+and still over-approximates what is possible. The ceiling is found by bisection on
+``dv``, trying a grid of stance times; the time grid makes it slightly conservative,
+everything else can only put it above what any controller achieves.
 """
 
 from __future__ import annotations
@@ -33,6 +34,12 @@ from mpc.run.runner import build_simulation
 CEILING_DV_MAX_MPS = 6.0
 # Steps the ideal controller may take to come to rest.
 CAPTURE_STEPS = 6
+# The fall rule's disc is replaced by the polygon of this many tangent half-planes around it.
+LEAN_POLYGON_SIDES = 16
+# CoM samples per stance for the fall rule (at these fractions of the stance).
+LEAN_SAMPLE_FRACTIONS = (0.5, 1.0)
+# Pieces the push interval is cut into for the CoM's evolution.
+PUSH_PIECES = 20
 # Candidate first-step times (from push start) and later stance times per LP.
 FIRST_STEP_CANDIDATES = 8
 LATER_STEP_FRACTIONS = (0.0, 0.5, 1.0)  # between the minimum swing time and nominal
@@ -43,6 +50,7 @@ class PushState:
     """The robot at the start of a push."""
 
     cp_world: tuple[float, float]
+    com_world: tuple[float, float]
     stance: Footstep
     swing_elapsed_s: float
     heading_rad: float
@@ -65,11 +73,36 @@ def state_at_push(scenario: Scenario, trial: PushTrial) -> PushState:
             and st.swing_elapsed_s + half >= trial.phase * st.nominal_swing_s
         ):
             return PushState(
-                backend.true_cp_world, ctrl.stance, st.swing_elapsed_s, ctrl.stance.heading_rad
+                backend.true_cp_world,
+                meas.com_world,
+                ctrl.stance,
+                st.swing_elapsed_s,
+                ctrl.stance.heading_rad,
             )
         for ev in backend.step(cmd):
             ctrl.on_touchdown(ev)
     raise ValueError(f"the scenario never reaches step {trial.step} phase {trial.phase}")
+
+
+def _com_after(w, tau, M, k, Mc, kc, pj, t0, push_s, shift):
+    """CoM after ``tau`` into a stance that starts at ``t0`` (affine in the variables).
+
+    With the CoP held at ``p``: ``c(t) = p + (c0 - p) e^{-wt} + (xi0 - p) sinh(wt)``; the
+    push is a shifted CoP over its part of the interval, integrated in small pieces.
+    """
+    pieces = PUSH_PIECES if t0 < push_s else 1
+    dt = tau / pieces
+    for i in range(pieces):
+        a = t0 + i * dt
+        on = 1.0 if a + 0.5 * dt < push_s else 0.0
+        em, sh = math.exp(-w * dt), math.sinh(w * dt)
+        ep = math.exp(w * dt)
+        # Effective CoP p_eff = p - on * shift.
+        Mc = pj + (Mc - pj) * em + (M - pj) * sh
+        kc = -on * np.array(shift) + (kc + on * np.array(shift)) * em + (k + on * np.array(shift)) * sh
+        M = ep * M + (1.0 - ep) * pj
+        k = ep * k - on * (1.0 - ep) * np.array(shift)
+    return Mc, kc
 
 
 def _push_gain(w: float, seg_start: float, seg_end: float, push_end: float) -> float:
@@ -118,6 +151,13 @@ def _feasible(
     # CP at the end of stance j as  xi_j = M_j x + k_j.
     M = np.zeros((2, n_var))
     k = np.array(state.cp_world, dtype=float)
+    Mc = np.zeros((2, n_var))  # CoM at the start of the stance, likewise
+    kc = np.array(state.com_world, dtype=float)
+    lean = math.sqrt(robot.leg_length_m**2 - robot.com_height_m**2)
+    lean_normals = [
+        (math.cos(2 * math.pi * i / LEAN_POLYGON_SIDES), math.sin(2 * math.pi * i / LEAN_POLYGON_SIDES))
+        for i in range(LEAN_POLYGON_SIDES)
+    ]
     t = 0.0
     rows, rhs = [], []
 
@@ -140,10 +180,21 @@ def _feasible(
     stance_pos = np.array(state.stance.pos_world)
     side = state.stance.side
     for j in range(n):
+        pj = pick(P(j))
+        foot_var, foot_const = (zero, stance_pos) if j == 0 else (pick(F(j)), np.zeros(2))
+        # The CoM stays within the leg's reach of the stance foot (sampled in the stance).
+        for frac in LEAN_SAMPLE_FRACTIONS:
+            tau = frac * stance_s[j]
+            Mct, kct = _com_after(w, tau, M, k, Mc, kc, pj, t, push_s, shift)
+            for nx, ny in lean_normals:
+                row = nx * (Mct[0] - foot_var[0]) + ny * (Mct[1] - foot_var[1])
+                rows.append(row)
+                rhs.append(lean - nx * (kct[0] - foot_const[0]) - ny * (kct[1] - foot_const[1]))
+        Mc, kc = _com_after(w, stance_s[j], M, k, Mc, kc, pj, t, push_s, shift)
         e = math.exp(w * stance_s[j])
         g = _push_gain(w, t, t + stance_s[j], push_s)
         # xi_end = e xi_start + (1 - e) p_j + g * shift
-        M = e * M + (1.0 - e) * pick(P(j))
+        M = e * M + (1.0 - e) * pj
         k = e * k + g * np.array(shift)
         # p_j inside foot j (foot 0 is the fixed stance foot).
         if j == 0:
