@@ -99,7 +99,11 @@ def _com_after(w, tau, M, k, Mc, kc, pj, t0, push_s, shift):
         ep = math.exp(w * dt)
         # Effective CoP p_eff = p - on * shift.
         Mc = pj + (Mc - pj) * em + (M - pj) * sh
-        kc = -on * np.array(shift) + (kc + on * np.array(shift)) * em + (k + on * np.array(shift)) * sh
+        kc = (
+            -on * np.array(shift)
+            + (kc + on * np.array(shift)) * em
+            + (k + on * np.array(shift)) * sh
+        )
         M = ep * M + (1.0 - ep) * pj
         k = ep * k - on * (1.0 - ep) * np.array(shift)
     return Mc, kc
@@ -155,7 +159,10 @@ def _feasible(
     kc = np.array(state.com_world, dtype=float)
     lean = math.sqrt(robot.leg_length_m**2 - robot.com_height_m**2)
     lean_normals = [
-        (math.cos(2 * math.pi * i / LEAN_POLYGON_SIDES), math.sin(2 * math.pi * i / LEAN_POLYGON_SIDES))
+        (
+            math.cos(2 * math.pi * i / LEAN_POLYGON_SIDES),
+            math.sin(2 * math.pi * i / LEAN_POLYGON_SIDES),
+        )
         for i in range(LEAN_POLYGON_SIDES)
     ]
     t = 0.0

@@ -248,9 +248,9 @@ class MpcConfig:
 
     horizon_steps: int = 3  # footsteps optimised each tick
     solver: QpSolverName = "osqp"
-    track_weight: float = 1.0  # pattern footstep tracking [1/m^2]
+    track_weight: float = 0.1  # pattern footstep tracking [1/m^2]
     cp_weight: float = 100.0  # CP on its target trajectory at each touchdown [1/m^2]
-    cop_weight: float = 1.0  # CoP near its target in the foot [1/m^2]
+    cop_weight: float = 10.0  # CoP near its target in the foot [1/m^2]
     smooth_weight: float = 0.1  # footstep change from the previous tick [1/m^2]
     slack_weight: float = 1000.0  # violation of the terminal capturability box [1/m^2]
 
@@ -308,6 +308,9 @@ class ControllerConfig:
     cop_gain_1ps: float = 4.0  # decay rate of the CP's sideways error by CoP shift [1/s]
     standing_gain_1ps: float = 3.0  # decay rate of the CP error while standing [1/s]
     adjust_candidates: int = 31  # candidate touchdown times tried by the step adjuster
+    disturbance_gain: float = 0.3  # push observer gain in [0, 1]; 0 turns it off
+    disturbance_threshold_mps2: float = 5.0  # push acceleration (F / m) that counts [m/s^2]
+    push_lookahead_s: float = 0.05  # a detected push is assumed to go on this long [s]
     step_chooser: StepChooserName = "mpc"  # footstep MPC, or the analytic chooser alone
     mpc: MpcConfig = field(default_factory=MpcConfig)
 
@@ -343,6 +346,13 @@ class ControllerConfig:
             "adjust_candidates",
             f"must be >= 2, got {self.adjust_candidates}",
         )
+        _require(
+            0.0 <= self.disturbance_gain <= 1.0,
+            "disturbance_gain",
+            f"must be in [0, 1], got {self.disturbance_gain}",
+        )
+        _non_negative(self.disturbance_threshold_mps2, "disturbance_threshold_mps2")
+        _non_negative(self.push_lookahead_s, "push_lookahead_s")
         _require(
             self.step_chooser in STEP_CHOOSERS,
             "step_chooser",

@@ -111,7 +111,11 @@ class WalkingController:
         self._w = omega(scenario.robot.com_height_m)
         self._timing = timing or make_timing(scenario.controller, scenario.robot)
         self._chooser = chooser or AnalyticStepChooser(scenario.robot.reach)
-        self._estimator = CpTrajectoryEstimator(self._w, scenario.controller.cp_window_samples)
+        self._estimator = CpTrajectoryEstimator(
+            self._w, scenario.controller.cp_window_samples, scenario.controller.disturbance_gain
+        )
+        self._push_threshold2 = scenario.controller.disturbance_threshold_mps2**2
+        self._push_lookahead = scenario.controller.push_lookahead_s / self._w
         self._half_tick = 0.5 / scenario.controller.rate_hz
         self._mechanical = self._timing.name == "mechanical"
 
@@ -170,6 +174,10 @@ class WalkingController:
     def step(self, meas: Measurement) -> Command:
         """One control tick."""
         cp = self._estimator.update(meas.t_s, meas.cp_world, self._cop_applied)
+        ax, ay = self._estimator.accel_world
+        if ax * ax + ay * ay > self._push_threshold2:
+            # A push is on: plan for where it is taking the CP (the CP gains a dt / w).
+            cp = (cp[0] + ax * self._push_lookahead, cp[1] + ay * self._push_lookahead)
         st = self.status
         st.cp_est_world = cp
         phase = st.phase
@@ -223,7 +231,9 @@ class WalkingController:
         return Command(cop_world=cop)
 
     def _begin_initiation(self, t: float, stance: Footstep) -> None:
-        self._init_end_s = t + self._sc.gait.initiation_s
+        # End the weight shift on a tick, so the CP is exactly at theta_{-1} at lift-off.
+        ticks = max(1, round(self._sc.gait.initiation_s * self._ctrl.rate_hz))
+        self._init_end_s = t + ticks / self._ctrl.rate_hz
         body = self._planner.body_of(stance)
         first = self._planner.command_at(self._init_end_s, body)
         # The stance foot gets the gait's CoP target and the first step's period.

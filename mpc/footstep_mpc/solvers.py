@@ -16,9 +16,10 @@ import scipy.sparse as sp
 
 from mpc.errors import ConfigError, SolverError
 
-# OSQP settings: accurate to a tenth of a millimetre on footsteps, few iterations warm.
-OSQP_EPS_ABS = 1e-5
-OSQP_EPS_REL = 1e-5
+# OSQP settings: tight enough that weakly weighted footsteps are exact to 0.1 mm (with
+# 1e-5 and 1e-6 nominal footsteps drifted by up to 4 mm); warm-started it stays fast.
+OSQP_EPS_ABS = 1e-7
+OSQP_EPS_REL = 1e-7
 OSQP_MAX_ITER = 4000
 # OSQP's status value for a solved problem.
 OSQP_SOLVED = 1

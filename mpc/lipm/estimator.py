@@ -35,20 +35,34 @@ class CpRay:
 class CpTrajectoryEstimator:
     """Exponentially weighted window of CP samples, carried forward with the LIPM.
 
+    Optionally also a disturbance observer: an external force shows as CP samples that
+    run ahead of the prediction. ``xi' = w (xi - p) + a / w`` for an acceleration ``a``
+    (force / mass), so each innovation ``e`` over ``dt`` corrects the estimate of ``a`` by
+    ``gain * e * w^2 / (e^{w dt} - 1)``, and the prediction carries ``a`` forward.
+
     Args:
         w: pendulum frequency [1/s].
         window_samples: effective window length ``N`` (>= 1); the weight of a new
             sample is ``2 / (N + 1)``. ``N = 1`` passes measurements through.
+        disturbance_gain: observer gain in [0, 1]; 0 turns the observer off.
     """
 
-    def __init__(self, w: float, window_samples: int) -> None:
+    def __init__(self, w: float, window_samples: int, disturbance_gain: float = 0.0) -> None:
         if window_samples < 1:
             raise MpcError(f"window_samples must be >= 1, got {window_samples}")
         self._w = w
         self._alpha = 2.0 / (window_samples + 1.0)
+        self._gain = disturbance_gain
         self._t: float | None = None
         self._x = 0.0
         self._y = 0.0
+        self._ax = 0.0
+        self._ay = 0.0
+
+    @property
+    def accel_world(self) -> Vec2:
+        """Estimated external force / mass [m/s^2, world] (0 without the observer)."""
+        return (self._ax, self._ay)
 
     def reset(self) -> None:
         self._t = None
@@ -58,7 +72,8 @@ class CpTrajectoryEstimator:
         if self._t is None:
             return
         e = math.exp(self._w * (t_s - self._t))
-        px, py = cop_applied
+        inv_w2 = 1.0 / (self._w * self._w)
+        px, py = cop_applied[0] - self._ax * inv_w2, cop_applied[1] - self._ay * inv_w2
         self._x = px + (self._x - px) * e
         self._y = py + (self._y - py) * e
         self._t = t_s
@@ -77,10 +92,16 @@ class CpTrajectoryEstimator:
         if self._t is None:
             self._x, self._y = float(cp_measured[0]), float(cp_measured[1])
         else:
+            dt = t_s - self._t
             self.propagate(t_s, cop_applied)
+            ex, ey = cp_measured[0] - self._x, cp_measured[1] - self._y
+            if self._gain > 0.0 and dt > 0.0:
+                k = self._gain * self._w * self._w / (math.exp(self._w * dt) - 1.0)
+                self._ax += k * ex
+                self._ay += k * ey
             a = self._alpha
-            self._x += a * (cp_measured[0] - self._x)
-            self._y += a * (cp_measured[1] - self._y)
+            self._x += a * ex
+            self._y += a * ey
         self._t = t_s
         return (self._x, self._y)
 
