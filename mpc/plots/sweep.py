@@ -44,12 +44,11 @@ def plot_sweep(rows: list[dict], path: Path, title: str = "") -> None:
                 label=f"{timing} timing",
             )
         ax.set_theta_zero_location("E")
-        ax.set_title(
-            f"push at {phase:.0%} of the swing\n(0 deg forward, 90 deg left; dv [m/s])", fontsize=9
-        )
-        ax.legend(fontsize=7, loc="lower left", bbox_to_anchor=(-0.1, -0.18))
-    if title:
-        fig.suptitle(title)
-    fig.tight_layout()
+        ax.set_title(f"push at {phase:.0%} of the swing", fontsize=10, pad=14)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=9)
+    heading = "largest survivable push dv [m/s]; 0 deg forward, 90 deg left"
+    fig.suptitle(f"{title}\n{heading}" if title else heading)
+    fig.tight_layout(rect=(0.0, 0.07, 1.0, 0.9))
     fig.savefig(path)
     plt.close(fig)
