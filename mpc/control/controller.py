@@ -21,7 +21,7 @@ from mpc.control.timing import TimingRule, make_timing
 from mpc.geometry.frames import Vec2, rotate
 from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
 from mpc.geometry.regions import clip_to_foot, foot_polygon_world
-from mpc.lipm.estimator import CpRay, CpTrajectoryEstimator
+from mpc.lipm.estimator import CpRay, CpTrajectoryEstimator, PushedCpRay
 from mpc.lipm.model import omega
 from mpc.lipm.nominal import nominal_offsets
 from mpc.lipm.threshold import crossing_rule, threshold_recursion, time_to_threshold
@@ -33,6 +33,9 @@ from mpc.sim.backend import Command, Measurement, TouchdownEvent
 NAN2: Vec2 = (math.nan, math.nan)
 # Region snapshots kept per run (one per disturbed step, for logs and figure 8).
 MAX_REGION_SNAPSHOTS = 20
+# A detected push is assumed to last this long from when it was seen (for its part that
+# acts after contact). [s]
+ASSUMED_PUSH_S = 0.08
 # Candidate touchdown times drawn in a region snapshot.
 SNAPSHOT_CANDIDATES = 25
 
@@ -116,6 +119,8 @@ class WalkingController:
         )
         self._push_threshold2 = scenario.controller.disturbance_threshold_mps2**2
         self._push_lookahead = scenario.controller.push_lookahead_s / self._w
+        self._pushed = False
+        self._push_seen_t = 0.0
         self._half_tick = 0.5 / scenario.controller.rate_hz
         self._mechanical = self._timing.name == "mechanical"
 
@@ -175,7 +180,11 @@ class WalkingController:
         """One control tick."""
         cp = self._estimator.update(meas.t_s, meas.cp_world, self._cop_applied)
         ax, ay = self._estimator.accel_world
-        if ax * ax + ay * ay > self._push_threshold2:
+        pushed = ax * ax + ay * ay > self._push_threshold2
+        if pushed and not self._pushed:
+            self._push_seen_t = meas.t_s
+        self._pushed = pushed
+        if pushed:
             # A push is on: plan for where it is taking the CP (the CP gains a dt / w).
             cp = (cp[0] + ax * self._push_lookahead, cp[1] + ay * self._push_lookahead)
         st = self.status
@@ -294,8 +303,9 @@ class WalkingController:
                     remaining = self._timing.landing_times(
                         elapsed, nominal, self._ctrl.adjust_candidates
                     )
+                ray = self._pushed_ray(cop, cp, t) if self._pushed else CpRay(cop, cp)
                 request = StepRequest(
-                    ray=CpRay(cop, cp),
+                    ray=ray,
                     w=w,
                     stance=self._stance,
                     planned=planned,
@@ -351,6 +361,18 @@ class WalkingController:
         )
 
     # -- helpers ----------------------------------------------------------------------
+    def _pushed_ray(self, cop: Vec2, cp: Vec2, t: float) -> PushedCpRay:
+        """The ray with the sideways part of the push, assumed to last ASSUMED_PUSH_S from
+        when it was seen, still acting after contact (the legs cannot cross to follow it)."""
+        ax, ay = self._estimator.accel_world
+        h = self._stance.heading_rad
+        c, s = math.cos(h), math.sin(h)
+        lateral = -s * ax + c * ay
+        if lateral * -side_sign(self._stance.side) <= 0.0:
+            lateral = 0.0  # toward the stance side: the other leg steps out next anyway
+        left = max(ASSUMED_PUSH_S - (t - self._push_seen_t), 0.0)
+        return PushedCpRay(cop, cp, (-s * lateral, c * lateral), left)
+
     def _snapshot(self, t, request, choice, elapsed, nominal) -> None:
         """Keep the regions of the first adjusted tick of a step (figure 8)."""
         st = self.status

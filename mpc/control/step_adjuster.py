@@ -23,7 +23,7 @@ from mpc.config.schema import ReachConfig
 from mpc.geometry.frames import Vec2, rotate
 from mpc.geometry.keepout import KeepOut, push_out
 from mpc.geometry.regions import clip_to_reach
-from mpc.lipm.estimator import CpRay
+from mpc.lipm.estimator import CpRay, PushedCpRay
 from mpc.pattern.footstep import Footstep
 
 # Cost weights: returning the CP comes first, then closeness to the pattern, then a
@@ -130,10 +130,18 @@ def step_candidates(
     planned = request.planned
     off = rotate(planned.cop_offset_foot, planned.heading_rad)
     bx, by = request.b_start_world
+    ray = request.ray
+    pushed = isinstance(ray, PushedCpRay)
+    e_next = math.exp(request.w * planned.stance_s)
     out: list[StepCandidate] = []
     for r in request.remaining_s:
-        xi = request.ray.at(r, request.w)
+        xi = ray.at(r, request.w)
         ideal = (xi[0] - bx - off[0], xi[1] - by - off[1])
+        if pushed:
+            # A push still on after contact moves the CP on: land where it takes it
+            # (u = xi - b_start + D / E, D the push's share of the next step's CP).
+            d = ray.after_contact(r, planned.stance_s, request.w)
+            ideal = (ideal[0] + d[0] / e_next, ideal[1] + d[1] / e_next)
         foot, _ = clip_to_reach(reach, request.stance, ideal)
         foot, free = terrain.free(foot, planned.heading_rad, reach, request.stance)
         err = math.hypot(ideal[0] - foot[0], ideal[1] - foot[1])

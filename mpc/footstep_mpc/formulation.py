@@ -101,6 +101,7 @@ def build_structure(horizon: int, free_halfspaces: int) -> QpStructure:
     par.add("free_b", n_free, n_steps)
     par.add("term_half", 2)  # capturable box half-sizes in the last footstep's frame
     par.add("weights", 5)  # track, cp, cop, smooth, slack
+    par.add("push_d", 2)  # CP added by a push still acting after the first contact
 
     x, v = var.symbols("x")
     p, q = par.symbols("p")
@@ -132,7 +133,8 @@ def build_structure(horizon: int, free_halfspaces: int) -> QpStructure:
     lo.append(shrink * q["foot_half"][:, 0])
     hi.append(-shrink * q["foot_half"][:, 0])
     for j in range(1, n_steps + 1):
-        g.append(xis[j] - (cops[j] + (xis[j - 1] - cops[j]) * E[j]))
+        push = q["push_d"] if j == 1 else zero2
+        g.append(xis[j] - (cops[j] + (xis[j - 1] - cops[j]) * E[j]) - push)
         lo.append(zero2)
         hi.append(zero2)
     for j in range(n_steps):

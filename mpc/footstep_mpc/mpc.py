@@ -20,6 +20,7 @@ from mpc.footstep_mpc.formulation import INFINITE_BOUND, QpStructure, build_stru
 from mpc.footstep_mpc.solvers import QpSolver, make_solver
 from mpc.geometry.frames import Vec2, rotate
 from mpc.geometry.regions import clip_to_foot, clip_to_reach
+from mpc.lipm.estimator import PushedCpRay
 from mpc.lipm.model import omega
 from mpc.pattern.footstep import Footstep, side_sign
 
@@ -151,6 +152,12 @@ class FootstepMpc:
         p = self._p
         p["xi_now"][0, :] = request.ray.cp
         p["E"][0, 0] = math.exp(self._w * max(remaining_s, 0.0))
+        ray = request.ray
+        if isinstance(ray, PushedCpRay):  # what a push still on after contact adds
+            first = request.plan[0] if request.plan else request.planned
+            p["push_d"][0, :] = ray.after_contact(remaining_s, first.stance_s, self._w)
+        else:
+            p["push_d"][0, :] = (0.0, 0.0)
         # The rest changes only with the plan (new tuples at every replan).
         key = (id(request.plan), id(request.stance), request.planned.pos_world)
         if key == self._plan_key:

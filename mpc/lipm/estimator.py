@@ -32,6 +32,25 @@ class CpRay:
         return (ox + (self.cp[0] - ox) * e, oy + (self.cp[1] - oy) * e)
 
 
+@dataclass(frozen=True, slots=True)
+class PushedCpRay(CpRay):
+    """A CP ray with a push that may go on after the next contact.
+
+    ``accel`` (force / mass) acts until ``push_s`` from now; ``after_contact`` gives what
+    its remainder adds to the CP by the end of the next stance.
+    """
+
+    accel: Vec2 = (0.0, 0.0)  # [m/s^2, world]
+    push_s: float = 0.0  # [s]
+
+    def after_contact(self, dt_s: float, stance_s: float, w: float) -> Vec2:
+        rest = min(max(self.push_s - dt_s, 0.0), stance_s)
+        if rest <= 0.0:
+            return (0.0, 0.0)
+        g = (math.exp(w * rest) - 1.0) * math.exp(w * (stance_s - rest)) / (w * w)
+        return (self.accel[0] * g, self.accel[1] * g)
+
+
 class CpTrajectoryEstimator:
     """Exponentially weighted window of CP samples, carried forward with the LIPM.
 

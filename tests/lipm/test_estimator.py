@@ -68,3 +68,23 @@ def test_non_finite_sample_is_skipped():
     est.update(0.0, (0.1, 0.0), (0.0, 0.0))
     got = est.update(DT, (math.nan, 0.0), (0.0, 0.0))
     assert got == pytest.approx(tuple(true_cp(DT, (0.0, 0.0), (0.1, 0.0))))
+
+
+def test_push_after_contact_matches_simulation():
+    """What the rest of a push adds by the end of the next stance, against integration."""
+    from mpc.lipm.estimator import PushedCpRay
+    from mpc.lipm.model import effective_cop
+
+    accel, push_s, contact_s, stance_s = (0.0, 8.0), 0.06, 0.02, 0.5
+    ray = PushedCpRay((0.0, 0.0), (0.05, 0.02), accel, push_s)
+    d = ray.after_contact(contact_s, stance_s, W)
+    # Simulate the next stance about a CoP at 0, with and without the remaining push.
+    xi0 = np.array([0.02, 0.01])
+    rest = push_s - contact_s
+    pushed_cop = effective_cop(np.zeros(2), np.array(accel), 1.0, W)
+    with_push = propagate_cp(
+        propagate_cp(xi0, pushed_cop, W, rest), np.zeros(2), W, stance_s - rest
+    )
+    without = propagate_cp(xi0, np.zeros(2), W, stance_s)
+    np.testing.assert_allclose(with_push - without, d, atol=1e-12)
+    assert ray.after_contact(push_s + 0.01, stance_s, W) == (0.0, 0.0)
