@@ -6,8 +6,6 @@ import math
 import numpy as np
 import pytest
 import scipy.optimize as so
-from hypothesis import HealthCheck, given, settings
-from hypothesis import strategies as st
 
 from mpc.config.loader import load_scenario
 from mpc.config.schema import PushConfig, Scenario
@@ -114,20 +112,6 @@ def test_daqp_matches_osqp():
     np.testing.assert_allclose(
         got.x[: 2 * mpc.n_steps], ref.x[: 2 * mpc.n_steps], atol=FOOTSTEP_TOL_M
     )
-
-
-@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(dv=st.floats(0.0, 1.5), direction=st.floats(0.0, 360.0), phase=st.floats(0.0, 1.0))
-def test_footsteps_in_reach_and_finite(dv, direction, phase):
-    sc = pushed(dv, direction, phase)
-    result = run_scenario(sc)
-    assert np.all(np.isfinite(result.log.data[:, :13]))
-    feet = {f.side: f for f in result.initial_feet}
-    for td in result.touchdowns:
-        assert not td.reach_clipped
-        stance = feet["right" if td.foot == "left" else "left"]
-        assert reach_polygon_world(sc.robot.reach, stance).contains(tuple(td.actual_xy), tol_m=1e-9)
-        feet[td.foot] = feet[td.foot].moved_to(td.actual_xy)
 
 
 def test_reproduces_nominal_pattern_without_disturbance():

@@ -8,8 +8,8 @@ from hypothesis import strategies as st
 
 from mpc.config.schema import PushConfig, Scenario
 from mpc.geometry.regions import reach_polygon_world
-from mpc.pattern.footstep import Footstep
 from mpc.run.runner import run_scenario
+from tests.helpers import touchdowns_with_stance
 
 BASE = Scenario(name="prop", duration_s=7.0)
 BASE.validate()
@@ -22,10 +22,12 @@ BASE.validate()
     phase=st.floats(0.0, 1.0),
     timing=st.sampled_from(["mechanical", "clock"]),
     noise_m=st.sampled_from([0.0, 0.003]),
+    chooser=st.sampled_from(["mpc", "analytic"]),
 )
-def test_footsteps_reachable_and_no_nan(direction_deg, dv_mps, phase, timing, noise_m):
+def test_footsteps_reachable_and_no_nan(direction_deg, dv_mps, phase, timing, noise_m, chooser):
     sc = copy.deepcopy(BASE)
     sc.controller.timing = timing
+    sc.controller.step_chooser = chooser
     sc.simulator.cp_noise_std_m = noise_m
     sc.pushes = [
         PushConfig(
@@ -39,12 +41,9 @@ def test_footsteps_reachable_and_no_nan(direction_deg, dv_mps, phase, timing, no
     sc.validate()
     result = run_scenario(sc)
     assert np.all(np.isfinite(result.log.data[:, :13]))
-    feet = {f.side: f for f in result.initial_feet}
-    for td in result.touchdowns:
+    for td, stance in touchdowns_with_stance(result):
         # The controller never asks for a step the leg cannot make.
         assert not td.reach_clipped
-        stance = feet["right" if td.foot == "left" else "left"]
         region = reach_polygon_world(sc.robot.reach, stance)
         assert region.contains(tuple(td.actual_xy), tol_m=1e-9)
         assert sc.robot.min_swing_s - 1e-9 <= td.swing_duration_s <= sc.robot.max_swing_s + 2e-3
-        feet[td.foot] = Footstep(tuple(td.actual_xy), td.heading_rad, td.foot)

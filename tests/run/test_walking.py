@@ -13,6 +13,7 @@ from mpc.geometry.frames import to_frame
 from mpc.lipm.model import omega
 from mpc.lipm.nominal import nominal_offsets
 from mpc.run.runner import run_scenario
+from tests.helpers import touchdowns_with_stance
 
 PERIODIC_STEPS = 30
 PERIOD_TOLERANCE = 0.01  # 1% of the nominal swing period
@@ -29,13 +30,10 @@ def plain_walk(duration_s=18.0, **gait) -> Scenario:
 
 def cp_offsets_stance(result):
     """CP at each touchdown from the stance CoP, in its frame (y toward the swing side)."""
-    feet = {f.side: f for f in result.initial_feet}
     out = []
-    for td in result.touchdowns:
-        stance = feet["right" if td.foot == "left" else "left"]
+    for td, stance in touchdowns_with_stance(result):
         off = to_frame(td.cp_xy, stance.cop_world, stance.heading_rad)
         out.append((off[0], off[1] if td.foot == "left" else -off[1]))
-        feet[td.foot] = feet[td.foot].moved_to(td.actual_xy)
     return np.array(out)
 
 
