@@ -7,11 +7,13 @@ from mpc.config.schema import Scenario
 
 pytestmark = pytest.mark.slow
 
-# A push in the last tenth of a swing toward the swing side: the clock-timed baseline,
-# which steps later, survives more than mechanical timing with the push observer
-# (measured, see the issue-3 note). Kept as a strict expected failure so a fix shows.
+# A push in the last tenth of a swing, inward or backward: the clock-timed baseline, which
+# steps at about that time anyway, survives as much as mechanical timing (measured ties at
+# 67.5, 112.5, 135 and 180 deg; see the issue-3 note). Kept as a strict expected failure
+# so a fix shows.
 LATE_INWARD = pytest.mark.xfail(
-    strict=True, reason="late inward pushes: clock beats mechanical timing (known limitation)"
+    strict=True,
+    reason="late inward/backward pushes: clock timing ties mechanical (known limitation)",
 )
 PHASES = (0.1, 0.5, pytest.param(0.9, marks=LATE_INWARD))
 DIRECTIONS_DEG = tuple(22.5 * i for i in range(16))
