@@ -16,7 +16,7 @@ from enum import Enum
 
 from mpc.config.schema import Scenario
 from mpc.control.cop import reaching_cop, regulation_cop, sideways_correction_cop
-from mpc.control.step_adjuster import AnalyticStepChooser, StepChooser, StepRequest
+from mpc.control.step_adjuster import StepChooser, StepRequest
 from mpc.control.timing import TimingRule, make_timing
 from mpc.geometry.frames import Vec2, rotate
 from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
@@ -95,7 +95,8 @@ class WalkingController:
         planner: footstep source.
         left, right: the initial footsteps (both down).
         timing: touchdown rule (default: the scenario's).
-        chooser: step chooser (default: the analytic one).
+        chooser: step chooser (default: the one ``scenario.controller.step_chooser`` names,
+            aware of the scenario's keep-out patches).
     """
 
     def __init__(
@@ -113,7 +114,12 @@ class WalkingController:
         self._planner = planner
         self._w = omega(scenario.robot.com_height_m)
         self._timing = timing or make_timing(scenario.controller, scenario.robot)
-        self._chooser = chooser or AnalyticStepChooser(scenario.robot.reach)
+        if chooser is None:
+            # Imported here: the MPC package builds on this one.
+            from mpc.footstep_mpc.chooser import make_step_chooser
+
+            chooser = make_step_chooser(scenario)
+        self._chooser = chooser
         self._estimator = CpTrajectoryEstimator(
             self._w, scenario.controller.cp_window_samples, scenario.controller.disturbance_gain
         )

@@ -14,6 +14,7 @@ from dataclasses import replace
 from mpc.config.schema import MpcConfig, RobotConfig, Scenario
 from mpc.control.step_adjuster import (
     ADJUSTED_TOLERANCE_M,
+    NO_TERRAIN,
     AnalyticStepChooser,
     StepChoice,
     StepChooser,
@@ -44,16 +45,18 @@ class MpcStepChooser(StepChooser):
         config: MpcConfig,
         fallback: StepChooser,
         solver: QpSolver | None = None,
+        terrain: Terrain = NO_TERRAIN,
     ) -> None:
         self.mpc = FootstepMpc(robot, config, solver)
         self.fallback = fallback
+        self.terrain = terrain
         self.fallbacks = 0  # failed solves replaced by the analytic choice
         self.solve_wall_s: list[float] = []  # whole MPC call per tick [s]
         self.solver_time_s: list[float] = []  # the QP solver's own time per tick [s]
         self.last_error: str | None = None
 
     def blocked(self, footstep) -> bool:
-        return self.fallback.blocked(footstep)
+        return self.terrain.blocks(footstep)
 
     def choose(self, request: StepRequest) -> StepChoice:
         analytic = self.fallback.choose(request)
@@ -86,9 +89,9 @@ class MpcStepChooser(StepChooser):
         """One solve without keep-outs nearby; else one per free region of the first
         footstep (later footsteps take the region their pattern footstep is in), the
         cheapest kept (method documented in docs/math.md)."""
-        terrain = getattr(self.fallback, "terrain", None)
+        terrain = self.terrain
         plan = list(request.plan) or [request.planned]
-        if terrain is None or not terrain.keepouts:
+        if not terrain.keepouts:
             return self.mpc.solve(request, remaining_s)
         near = [
             [k for k in terrain.keepouts if _near(k, f.pos_world)] for f in plan[: self.mpc.n_steps]
@@ -151,5 +154,5 @@ def make_step_chooser(scenario: Scenario) -> StepChooser:
     )
     analytic = AnalyticStepChooser(robot.reach, terrain)
     if scenario.controller.step_chooser == "mpc":
-        return MpcStepChooser(robot, scenario.controller.mpc, analytic)
+        return MpcStepChooser(robot, scenario.controller.mpc, analytic, terrain=terrain)
     return analytic

@@ -12,7 +12,7 @@ import numpy as np
 
 from mpc.config.schema import Scenario
 from mpc.control.controller import Phase, WalkingController, initial_feet
-from mpc.footstep_mpc.chooser import MpcStepChooser, make_step_chooser
+from mpc.footstep_mpc.chooser import MpcStepChooser
 from mpc.geometry.keepout import keepouts_of
 from mpc.pattern.commands import BodyPose, command_source
 from mpc.pattern.footstep import Footstep
@@ -103,9 +103,7 @@ def build_simulation(scenario: Scenario) -> Simulation:
     """Controller and backend for a validated scenario, the robot standing at the origin."""
     planner = FootstepPlanner(scenario.gait, command_source(scenario.gait, START_POSE.pos_world))
     left, right = initial_feet(planner, START_POSE, scenario.gait.swing_period_s)
-    controller = WalkingController(
-        scenario, planner, left, right, chooser=make_step_chooser(scenario)
-    )
+    controller = WalkingController(scenario, planner, left, right)
     backend = make_backend(scenario, left, right, START_POSE.pos_world)
     return Simulation(scenario, controller, backend, (left, right))
 
