@@ -22,7 +22,7 @@ COLUMNS: tuple[tuple[str, str], ...] = (
     ("cp_meas_x_m", "measured capture point x (with noise) [m]"),
     ("cp_meas_y_m", "measured capture point y [m]"),
     ("cp_est_x_m", "CP the controller plans with (estimate; ahead during a push) x [m]"),
-    ("cp_est_y_m", "controller's estimated capture point y [m]"),
+    ("cp_est_y_m", "CP the controller plans with, y [m]"),
     ("cop_x_m", "applied centre of pressure x [m]"),
     ("cop_y_m", "applied centre of pressure y [m]"),
     ("threshold_x_m", "threshold the timing fires on, x [m]"),
