@@ -253,6 +253,10 @@ class MpcConfig:
     cop_weight: float = 10.0  # CoP near its target in the foot [1/m^2]
     smooth_weight: float = 0.1  # footstep change from the previous tick [1/m^2]
     slack_weight: float = 1000.0  # violation of the terminal capturability box [1/m^2]
+    # Touchdown times the MPC tries on a disturbed tick (the cheapest solve is kept);
+    # 1: take the analytic chooser's time.
+    time_candidates: int = 9
+    timing_weight: float = 1e-3  # preference for the nominal touchdown time [1/s^2]
 
     def validate(self) -> None:
         _require(
@@ -266,6 +270,14 @@ class MpcConfig:
         for name in ("track_weight", "cp_weight", "smooth_weight", "slack_weight"):
             _positive(getattr(self, name), name)
         _positive(self.cop_weight, "cop_weight")
+        _require(
+            self.time_candidates >= 1,
+            "time_candidates",
+            f"must be >= 1, got {self.time_candidates}",
+        )
+        _require(
+            self.timing_weight >= 0.0, "timing_weight", f"must be >= 0, got {self.timing_weight}"
+        )
 
 
 @dataclass

@@ -20,7 +20,7 @@ from mpc.control.step_adjuster import StepChooser, StepRequest
 from mpc.control.timing import TimingRule, make_timing
 from mpc.geometry.frames import Vec2, rotate
 from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
-from mpc.geometry.regions import clip_to_foot, foot_polygon_world
+from mpc.geometry.regions import clip_to_foot, clip_to_reach, foot_polygon_world
 from mpc.lipm.estimator import CpRay, CpTrajectoryEstimator, PushedCpRay
 from mpc.lipm.model import omega
 from mpc.lipm.nominal import nominal_offsets
@@ -36,6 +36,8 @@ MAX_REGION_SNAPSHOTS = 20
 # A detected push is assumed to last this long from when it was seen (for its part that
 # acts after contact). [s]
 ASSUMED_PUSH_S = 0.08
+# A footstep is kept this much inside the leg's reach of the CoM at contact. [m]
+LEG_REACH_MARGIN_M = 0.01
 # Candidate touchdown times drawn in a region snapshot.
 SNAPSHOT_CANDIDATES = 25
 
@@ -127,6 +129,13 @@ class WalkingController:
         self._push_lookahead = scenario.controller.push_lookahead_s / self._w
         self._pushed = False
         self._push_seen_t = 0.0
+        self._cp_unshifted: Vec2 = NAN2
+        self._com_world: Vec2 = NAN2
+        self._com_vel_world: Vec2 = NAN2
+        robot = scenario.robot
+        self._max_lean_m = (
+            math.sqrt(robot.leg_length_m**2 - robot.com_height_m**2) - LEG_REACH_MARGIN_M
+        )
         self._half_tick = 0.5 / scenario.controller.rate_hz
         self._mechanical = self._timing.name == "mechanical"
 
@@ -190,6 +199,8 @@ class WalkingController:
         if pushed and not self._pushed:
             self._push_seen_t = meas.t_s
         self._pushed = pushed
+        self._cp_unshifted = cp
+        self._com_world, self._com_vel_world = meas.com_world, meas.com_vel_world
         if pushed:
             # A push is on: plan for where it is taking the CP (the CP gains a dt / w).
             cp = (cp[0] + ax * self._push_lookahead, cp[1] + ay * self._push_lookahead)
@@ -309,7 +320,7 @@ class WalkingController:
                     remaining = self._timing.landing_times(
                         elapsed, nominal, self._ctrl.adjust_candidates
                     )
-                ray = self._pushed_ray(cop, cp, t) if self._pushed else CpRay(cop, cp)
+                ray = self._pushed_ray(cop, t) if self._pushed else CpRay(cop, cp)
                 request = StepRequest(
                     ray=ray,
                     w=w,
@@ -335,12 +346,19 @@ class WalkingController:
                     st.rule = Rule.CROSSING if keep is not None else Rule.ADJUST
             # The CP ray from the CoP to be applied: an optimiser may move it.
             ray_origin = self._cop_override if self._cop_override is not None else cop
-            tau = time_to_threshold(cp, ray_origin, threshold, w) if self._mechanical else math.inf
+            if not self._mechanical:
+                tau = math.inf
+            elif keep is None and self._pushed:
+                # The threshold lies on the pushed CP trajectory, reached after the time chosen.
+                tau = choice.remaining_s
+            else:
+                tau = time_to_threshold(cp, ray_origin, threshold, w)
             st.time_to_threshold_s = tau
             st.threshold_world = threshold
             st.adjusted = adjusted
             delay = self._timing.touchdown_delay(elapsed, nominal, tau)
             if delay is not None:
+                target = self._within_leg_reach(target, delay, ray_origin)
                 self._fired_target = target
                 self._intent = TouchdownIntent(
                     t_s=t + delay,
@@ -367,17 +385,38 @@ class WalkingController:
         )
 
     # -- helpers ----------------------------------------------------------------------
-    def _pushed_ray(self, cop: Vec2, cp: Vec2, t: float) -> PushedCpRay:
+    def _within_leg_reach(self, target: Footstep, delay_s: float, cop: Vec2) -> Footstep:
+        """The footstep pulled toward the CoM predicted at contact until the new stance leg
+        can hold the CoM (within ``sqrt(l^2 - z0^2)``, less a margin): the reach box allows
+        diagonal steps the leg cannot support at once."""
+        com, vel = self._com_world, self._com_vel_world
+        w = self._w
+        ch, sh = math.cosh(w * delay_s), math.sinh(w * delay_s)
+        cx = cop[0] + (com[0] - cop[0]) * ch + vel[0] * sh / w
+        cy = cop[1] + (com[1] - cop[1]) * ch + vel[1] * sh / w
+        dx, dy = target.pos_world[0] - cx, target.pos_world[1] - cy
+        dist = math.hypot(dx, dy)
+        if not math.isfinite(dist) or dist <= self._max_lean_m:
+            return target
+        k = self._max_lean_m / dist
+        pos, _ = clip_to_reach(self._robot.reach, self._stance, (cx + dx * k, cy + dy * k))
+        return target.moved_to(pos)
+
+    def _pushed_ray(self, cop: Vec2, t: float) -> PushedCpRay:
         """The ray with the sideways part of the push, assumed to last ASSUMED_PUSH_S from
-        when it was seen, still acting after contact (the legs cannot cross to follow it)."""
+        when it was seen, before and after contact (the legs cannot cross to follow it);
+        the rest of the push enters as the look-ahead shift of the CP."""
         ax, ay = self._estimator.accel_world
         h = self._stance.heading_rad
         c, s = math.cos(h), math.sin(h)
         lateral = -s * ax + c * ay
         if lateral * -side_sign(self._stance.side) <= 0.0:
             lateral = 0.0  # toward the stance side: the other leg steps out next anyway
+        modelled = (-s * lateral, c * lateral)
         left = max(ASSUMED_PUSH_S - (t - self._push_seen_t), 0.0)
-        return PushedCpRay(cop, cp, (-s * lateral, c * lateral), left)
+        raw, k = self._cp_unshifted, self._push_lookahead
+        cp = (raw[0] + (ax - modelled[0]) * k, raw[1] + (ay - modelled[1]) * k)
+        return PushedCpRay(cop, cp, modelled, left)
 
     def _snapshot(self, t, request, choice, elapsed, nominal) -> None:
         """Keep the regions of the first adjusted tick of a step (figure 8)."""

@@ -25,6 +25,7 @@ from mpc.errors import SolverError
 from mpc.footstep_mpc.mpc import FootstepMpc
 from mpc.footstep_mpc.solvers import QpSolver
 from mpc.geometry.keepout import keepouts_of
+from mpc.lipm.estimator import PushedCpRay
 
 # Keep-outs closer than this to a pattern footstep constrain it. [m]
 NEAR_KEEPOUT_M = 0.6
@@ -61,7 +62,7 @@ class MpcStepChooser(StepChooser):
     def choose(self, request: StepRequest) -> StepChoice:
         analytic = self.fallback.choose(request)
         try:
-            sol = self._solve_over_free_regions(request, analytic.remaining_s)
+            sol, remaining_s = self._solve_over_times(request, analytic.remaining_s)
         except SolverError as err:
             self.fallbacks += 1
             self.last_error = str(err)
@@ -79,11 +80,40 @@ class MpcStepChooser(StepChooser):
         return StepChoice(
             footstep=sol.footstep,
             threshold_world=sol.threshold_world,
-            remaining_s=analytic.remaining_s,
+            remaining_s=remaining_s,
             cp_error_m=analytic.cp_error_m,
             adjusted=moved > ADJUSTED_TOLERANCE_M,
             cop_world=sol.cop_world,
         )
+
+    def _solve_over_times(self, request: StepRequest, analytic_s: float):
+        """The analytic time alone, or on a disturbed tick (several candidate times) a few
+        spread over them plus the analytic one: the cheapest solve and its time."""
+        times = list(request.remaining_s)
+        k = self.mpc.config.time_candidates
+        ray = request.ray
+        modelled_push = isinstance(ray, PushedCpRay) and ray.accel != (0.0, 0.0)
+        if k <= 1 or len(times) <= 1 or not modelled_push:
+            return self._solve_over_free_regions(request, analytic_s), analytic_s
+        picks = {analytic_s}
+        for i in range(k):
+            picks.add(times[round(i * (len(times) - 1) / max(k - 1, 1))])
+        best, best_s, best_cost, total_s = None, analytic_s, math.inf, 0.0
+        w_t = self.mpc.config.timing_weight
+        for r in sorted(picks):
+            try:
+                sol = self._solve_over_free_regions(request, r)
+            except SolverError:
+                continue
+            if sol is None:
+                continue
+            total_s += sol.wall_time_s
+            cost = sol.objective + w_t * (r - request.nominal_remaining_s) ** 2
+            if cost < best_cost:
+                best, best_s, best_cost = sol, r, cost
+        if best is None:
+            raise SolverError("no candidate touchdown time admits a solution")
+        return replace(best, wall_time_s=total_s), best_s
 
     def _solve_over_free_regions(self, request: StepRequest, remaining_s: float):
         """One solve without keep-outs nearby; else one per free region of the first

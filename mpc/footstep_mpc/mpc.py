@@ -78,6 +78,10 @@ class FootstepMpc:
         self._fill_constants()
 
     @property
+    def config(self) -> MpcConfig:
+        return self._cfg
+
+    @property
     def solver_name(self) -> str:
         return self._solver.name
 
@@ -150,7 +154,7 @@ class FootstepMpc:
     def _fill(self, request: StepRequest, remaining_s: float) -> bool:
         """Fill the parameters; True when the plan (hence ``P`` and ``A``) changed."""
         p = self._p
-        p["xi_now"][0, :] = request.ray.cp
+        p["xi_now"][0, :] = _pushed_cp_now(request.ray, remaining_s, self._w)
         p["E"][0, 0] = math.exp(self._w * max(remaining_s, 0.0))
         ray = request.ray
         if isinstance(ray, PushedCpRay):  # what a push still on after contact adds
@@ -213,7 +217,7 @@ class FootstepMpc:
         # OSQP is approximate: put the first footstep and the CoP exactly inside their sets.
         first, _ = clip_to_reach(self._robot.reach, stance, (float(feet[0, 0]), float(feet[0, 1])))
         e0 = math.exp(self._w * max(remaining_s, 0.0))
-        xi = request.ray.cp
+        xi = _pushed_cp_now(request.ray, remaining_s, self._w)
         off_xi = self._xi_view[0]
         xi1 = (float(x[off_xi]), float(x[off_xi + 1]))
         if e0 - 1.0 > MIN_COP_LEVER:
@@ -233,3 +237,13 @@ class FootstepMpc:
             solver_time_s=solver_time_s,
             wall_time_s=time.perf_counter() - t0,
         )
+
+
+def _pushed_cp_now(ray, remaining_s: float, w: float) -> Vec2:
+    """The CP now, with what a push on until contact adds folded in (divided by ``E_0``),
+    so that ``c + (xi - c) E_0`` is the pushed CP at contact for any stance CoP ``c``."""
+    if not isinstance(ray, PushedCpRay):
+        return ray.cp
+    dx, dy = ray.before_contact(remaining_s, w)
+    e0 = math.exp(w * max(remaining_s, 0.0))
+    return (ray.cp[0] + dx / e0, ray.cp[1] + dy / e0)

@@ -34,14 +34,29 @@ class CpRay:
 
 @dataclass(frozen=True, slots=True)
 class PushedCpRay(CpRay):
-    """A CP ray with a push that may go on after the next contact.
+    """A CP ray with a push that goes on for a while, also after the next contact.
 
-    ``accel`` (force / mass) acts until ``push_s`` from now; ``after_contact`` gives what
-    its remainder adds to the CP by the end of the next stance.
+    ``accel`` (force / mass) acts until ``push_s`` from now: ``at`` includes what it adds
+    before contact, ``after_contact`` what its remainder adds by the end of the next
+    stance. (By linearity a push's effect on the CP does not depend on the CoPs applied
+    meanwhile, so the two parts simply add to the unpushed CP.)
     """
 
     accel: Vec2 = (0.0, 0.0)  # [m/s^2, world]
     push_s: float = 0.0  # [s]
+
+    def before_contact(self, dt_s: float, w: float) -> Vec2:
+        """What the push adds to the CP by contact after ``dt_s`` [m]."""
+        on = min(max(self.push_s, 0.0), max(dt_s, 0.0))
+        if on <= 0.0:
+            return (0.0, 0.0)
+        g = (math.exp(w * on) - 1.0) * math.exp(w * (dt_s - on)) / (w * w)
+        return (self.accel[0] * g, self.accel[1] * g)
+
+    def at(self, dt_s: float, w: float) -> Vec2:
+        x, y = CpRay.at(self, dt_s, w)
+        dx, dy = self.before_contact(dt_s, w)
+        return (x + dx, y + dy)
 
     def after_contact(self, dt_s: float, stance_s: float, w: float) -> Vec2:
         rest = min(max(self.push_s - dt_s, 0.0), stance_s)

@@ -109,13 +109,17 @@ def build_simulation(scenario: Scenario) -> Simulation:
 
 
 def run_simulation(
-    simulation: Simulation, progress: Callable[[float], None] | None = None
+    simulation: Simulation,
+    progress: Callable[[float], None] | None = None,
+    until_s: float | None = None,
 ) -> RunResult:
-    """Close the loop for ``scenario.duration_s`` or until the robot falls."""
+    """Close the loop for ``scenario.duration_s`` (or to ``until_s`` [s], leaving the
+    simulation there to inspect) or until the robot falls."""
     scenario = simulation.scenario
     ctrl, sim = simulation.controller, simulation.backend
     dt = sim.control_period_s
-    n_ticks = round(scenario.duration_s / dt)
+    end_s = scenario.duration_s if until_s is None else min(until_s, scenario.duration_s)
+    n_ticks = round(end_s / dt)
     log = TimeSeriesLog(n_ticks + 1)
     schedule = PushSchedule(scenario.pushes, 0.5 * dt)
     touchdowns: list[Touchdown] = []

@@ -6,6 +6,8 @@ import math
 import numpy as np
 import pytest
 import scipy.optimize as so
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from mpc.config.loader import load_scenario
 from mpc.config.schema import PushConfig, Scenario
@@ -13,7 +15,7 @@ from mpc.errors import SolverError
 from mpc.footstep_mpc import FootstepMpc, MpcStepChooser, QpSolution, QpSolver
 from mpc.geometry.regions import reach_polygon_world
 from mpc.pattern.footstep import Footstep
-from mpc.run.runner import build_simulation, run_scenario
+from mpc.run.runner import build_simulation, run_scenario, run_simulation
 
 # OSQP is approximate (eps 1e-5): footsteps agree with an exact solve to 1 mm; constraint
 # violation is checked on its own.
@@ -54,11 +56,7 @@ def slsqp(P, q, A, l, u, x0):
 def walk_until(sc: Scenario, t_s: float):
     """A simulation advanced to ``t_s``, its MPC holding that tick's problem."""
     sim = build_simulation(sc)
-    ctrl, backend = sim.controller, sim.backend
-    for _ in range(round(t_s / backend.control_period_s)):
-        cmd = ctrl.step(backend.measure())
-        for ev in backend.step(cmd):
-            ctrl.on_touchdown(ev)
+    run_simulation(sim, until_s=t_s)
     return sim
 
 
@@ -169,8 +167,6 @@ def test_injected_failure_falls_back_and_keeps_walking():
     chooser = sim.controller.chooser
     assert isinstance(chooser, MpcStepChooser)
     chooser.mpc._solver = FailingSolver()
-    from mpc.run.runner import run_simulation
-
     result = run_simulation(sim)
     assert not result.fell
     assert result.extra["fallbacks"] > 100
@@ -188,3 +184,62 @@ def test_solver_names_are_checked():
     sc.controller.mpc.solver = "cvx"  # type: ignore[assignment]
     with pytest.raises(ConfigError, match=r"controller\.mpc\.solver"):
         sc.validate()
+
+
+@settings(max_examples=50, deadline=None)
+@given(
+    cop=st.tuples(st.floats(-0.2, 0.2), st.floats(-0.2, 0.2)),
+    c=st.tuples(st.floats(-0.2, 0.2), st.floats(-0.2, 0.2)),
+    r=st.floats(0.0, 0.4),
+    push_s=st.floats(0.0, 0.1),
+)
+def test_pushed_cp_now_gives_the_pushed_cp_at_contact_for_any_cop(cop, c, r, push_s):
+    """The QP's ``xi_1 = c + (xi_now - c) E_0`` with the push folded into ``xi_now`` is the
+    pushed ray's CP at contact, whatever stance CoP ``c`` the QP picks."""
+    from mpc.footstep_mpc.mpc import _pushed_cp_now
+    from mpc.lipm.estimator import PushedCpRay
+    from mpc.lipm.model import omega
+
+    w = omega(0.85)
+    cp = (0.05, 0.03)
+    xi_now = _pushed_cp_now(PushedCpRay(cop, cp, (2.0, 9.0), push_s), r, w)
+    e0 = math.exp(w * r)
+    got = (c[0] + (xi_now[0] - c[0]) * e0, c[1] + (xi_now[1] - c[1]) * e0)
+    want = PushedCpRay(c, cp, (2.0, 9.0), push_s).at(r, w)
+    np.testing.assert_allclose(got, want, atol=1e-12)
+
+
+def test_touchdown_time_search_keeps_the_cheapest_candidate():
+    """During a sideways push toward the swing side the MPC tries several touchdown times;
+    the time it returns is the one with the lowest cost (QP objective + timing term)."""
+    sc = pushed(1.2, 270.0)
+    sim = build_simulation(sc)
+    chooser = sim.controller.chooser
+    tried: list[tuple[float, float]] = []
+    inner = chooser.mpc.solve
+
+    def recording_solve(request, remaining_s):
+        sol = inner(request, remaining_s)
+        tried.append((remaining_s, sol.objective, request.nominal_remaining_s))
+        return sol
+
+    chooser.mpc.solve = recording_solve
+    outer = chooser.choose
+    searched = 0
+    w_t = sc.controller.mpc.timing_weight
+
+    def checking_choose(request):
+        tried.clear()
+        choice = outer(request)
+        if len(tried) > 1:
+            nonlocal searched
+            searched += 1
+            costs = {r: obj + w_t * (r - nom) ** 2 for r, obj, nom in tried}
+            assert choice.remaining_s == min(costs, key=costs.get)
+            assert len(costs) <= sc.controller.mpc.time_candidates + 1
+        return choice
+
+    chooser.choose = checking_choose
+    result = run_simulation(sim)
+    assert searched > 0
+    assert not result.fell

@@ -88,3 +88,21 @@ def test_push_after_contact_matches_simulation():
     without = propagate_cp(xi0, np.zeros(2), W, stance_s)
     np.testing.assert_allclose(with_push - without, d, atol=1e-12)
     assert ray.after_contact(push_s + 0.01, stance_s, W) == (0.0, 0.0)
+
+
+@pytest.mark.parametrize("contact_s", [0.02, 0.06, 0.15])
+def test_pushed_ray_before_contact_matches_simulation(contact_s):
+    """The CP at contact with a push on for part (or all) of the time, against stepping
+    the dynamics with the push as a shifted CoP."""
+    from mpc.lipm.estimator import PushedCpRay
+    from mpc.lipm.model import effective_cop
+
+    cop, cp0, accel, push_s = np.array([0.01, -0.1]), np.array([0.05, -0.02]), (3.0, 8.0), 0.08
+    ray = PushedCpRay(tuple(cop), tuple(cp0), accel, push_s)
+    on = min(push_s, contact_s)
+    pushed_cop = effective_cop(cop, np.array(accel), 1.0, W)
+    want = propagate_cp(propagate_cp(cp0, pushed_cop, W, on), cop, W, contact_s - on)
+    np.testing.assert_allclose(ray.at(contact_s, W), want, atol=1e-12)
+    # Without a push the ray is the plain one.
+    plain = PushedCpRay(tuple(cop), tuple(cp0), (0.0, 0.0), push_s)
+    assert plain.at(contact_s, W) == pytest.approx(CpRay(tuple(cop), tuple(cp0)).at(contact_s, W))
