@@ -14,7 +14,7 @@ from typing import Literal
 from mpc.errors import ConfigError
 
 TimingMode = Literal["mechanical", "clock"]
-SimBackendName = Literal["lipm"]
+SimBackendName = Literal["lipm", "mujoco"]
 FootSide = Literal["left", "right"]
 PushDirection = Literal["forward", "backward", "inward", "outward"]
 
@@ -24,7 +24,7 @@ QpSolverName = Literal["osqp", "daqp"]
 TIMING_MODES: tuple[str, ...] = ("mechanical", "clock")
 STEP_CHOOSERS: tuple[str, ...] = ("mpc", "analytic")
 QP_SOLVERS: tuple[str, ...] = ("osqp", "daqp")
-SIM_BACKENDS: tuple[str, ...] = ("lipm",)
+SIM_BACKENDS: tuple[str, ...] = ("lipm", "mujoco")
 
 # Control rates the patent allows: each tick the CP is measured (patent [0070]). [Hz]
 MIN_CONTROL_RATE_HZ = 100.0

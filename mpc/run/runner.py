@@ -96,6 +96,12 @@ def make_backend(
             scenario.seed,
             keepouts_of(scenario.obstacles),
         )
+    if sim.backend == "mujoco":
+        from mpc.sim.mujoco_sim import MujocoSimulator  # imports MuJoCo and pinocchio
+
+        return MujocoSimulator(
+            scenario.robot, sim, scenario.controller.rate_hz, left, right, scenario.seed
+        )
     raise ValueError(f"unknown simulator backend {sim.backend!r}")  # validate() prevents this
 
 

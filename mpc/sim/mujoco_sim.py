@@ -1,0 +1,380 @@
+"""MuJoCo backend: the multibody biped under whole-body control, behind the same
+interface as the LIPM simulator.
+
+The controller's plan (CoP, swing target, touchdown command) goes to a task-space
+inverse-dynamics QP (:mod:`mpc.wbc.tsid`) at ``wbc_rate_hz``; physics runs at the model's
+time step. What the controller measures comes from pinocchio on the joint state (CoM,
+its velocity, hence the CP), never from simulator internals. Touchdown is confirmed by
+the sole's touch sensor, and only once the foot was commanded down (or has swung for the
+maximum swing time). A fall: the pelvis below ``FALL_HEIGHT_FRACTION`` of its initial
+height, or any geom but a sole touching the floor.
+"""
+
+from __future__ import annotations
+
+import math
+import random
+
+import mujoco
+import numpy as np
+
+from mpc.config.schema import RobotConfig, SimulatorConfig
+from mpc.errors import SolverError
+from mpc.geometry.frames import Vec2
+from mpc.geometry.regions import clip_to_reach
+from mpc.multibody.model import MultibodyRobot, model_path
+from mpc.multibody.state import com_state
+from mpc.pattern.footstep import FootSide, Footstep, other_side
+from mpc.sim.backend import Command, FootState, Measurement, SimulatorBackend, TouchdownEvent
+from mpc.wbc.swing import SwingTrajectory
+from mpc.wbc.tsid import Tsid, TsidTargets
+
+SOLES: dict[FootSide, str] = {"left": "l_sole", "right": "r_sole"}
+TOUCH_SENSORS: dict[FootSide, str] = {"left": "l_touch", "right": "r_touch"}
+TORSO_BODY = "torso"
+PELVIS_FRAME = "pelvis"
+# Knee bend of the initial stance: hip pitch -a, knee 2a, ankle pitch -a. [rad]
+INITIAL_KNEE_HALF_BEND_RAD = 0.38
+# A sole bears weight when its touch sensor reads more than this. [N]
+CONTACT_FORCE_N = 5.0
+# Fallen: pelvis lower than this fraction of its initial height. [-]
+FALL_HEIGHT_FRACTION = 0.6
+# Whole-body control rate (a divisor of the physics rate). [Hz]
+WBC_RATE_HZ = 500.0
+
+
+def yaw_of(rot: np.ndarray) -> float:
+    """Heading of a rotation matrix (its x axis projected on the ground) [rad]."""
+    return math.atan2(rot[1, 0], rot[0, 0])
+
+
+class MujocoSimulator(SimulatorBackend):
+    """The biped model in MuJoCo under whole-body control.
+
+    Args:
+        robot: the robot's walking parameters (``com_height_m`` is the height the WBC
+            holds; the reach box and swing limits as for the LIPM simulator).
+        sim: simulator settings (measurement noise).
+        control_rate_hz: how often :meth:`step` is called [Hz].
+        left, right: initial footsteps (both in contact).
+        seed: seeds the measurement noise.
+        model: robot model name in ``models/``.
+    """
+
+    def __init__(
+        self,
+        robot: RobotConfig,
+        sim: SimulatorConfig,
+        control_rate_hz: float,
+        left: Footstep,
+        right: Footstep,
+        seed: int = 0,
+        model: str = "biped",
+    ) -> None:
+        self._robot = robot
+        self._mb = MultibodyRobot(model_path(model))
+        m = self._mb.mj_model
+        self._m, self._d = m, mujoco.MjData(m)
+        self._dt_phys = float(m.opt.timestep)
+        self._dt_ctrl = 1.0 / control_rate_hz
+        self._n_sub = max(1, round(self._dt_ctrl / self._dt_phys))
+        self._dt_ctrl = self._n_sub * self._dt_phys
+        self._wbc_every = max(1, round(1.0 / (WBC_RATE_HZ * self._dt_phys)))
+        self._w = math.sqrt(9.81 / robot.com_height_m)
+        self._noise = sim.cp_noise_std_m
+        self._rng = random.Random(seed)
+        self._sole_site = {s: m.site(n).id for s, n in SOLES.items()}
+        self._touch = {s: m.sensor(n).adr[0] for s, n in TOUCH_SENSORS.items()}
+        self._torso = m.body(TORSO_BODY).id
+        pm = self._mb.pin_model
+        self._act = np.array([m.actuator(pm.names[j]).id for j in range(2, pm.njoints)])
+        self._sole_geoms = {m.geom(n).id for n in SOLES.values()}
+        self._floor = m.geom("floor").id
+        self._place(left, right)
+        tau_max = np.array([m.actuator_ctrlrange[a, 1] for a in self._act])
+        q0 = self._mb.pin_q(self._d.qpos)
+        self._wbc = Tsid(
+            self._mb,
+            (SOLES["left"], SOLES["right"]),
+            (0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m),
+            PELVIS_FRAME,
+            q0,
+            tau_max,
+        )
+        self._pelvis_z0 = float(self._d.qpos[2])
+        self._feet: dict[FootSide, Footstep] = {"left": left, "right": right}
+        self._stance: dict[FootSide, bool] = {"left": True, "right": True}
+        self._swing: SwingTrajectory | None = None
+        self._swing_side: FootSide | None = None
+        self._swing_target: Footstep | None = None
+        self._liftoff_t = 0.0
+        self._commanded = False
+        self._early_clipped = False
+        self._cop: Vec2 = self._support_centre()
+        self._push: tuple[float, float, float, float] | None = None
+        self._fell = False
+        self._fall_reason: str | None = None
+        self._tau = np.zeros(len(self._act))
+        self._tick = 0
+        self.wbc_solve_s: list[float] = []
+        self.wbc_failures = 0
+
+    def _place(self, left: Footstep, right: Footstep) -> None:
+        """The initial pose: knees bent, soles on the ground at the initial footsteps."""
+        m, d = self._m, self._d
+        qpos = m.qpos0.copy()
+        a = INITIAL_KNEE_HALF_BEND_RAD
+        for s in "lr":
+            qpos[m.joint(f"{s}_hip_pitch").qposadr[0]] = -a
+            qpos[m.joint(f"{s}_knee").qposadr[0]] = 2 * a
+            qpos[m.joint(f"{s}_ankle_pitch").qposadr[0]] = -a
+        d.qpos[:] = qpos
+        mujoco.mj_forward(m, d)
+        mid_sole = 0.5 * (
+            d.site_xpos[self._sole_site["left"]] + d.site_xpos[self._sole_site["right"]]
+        )
+        mid_feet = 0.5 * (np.array(left.pos_world) + np.array(right.pos_world))
+        heading = 0.5 * (left.heading_rad + right.heading_rad)
+        qpos[0:2] += mid_feet - mid_sole[:2]
+        qpos[2] -= mid_sole[2]
+        qpos[3:7] = (math.cos(0.5 * heading), 0.0, 0.0, math.sin(0.5 * heading))
+        d.qpos[:] = qpos
+        d.qvel[:] = 0.0
+        mujoco.mj_forward(m, d)
+
+    # -- SimulatorBackend -------------------------------------------------------------
+    @property
+    def control_period_s(self) -> float:
+        return self._dt_ctrl
+
+    @property
+    def fell(self) -> bool:
+        return self._fell
+
+    @property
+    def fall_reason(self) -> str | None:
+        return self._fall_reason
+
+    @property
+    def true_cp_world(self) -> Vec2:
+        d = self._d
+        mujoco.mj_subtreeVel(self._m, d)
+        c, v = d.subtree_com[0], d.subtree_linvel[0]
+        return (float(c[0] + v[0] / self._w), float(c[1] + v[1] / self._w))
+
+    @property
+    def cop_world(self) -> Vec2:
+        return self._cop
+
+    @property
+    def push_force_world_n(self) -> Vec2:
+        p = self._push
+        if p is None or not (p[2] - 1e-9 <= self._d.time < p[3] - 1e-9):
+            return (0.0, 0.0)
+        return (p[0], p[1])
+
+    @property
+    def data(self) -> mujoco.MjData:
+        return self._d
+
+    @property
+    def model(self) -> mujoco.MjModel:
+        return self._m
+
+    def measure(self) -> Measurement:
+        d = self._d
+        st = com_state(self._mb, d.qpos, d.qvel)
+        cp = st.capture_point(self._w)
+        cpx, cpy = float(cp[0]), float(cp[1])
+        if self._noise > 0.0:
+            cpx += self._rng.gauss(0.0, self._noise)
+            cpy += self._rng.gauss(0.0, self._noise)
+        return Measurement(
+            t_s=float(d.time),
+            cp_world=(cpx, cpy),
+            com_world=(float(st.pos_world[0]), float(st.pos_world[1])),
+            com_vel_world=(float(st.vel_world[0]), float(st.vel_world[1])),
+            left=self._foot_state("left"),
+            right=self._foot_state("right"),
+        )
+
+    def _foot_state(self, side: FootSide) -> FootState:
+        sid = self._sole_site[side]
+        pos = self._d.site_xpos[sid]
+        yaw = yaw_of(self._d.site_xmat[sid].reshape(3, 3))
+        return FootState((float(pos[0]), float(pos[1])), yaw, self._stance[side])
+
+    def apply_push(self, force_world_n: Vec2, duration_s: float) -> None:
+        t = float(self._d.time)
+        self._push = (float(force_world_n[0]), float(force_world_n[1]), t, t + duration_s)
+
+    def step(self, command: Command) -> list[TouchdownEvent]:
+        events: list[TouchdownEvent] = []
+        if self._fell:
+            self._advance_fallen()
+            return events
+        d = self._d
+        t = float(d.time)
+        if command.liftoff is not None and self._swing is None:
+            self._lift(command.liftoff, t)
+        if self._swing is not None and command.swing_target is not None:
+            target, _ = clip_to_reach(
+                self._robot.reach,
+                self._feet[other_side(self._swing_side)],
+                command.swing_target.pos_world,
+            )
+            self._swing_target = command.swing_target.moved_to(target)
+            if not self._commanded:
+                self._swing.set_target(t, np.array(target))
+        if self._swing is not None and command.touchdown and not self._commanded:
+            elapsed = t - self._liftoff_t
+            delay = max(command.touchdown_in_s, self._robot.touchdown_latency_s)
+            self._early_clipped = elapsed + delay < self._robot.min_swing_s
+            delay = max(delay, self._robot.min_swing_s - elapsed)
+            self._swing.set_target(t, np.array(self._swing_target.pos_world))
+            self._swing.touch_down(t, delay)
+            self._commanded = True
+        self._cop = self._clip_cop(command.cop_world)
+        for _ in range(self._n_sub):
+            if self._swing is not None:
+                elapsed = float(d.time) - self._liftoff_t
+                if not self._commanded and elapsed >= self._robot.max_swing_s:
+                    self._swing.touch_down(float(d.time), 0.0)
+                    self._commanded = True
+            if self._tick % self._wbc_every == 0:
+                self._control()
+            self._tick += 1
+            self._apply_push_force()
+            mujoco.mj_step(self._m, d)
+            ev = self._detect_touchdown()
+            if ev is not None:
+                events.append(ev)
+            if self._check_fall():
+                break
+        return events
+
+    # -- internals ------------------------------------------------------------------------
+    def _lift(self, side: FootSide, t: float) -> None:
+        self._stance[side] = False
+        self._swing_side = side
+        start = self._d.site_xpos[self._sole_site[side]].copy()
+        nominal = self._feet[other_side(side)].stance_s
+        self._swing = SwingTrajectory(t, start, nominal)
+        self._liftoff_t = t
+        self._commanded = False
+        self._swing_target = None
+
+    def _support_centre(self) -> Vec2:
+        feet = [self._foot_state(s).pos_world for s in ("left", "right") if self._stance[s]]
+        return (
+            float(np.mean([f[0] for f in feet])),
+            float(np.mean([f[1] for f in feet])),
+        )
+
+    def _clip_cop(self, cop: Vec2) -> Vec2:
+        """Into the stance sole (single support) or the hull of both (double support)."""
+        from mpc.geometry.polygon import polygon_union_hull
+        from mpc.geometry.regions import foot_polygon_world
+
+        polys = [
+            foot_polygon_world(self._robot, fs.pos_world, fs.heading_rad)
+            for s in ("left", "right")
+            if self._stance[s]
+            for fs in [self._foot_state(s)]
+        ]
+        return polygon_union_hull(polys).closest_point(cop)
+
+    def _control(self) -> None:
+        d, mb = self._d, self._mb
+        q = mb.pin_q(d.qpos)
+        v = mb.pin_v(d.qpos, d.qvel)
+        stance_names = {SOLES[s]: self._stance[s] for s in ("left", "right")}
+        yaws = [self._foot_state(s).heading_rad for s in ("left", "right") if self._stance[s]]
+        targets = TsidTargets(
+            cop_world=np.array(self._cop),
+            com_height_m=self._robot.com_height_m,
+            torso_yaw_rad=float(np.mean(yaws)),
+            stance=stance_names,
+        )
+        if self._swing is not None:
+            name = SOLES[self._swing_side]
+            p, vel, acc = self._swing.reference(float(d.time))
+            targets.swing_pos[name], targets.swing_vel[name], targets.swing_acc[name] = p, vel, acc
+            heading = (
+                self._swing_target.heading_rad
+                if self._swing_target is not None
+                else self._feet[self._swing_side].heading_rad
+            )
+            targets.swing_yaw_rad[name] = heading
+        try:
+            res = self._wbc.solve(q, v, targets)
+            self._tau = res.tau
+            self.wbc_solve_s.append(res.solve_time_s)
+        except SolverError:
+            self.wbc_failures += 1  # keep the last torques for this tick
+        d.ctrl[self._act] = self._tau
+
+    def _apply_push_force(self) -> None:
+        fx, fy = self.push_force_world_n
+        self._d.xfrc_applied[self._torso, 0] = fx
+        self._d.xfrc_applied[self._torso, 1] = fy
+
+    def _detect_touchdown(self) -> TouchdownEvent | None:
+        side = self._swing_side
+        if self._swing is None or side is None or not self._commanded:
+            return None
+        if self._d.sensordata[self._touch[side]] < CONTACT_FORCE_N:
+            return None
+        t = float(self._d.time)
+        fs = self._foot_state(side)
+        target = self._swing_target or self._feet[side]
+        # Landed where the sole is, with the commanded heading (the swing task holds it; a
+        # few mrad of measured yaw must not steer the pattern).
+        landed = target.moved_to(fs.pos_world)
+        self._feet[side] = landed
+        self._stance[side] = True
+        swing_s = t - self._liftoff_t
+        self._swing, self._swing_side, self._commanded = None, None, False
+        early = self._early_clipped
+        self._early_clipped = False
+        if not landed.is_stop:
+            self._lift(other_side(side), t)  # single support on the new foot at once
+        st = com_state(self._mb, self._d.qpos, self._d.qvel)
+        cp = st.capture_point(self._w)
+        return TouchdownEvent(
+            t_s=t,
+            side=side,
+            footstep=landed,
+            commanded_world=target.pos_world,
+            cp_world=(float(cp[0]), float(cp[1])),
+            swing_duration_s=swing_s,
+            reach_clipped=False,
+            early_clipped=early,
+        )
+
+    def _check_fall(self) -> bool:
+        d = self._d
+        if d.qpos[2] < FALL_HEIGHT_FRACTION * self._pelvis_z0:
+            self._fell = True
+            self._fall_reason = (
+                f"pelvis at {d.qpos[2]:.3f} m, below {FALL_HEIGHT_FRACTION:.0%} of its "
+                f"initial height, at t={d.time:.3f} s"
+            )
+            return True
+        for i in range(d.ncon):
+            con = d.contact[i]
+            g1, g2 = int(con.geom1), int(con.geom2)
+            other = g2 if g1 == self._floor else g1 if g2 == self._floor else None
+            if other is not None and other not in self._sole_geoms:
+                name = mujoco.mj_id2name(self._m, mujoco.mjtObj.mjOBJ_GEOM, other)
+                self._fell = True
+                self._fall_reason = f"{name} touched the floor at t={d.time:.3f} s"
+                return True
+        if not np.all(np.isfinite(d.qpos)):
+            self._fell = True
+            self._fall_reason = f"simulation diverged at t={d.time:.3f} s"
+            return True
+        return False
+
+    def _advance_fallen(self) -> None:
+        self._d.time += self._dt_ctrl

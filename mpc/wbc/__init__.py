@@ -1,0 +1,1 @@
+"""Whole-body control: turning the walking controller's plan into joint torques."""

@@ -1,0 +1,161 @@
+"""Swing-foot trajectory: quintic segments re-planned from the desired state.
+
+Horizontal: a quintic from the current desired position, velocity and acceleration to
+the target at the landing time, re-planned whenever the target or the landing time
+moves (re-planning a quintic from its own state with unchanged end conditions reproduces
+it, so updates are smooth). Vertical: up to the clearance by ``rise_fraction`` of the
+nominal swing, held there, and down to the ground when touchdown is commanded, arriving at
+the commanded contact time with a small downward speed so contact is made for sure.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+# Shortest time a quintic segment is planned over (a faster move is not asked of a leg). [s]
+MIN_SEGMENT_S = 0.03
+
+
+def quintic(p0, v0, a0, p1, v1, a1, duration_s: float):
+    """Coefficients ``c[k]`` (``p(t) = sum c_k t^k``) of a quintic matching both ends."""
+    T = max(duration_s, 1e-6)
+    p0, v0, a0, p1, v1, a1 = (np.asarray(x, dtype=float) for x in (p0, v0, a0, p1, v1, a1))
+    c0, c1, c2 = p0, v0, 0.5 * a0
+    h = p1 - p0 - v0 * T - 0.5 * a0 * T**2
+    dv = v1 - v0 - a0 * T
+    da = a1 - a0
+    c3 = (10 * h - 4 * dv * T + 0.5 * da * T**2) / T**3
+    c4 = (-15 * h + 7 * dv * T - da * T**2) / T**4
+    c5 = (6 * h - 3 * dv * T + 0.5 * da * T**2) / T**5
+    return np.array([c0, c1, c2, c3, c4, c5])
+
+
+def evaluate(c: np.ndarray, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Position, velocity and acceleration of a quintic at ``t``."""
+    t = float(t)
+    p = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))))
+    v = c[1] + t * (2 * c[2] + t * (3 * c[3] + t * (4 * c[4] + t * 5 * c[5])))
+    a = 2 * c[2] + t * (6 * c[3] + t * (12 * c[4] + t * 20 * c[5]))
+    return p, v, a
+
+
+@dataclass
+class SwingSettings:
+    clearance_m: float = 0.05  # foot height above the ground in mid-swing [m]
+    rise_fraction: float = 0.35  # of the nominal swing spent rising [-]
+    hover_m: float = 0.015  # height held from ``hover_fraction`` on, ready to land [m]
+    hover_fraction: float = 0.85  # of the nominal swing [-]
+    landing_speed_mps: float = 0.15  # downward speed at the planned contact [m/s]
+
+
+class SwingTrajectory:
+    """Desired sole position (3,) [m, world] of one swing, updated as the plan moves."""
+
+    def __init__(
+        self,
+        t0_s: float,
+        start_world: np.ndarray,
+        nominal_s: float,
+        settings: SwingSettings | None = None,
+    ) -> None:
+        self.s = settings or SwingSettings()
+        self._t0 = t0_s
+        self._nominal = nominal_s
+        self._pos = np.array(start_world, dtype=float)
+        self._vel = np.zeros(3)
+        self._acc = np.zeros(3)
+        self._ground_z = float(start_world[2])
+        self._t = t0_s
+        self._land_t = t0_s + nominal_s
+        self._descending = False
+        self._lowering = False
+        self._target = self._pos[:2].copy()
+        self._xy = None
+        self._z = None
+        self._seg_t0 = t0_s
+        self._plan_z(t0_s)
+        self._plan_xy(t0_s)
+
+    @property
+    def landing_time_s(self) -> float:
+        return self._land_t
+
+    @property
+    def descending(self) -> bool:
+        return self._descending
+
+    def set_target(self, t_s: float, target_xy: np.ndarray) -> None:
+        """A (possibly new) landing point; re-plans the horizontal motion if it moved."""
+        target_xy = np.asarray(target_xy, dtype=float)
+        if np.allclose(target_xy, self._target, atol=1e-6):
+            return
+        self._sync(t_s)
+        self._target = target_xy.copy()
+        self._plan_xy(t_s)
+
+    def touch_down(self, t_s: float, contact_in_s: float) -> None:
+        """Start the descent now, to make contact ``contact_in_s`` from now."""
+        self._sync(t_s)
+        self._land_t = t_s + max(contact_in_s, MIN_SEGMENT_S)
+        self._descending = True
+        self._plan_z(t_s)
+        self._plan_xy(t_s)
+
+    def reference(self, t_s: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Desired position, velocity, acceleration at ``t_s``."""
+        self._sync(t_s)
+        return self._pos.copy(), self._vel.copy(), self._acc.copy()
+
+    # -- internals ----------------------------------------------------------------------
+    def _sync(self, t_s: float) -> None:
+        """Advance the desired state to ``t_s`` along the current segments."""
+        self._t = t_s
+        txy = min(t_s, self._land_xy_t) - self._xy_t0
+        p, v, a = evaluate(self._xy, max(txy, 0.0))
+        if t_s > self._land_xy_t:
+            v, a = np.zeros(2), np.zeros(2)
+        self._pos[:2], self._vel[:2], self._acc[:2] = p, v, a
+        tz = t_s - self._z_t0
+        if tz <= self._z_T:
+            pz, vz, az = evaluate(self._z, tz)
+        elif not self._descending and not self._lowering:
+            # Risen: go down to the hover height, ready for an early or late touchdown.
+            self._lowering = True
+            self._plan_z(self._z_t0 + self._z_T)
+            self._sync(t_s)
+            return
+        else:  # past the segment's end: hold (hover) or keep moving down slowly (descent)
+            pz, _, _ = evaluate(self._z, self._z_T)
+            vz = -self.s.landing_speed_mps if self._descending else 0.0
+            pz = pz + vz * (tz - self._z_T)
+            az = 0.0
+        self._pos[2], self._vel[2], self._acc[2] = float(pz), float(vz), float(az)
+
+    def _plan_xy(self, t_s: float) -> None:
+        end = max(self._land_t, t_s + MIN_SEGMENT_S)
+        self._xy_t0, self._land_xy_t = t_s, end
+        self._xy = quintic(
+            self._pos[:2],
+            self._vel[:2],
+            self._acc[:2],
+            self._target,
+            np.zeros(2),
+            np.zeros(2),
+            end - t_s,
+        )
+
+    def _plan_z(self, t_s: float) -> None:
+        s = self.s
+        if self._descending:
+            T = max(self._land_t - t_s, MIN_SEGMENT_S)
+            goal, vgoal = self._ground_z, -s.landing_speed_mps
+        elif self._lowering:
+            T = max(self._t0 + s.hover_fraction * self._nominal - t_s, MIN_SEGMENT_S)
+            goal, vgoal = self._ground_z + s.hover_m, 0.0
+        else:
+            T = max(self._t0 + s.rise_fraction * self._nominal - t_s, MIN_SEGMENT_S)
+            goal, vgoal = self._ground_z + s.clearance_m, 0.0
+        self._z_t0, self._z_T = t_s, T
+        self._z = quintic(self._pos[2], self._vel[2], self._acc[2], goal, vgoal, 0.0, T)

@@ -1,0 +1,112 @@
+"""The biped model: MuJoCo and pinocchio read the same file and agree."""
+
+import mujoco
+import numpy as np
+import pytest
+
+from mpc.errors import MpcError
+from mpc.multibody import MultibodyRobot, com_state, model_path
+
+SEED = 7
+N_STATES = 20
+
+
+@pytest.fixture(scope="module")
+def robot():
+    return MultibodyRobot(model_path("biped"))
+
+
+def random_state(robot, rng):
+    """A random configuration within joint limits, a rotated base and random velocities."""
+    m = robot.mj_model
+    qpos = m.qpos0.copy()
+    qpos[0:3] = rng.uniform(-1, 1, 3)
+    quat = rng.normal(size=4)
+    qpos[3:7] = quat / np.linalg.norm(quat)
+    for j in range(1, m.njnt):
+        lo, hi = m.jnt_range[j]
+        qpos[m.jnt_qposadr[j]] = rng.uniform(lo, hi)
+    qvel = rng.normal(size=m.nv)
+    return qpos, qvel
+
+
+def test_model_has_the_required_structure(robot):
+    m = robot.mj_model
+    assert m.nu == 12 and len(robot.joint_names) == 12
+    for side in ("l", "r"):
+        for j in ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"):
+            name = f"{side}_{j}"
+            assert name in robot.joint_names
+            act = m.actuator(name)
+            assert act.ctrlrange[1] > 0  # torque-limited motor
+    for sensor in ("imu_gyro", "imu_accel", "imu_quat", "l_touch", "r_touch"):
+        assert m.sensor(sensor).id >= 0
+
+
+def test_total_mass_agrees(robot):
+    assert robot.total_mass_kg == pytest.approx(float(np.sum(robot.mj_model.body_mass)))
+    assert robot.total_mass_kg == pytest.approx(60.0)
+
+
+def test_com_and_foot_frames_agree_at_random_states(robot):
+    rng = np.random.default_rng(SEED)
+    m = robot.mj_model
+    d = mujoco.MjData(m)
+    for _ in range(N_STATES):
+        qpos, qvel = random_state(robot, rng)
+        d.qpos[:], d.qvel[:] = qpos, qvel
+        mujoco.mj_forward(m, d)
+        state = com_state(robot, qpos, qvel)
+        np.testing.assert_allclose(state.pos_world, d.subtree_com[0], atol=1e-9)
+        q = robot.pin_q(qpos)
+        for site in ("l_sole", "r_sole", "imu"):
+            pose = robot.frame_pose(q, site)
+            sid = m.site(site).id
+            np.testing.assert_allclose(pose.translation, d.site_xpos[sid], atol=1e-9)
+            np.testing.assert_allclose(pose.rotation, d.site_xmat[sid].reshape(3, 3), atol=1e-9)
+
+
+def test_com_velocity_from_joint_state_matches_mujoco_on_a_rotating_base(robot):
+    """pinocchio's CoM velocity from the measured joints equals MuJoCo's own (the base's
+    linear velocity has to go from the world frame to the base frame on the way)."""
+    rng = np.random.default_rng(SEED + 1)
+    m = robot.mj_model
+    d = mujoco.MjData(m)
+    for _ in range(N_STATES):
+        qpos, qvel = random_state(robot, rng)
+        d.qpos[:], d.qvel[:] = qpos, qvel
+        mujoco.mj_forward(m, d)
+        mujoco.mj_subtreeVel(m, d)
+        state = com_state(robot, qpos, qvel)
+        np.testing.assert_allclose(state.vel_world, d.subtree_linvel[0], atol=1e-9)
+
+
+def test_com_velocity_matches_finite_differences(robot):
+    """Independent check: integrate the state a little in MuJoCo and difference the CoM."""
+    rng = np.random.default_rng(SEED + 2)
+    m = robot.mj_model
+    d = mujoco.MjData(m)
+    qpos, qvel = random_state(robot, rng)
+    h = 1e-6
+    com = []
+    for sign in (-1.0, 1.0):
+        q = qpos.copy()
+        mujoco.mj_integratePos(m, q, qvel, sign * h)
+        d.qpos[:] = q
+        mujoco.mj_forward(m, d)
+        com.append(d.subtree_com[0].copy())
+    fd = (com[1] - com[0]) / (2 * h)
+    np.testing.assert_allclose(com_state(robot, qpos, qvel).vel_world, fd, atol=1e-6)
+
+
+def test_standing_pose_puts_the_soles_on_the_floor(robot):
+    m = robot.mj_model
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    for site in ("l_sole", "r_sole"):
+        assert d.site_xpos[m.site(site).id][2] == pytest.approx(0.0, abs=1e-9)
+
+
+def test_unknown_model_names_the_options():
+    with pytest.raises(MpcError, match="available: biped"):
+        model_path("humanoid")
