@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import copy
 import math
 import time
 from collections.abc import Callable
@@ -106,7 +107,17 @@ def make_backend(
 
 
 def build_simulation(scenario: Scenario) -> Simulation:
-    """Controller and backend for a validated scenario, the robot standing at the origin."""
+    """Controller and backend for a validated scenario, the robot standing at the origin.
+
+    In MuJoCo the robot's body parameters (mass, CoM height, leg length, sole size, least
+    touchdown latency) are read from the model and replace the scenario's.
+    """
+    if scenario.simulator.backend == "mujoco":
+        from mpc.sim.mujoco_sim import model_robot
+
+        scenario = copy.deepcopy(scenario)
+        scenario.robot = model_robot(scenario.robot)
+        scenario.validate()
     planner = FootstepPlanner(scenario.gait, command_source(scenario.gait, START_POSE.pos_world))
     left, right = initial_feet(planner, START_POSE, scenario.gait.swing_period_s)
     controller = WalkingController(scenario, planner, left, right)

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import math
 import random
+from dataclasses import replace
 
 import mujoco
 import numpy as np
@@ -41,6 +42,56 @@ CONTACT_FORCE_N = 5.0
 FALL_HEIGHT_FRACTION = 0.6
 # Whole-body control rate (a divisor of the physics rate). [Hz]
 WBC_RATE_HZ = 500.0
+
+
+# Least time from a touchdown command to contact: the sole's descent from its hover height
+# (the controller compensates it as touchdown latency). [s]
+DESCENT_S = 0.04
+
+
+def model_robot(robot: RobotConfig, model: str = "biped") -> RobotConfig:
+    """``robot`` with its body read from the model: mass, CoM height of the initial stance
+    (the height the WBC holds), effective leg length (sole to CoM with straight legs), sole
+    size, and the descent time as least touchdown latency. Reach and swing limits stay."""
+    mb = MultibodyRobot(model_path(model))
+    m = mb.mj_model
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    straight = float(d.subtree_com[0][2] - d.site_xpos[m.site(SOLES["left"]).id][2])
+    d.qpos[:] = standing_qpos(m, None, None)
+    mujoco.mj_forward(m, d)
+    sole = m.geom(SOLES["left"]).size
+    return replace(
+        robot,
+        mass_kg=mb.total_mass_kg,
+        com_height_m=float(d.subtree_com[0][2]),
+        leg_length_m=straight,
+        foot_length_m=2.0 * float(sole[0]),
+        foot_width_m=2.0 * float(sole[1]),
+        touchdown_latency_s=max(robot.touchdown_latency_s, DESCENT_S),
+    )
+
+
+def standing_qpos(m: mujoco.MjModel, left: Footstep | None, right: Footstep | None) -> np.ndarray:
+    """The initial pose: knees bent, soles flat on the ground (at the footsteps if given)."""
+    d = mujoco.MjData(m)
+    qpos = m.qpos0.copy()
+    a = INITIAL_KNEE_HALF_BEND_RAD
+    for s in "lr":
+        qpos[m.joint(f"{s}_hip_pitch").qposadr[0]] = -a
+        qpos[m.joint(f"{s}_knee").qposadr[0]] = 2 * a
+        qpos[m.joint(f"{s}_ankle_pitch").qposadr[0]] = -a
+    d.qpos[:] = qpos
+    mujoco.mj_forward(m, d)
+    ls, rs = (d.site_xpos[m.site(SOLES[side]).id] for side in ("left", "right"))
+    mid_sole = 0.5 * (ls + rs)
+    if left is not None and right is not None:
+        mid_feet = 0.5 * (np.array(left.pos_world) + np.array(right.pos_world))
+        heading = 0.5 * (left.heading_rad + right.heading_rad)
+        qpos[0:2] += mid_feet - mid_sole[:2]
+        qpos[3:7] = (math.cos(0.5 * heading), 0.0, 0.0, math.sin(0.5 * heading))
+    qpos[2] -= mid_sole[2]
+    return qpos
 
 
 def yaw_of(rot: np.ndarray) -> float:
@@ -120,27 +171,9 @@ class MujocoSimulator(SimulatorBackend):
         self.wbc_failures = 0
 
     def _place(self, left: Footstep, right: Footstep) -> None:
-        """The initial pose: knees bent, soles on the ground at the initial footsteps."""
-        m, d = self._m, self._d
-        qpos = m.qpos0.copy()
-        a = INITIAL_KNEE_HALF_BEND_RAD
-        for s in "lr":
-            qpos[m.joint(f"{s}_hip_pitch").qposadr[0]] = -a
-            qpos[m.joint(f"{s}_knee").qposadr[0]] = 2 * a
-            qpos[m.joint(f"{s}_ankle_pitch").qposadr[0]] = -a
-        d.qpos[:] = qpos
-        mujoco.mj_forward(m, d)
-        mid_sole = 0.5 * (
-            d.site_xpos[self._sole_site["left"]] + d.site_xpos[self._sole_site["right"]]
-        )
-        mid_feet = 0.5 * (np.array(left.pos_world) + np.array(right.pos_world))
-        heading = 0.5 * (left.heading_rad + right.heading_rad)
-        qpos[0:2] += mid_feet - mid_sole[:2]
-        qpos[2] -= mid_sole[2]
-        qpos[3:7] = (math.cos(0.5 * heading), 0.0, 0.0, math.sin(0.5 * heading))
-        d.qpos[:] = qpos
-        d.qvel[:] = 0.0
-        mujoco.mj_forward(m, d)
+        self._d.qpos[:] = standing_qpos(self._m, left, right)
+        self._d.qvel[:] = 0.0
+        mujoco.mj_forward(self._m, self._d)
 
     # -- SimulatorBackend -------------------------------------------------------------
     @property

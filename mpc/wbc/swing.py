@@ -48,6 +48,9 @@ class SwingSettings:
     hover_m: float = 0.015  # height held from ``hover_fraction`` on, ready to land [m]
     hover_fraction: float = 0.85  # of the nominal swing [-]
     landing_speed_mps: float = 0.15  # downward speed at the planned contact [m/s]
+    # The sole reaches its target above ground by this fraction of the nominal swing (or
+    # the landing time, if sooner), so an early touchdown lands close to it. [-]
+    arrive_fraction: float = 0.7
 
 
 class SwingTrajectory:
@@ -134,7 +137,8 @@ class SwingTrajectory:
         self._pos[2], self._vel[2], self._acc[2] = float(pz), float(vz), float(az)
 
     def _plan_xy(self, t_s: float) -> None:
-        end = max(self._land_t, t_s + MIN_SEGMENT_S)
+        arrive = min(self._land_t, self._t0 + self.s.arrive_fraction * self._nominal)
+        end = max(arrive, t_s + MIN_SEGMENT_S)
         self._xy_t0, self._land_xy_t = t_s, end
         self._xy = quintic(
             self._pos[:2],

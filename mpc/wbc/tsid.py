@@ -49,8 +49,8 @@ class TsidGains:
     posture_kp: float = 60.0
     posture_kd: float = 12.0
     contact_kd: float = 20.0  # stance sole velocity damping [1/s]
-    w_com: float = 1000.0
-    w_torso: float = 10.0
+    w_com: float = 10000.0
+    w_torso: float = 1.0
     w_swing: float = 100.0
     w_posture: float = 0.3
     w_force: float = 1e-5
@@ -248,6 +248,7 @@ class Tsid:
         a, f = x[:nv], x[nv:]
         self.com_acc_error = Jcom @ a + com_drift - acc_com  # task residual (3,) [m/s^2]
         tau = M[6:] @ a + h[6:] - Jc_all.T[6:] @ f
+        self.last_forces = f.reshape(-1, 3)
         return TsidResult(
             np.clip(tau, -self.tau_max, self.tau_max), f.reshape(-1, 3), self.last_solve_s
         )
@@ -278,6 +279,8 @@ class Tsid:
         else:
             self._solver.update(q=c, l=lo, u=hi, Px=Px, Ax=Ax)
         res = self._solver.solve()
+        self.last_iter = int(res.info.iter)
+        self.last_status = str(res.info.status)
         self.last_solve_s = float(res.info.solve_time + res.info.setup_time)
         x = res.x
         if x is None or not np.all(np.isfinite(x)):
