@@ -12,7 +12,7 @@ from __future__ import annotations
 import argparse
 
 from mpc.config.loader import load_scenario
-from mpc.footstep_mpc.solvers import SOLVERS
+from mpc.qp.solvers import SOLVERS
 from mpc.run.runner import run_scenario
 
 

@@ -1,6 +1,9 @@
-"""Real-time factor of the closed loop (controller + LIPM simulator) on a scenario.
+"""Real-time factor of the closed loop (controller + simulator) on a scenario.
 
     python benchmarks/realtime_factor.py [SCENARIO] [--repeats N] [--timing mechanical|clock]
+                                         [--sim lipm|mujoco]
+
+With ``--sim mujoco`` the loop is physics, whole-body control and the MPC.
 
 Runs the scenario N times (the loop only: no plots or file writing, as in
 ``summary.json``'s ``realtime_factor``) and prints the median and p99 of the real-time
@@ -43,8 +46,11 @@ def main() -> None:
     parser.add_argument("scenario", nargs="?", default=DEFAULT_SCENARIO)
     parser.add_argument("--repeats", type=int, default=20)
     parser.add_argument("--timing", choices=("mechanical", "clock"))
+    parser.add_argument("--sim", choices=("lipm", "mujoco"))
     args = parser.parse_args()
     overrides = [f"controller.timing={args.timing}"] if args.timing else []
+    if args.sim:
+        overrides.append(f"simulator.backend={args.sim}")
     scenario = load_scenario(args.scenario, overrides)
     run_scenario(scenario)  # warm up imports and caches
     factors, tick_us = [], []

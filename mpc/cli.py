@@ -1,4 +1,4 @@
-"""The ``mpc`` command line: run, show, plot and list scenarios.
+"""The ``mpc`` command line: run, sweep, show, plot, list and view scenarios.
 
 Invalid input (a bad scenario file, field or flag) prints one message naming the file,
 the field and what is allowed, and exits with status 2, leaving no run directory.
@@ -18,6 +18,7 @@ from mpc.errors import ConfigError, MpcError
 EXIT_OK = 0
 EXIT_USAGE = 2
 DEFAULT_RUNS_DIR = Path("runs")
+VIDEO_FILE = "video.mp4"
 
 
 def _add_scenario_args(p: argparse.ArgumentParser) -> None:
@@ -49,7 +50,17 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--out", type=Path, help="run directory (default: runs/NAME-TIMING)")
     run.add_argument("--seed", type=int, help="seed for measurement noise")
     run.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
+    run.add_argument(
+        "--video",
+        action="store_true",
+        help="write video.mp4 with the plan drawn in the scene (MuJoCo; offscreen, MUJOCO_GL=egl)",
+    )
     _add_scenario_args(run)
+
+    view = sub.add_parser("view", help="watch a scenario in the interactive MuJoCo viewer")
+    view.add_argument("scenario", nargs="?", default=DEFAULT_SCENARIO)
+    view.add_argument("--timing", choices=TIMING_MODES, help="touchdown timing rule")
+    _add_scenario_args(view)
 
     show = sub.add_parser("show", help="print a scenario with every default filled in")
     show.add_argument("scenario", nargs="?", default=DEFAULT_SCENARIO)
@@ -104,9 +115,14 @@ def _cmd_run(args: argparse.Namespace) -> int:
     scenario = _load(args)
     out = args.out or DEFAULT_RUNS_DIR / f"{scenario.name}-{scenario.controller.timing}"
     bar = ProgressBar(scenario.duration_s, label=f"{scenario.name}", unit="s sim")
-    result = run_scenario(scenario, progress=bar.update)
+    if args.video:
+        result, video = _run_with_video(scenario, bar)
+    else:
+        result, video = run_scenario(scenario, progress=bar.update), None
     bar.close()
     write_run(result, out, plots=not args.no_plots)
+    if video is not None:
+        video.replace(out / VIDEO_FILE)
     verdict = f"FELL ({result.fall_reason})" if result.fell else "no fall"
     adjusted = sum(td.adjusted for td in result.touchdowns)
     print(
@@ -116,6 +132,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
         f"({result.realtime_factor:.0f}x real time)"
     )
     files = "summary.json, timeseries.csv, scenario.yaml" + ("" if args.no_plots else ", plots")
+    files += f", {VIDEO_FILE}" if video is not None else ""
     print(f"wrote {out}/ ({files})")
     return EXIT_OK
 
@@ -164,6 +181,39 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _run_with_video(scenario: Scenario, bar):
+    """Run with a video recorder; the MP4 goes to a temporary file first."""
+    import tempfile
+
+    from mpc.run.runner import build_simulation, run_simulation
+    from mpc.viz.video import VideoRecorder
+
+    if scenario.simulator.backend != "mujoco":
+        raise ConfigError(
+            "--video needs the MuJoCo simulator; add --sim mujoco",
+            source="--video",
+            field="simulator.backend",
+        )
+    sim = build_simulation(scenario)
+    tmp = Path(tempfile.mkdtemp(prefix="mpc-video-")) / VIDEO_FILE
+    recorder = VideoRecorder(tmp, sim)
+    try:
+        result = run_simulation(sim, progress=bar.update, observer=recorder)
+    finally:
+        recorder.close()
+    return result, tmp
+
+
+def _cmd_view(args: argparse.Namespace) -> int:
+    from mpc.viz.viewer import view_scenario
+
+    args.sim = "mujoco"
+    args.out = None
+    args.seed = None
+    view_scenario(_load(args))
+    return EXIT_OK
+
+
 def _positive_int(text: str) -> int:
     value = int(text)
     if value < 1:
@@ -200,6 +250,7 @@ COMMANDS = {
     "show": _cmd_show,
     "plot": _cmd_plot,
     "list": _cmd_list,
+    "view": _cmd_view,
 }
 
 

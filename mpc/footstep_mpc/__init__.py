@@ -3,7 +3,7 @@
 from mpc.footstep_mpc.chooser import MpcStepChooser, make_step_chooser
 from mpc.footstep_mpc.formulation import QpStructure, build_structure
 from mpc.footstep_mpc.mpc import FootstepMpc, MpcSolution
-from mpc.footstep_mpc.solvers import (
+from mpc.qp.solvers import (
     SOLVERS,
     DaqpSolver,
     OsqpSolver,

@@ -23,9 +23,9 @@ from mpc.control.step_adjuster import (
 )
 from mpc.errors import SolverError
 from mpc.footstep_mpc.mpc import FootstepMpc
-from mpc.footstep_mpc.solvers import QpSolver
 from mpc.geometry.keepout import keepouts_of
 from mpc.lipm.estimator import PushedCpRay
+from mpc.qp.solvers import QpSolver
 
 # Keep-outs closer than this to a pattern footstep constrain it. [m]
 NEAR_KEEPOUT_M = 0.6

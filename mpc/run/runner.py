@@ -129,9 +129,11 @@ def run_simulation(
     simulation: Simulation,
     progress: Callable[[float], None] | None = None,
     until_s: float | None = None,
+    observer: Callable[[float], None] | None = None,
 ) -> RunResult:
     """Close the loop for ``scenario.duration_s`` (or to ``until_s`` [s], leaving the
-    simulation there to inspect) or until the robot falls."""
+    simulation there to inspect) or until the robot falls. ``observer(t)`` is called after
+    every tick (e.g. a video recorder)."""
     scenario = simulation.scenario
     ctrl, sim = simulation.controller, simulation.backend
     dt = sim.control_period_s
@@ -166,6 +168,8 @@ def run_simulation(
         for event in sim.step(command):
             touchdowns.append(_touchdown_record(event, ctrl))
             ctrl.on_touchdown(event)
+        if observer is not None:
+            observer(t)
         if sim.fell:
             break
         if progress is not None and tick % PROGRESS_EVERY_TICKS == 0:
@@ -182,7 +186,7 @@ def run_simulation(
         sim_time_s=sim_time,
         wall_time_s=wall,
         initial_feet=simulation.feet,
-        extra=_chooser_stats(ctrl),
+        extra={**_chooser_stats(ctrl), **sim.stats()},
     )
 
 

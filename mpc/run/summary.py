@@ -14,6 +14,10 @@ from mpc.run.runner import RunResult
 WALL_CLOCK_FIELDS = ("wall_time_s", "realtime_factor", "mpc_solve_us", "qp_solver_time_us")
 
 
+# Figures a backend adds (MuJoCo: whole-body QP timing and failures, simulator warnings).
+BACKEND_STATS = ("pelvis_height_m", "wbc_qp_solve_us", "wbc_failures", "simulator_warnings")
+
+
 def _finite_or_none(v: float) -> float | None:
     return float(v) if math.isfinite(v) else None
 
@@ -62,6 +66,7 @@ def build_summary(result: RunResult) -> dict[str, Any]:
         "mpc_solve_us": result.extra.get("mpc_solve_us"),
         "qp_solver": result.extra.get("qp_solver"),
         "qp_solver_time_us": result.extra.get("qp_solver_time_us"),
+        **{k: result.extra[k] for k in BACKEND_STATS if k in result.extra},
         "pushes": [dataclasses.asdict(p) for p in result.pushes],
         "touchdowns": [dataclasses.asdict(td) for td in result.touchdowns],
     }

@@ -123,3 +123,7 @@ class SimulatorBackend(ABC):
     @abstractmethod
     def push_force_world_n(self) -> Vec2:
         """The push force acting now [N]."""
+
+    def stats(self) -> dict:
+        """Backend figures for ``summary.json`` (e.g. solver timing, simulator warnings)."""
+        return {}

@@ -22,7 +22,8 @@ import numpy as np
 from mpc.config.schema import RobotConfig, SimulatorConfig
 from mpc.errors import SolverError
 from mpc.geometry.frames import Vec2
-from mpc.geometry.regions import clip_to_reach
+from mpc.geometry.polygon import polygon_union_hull
+from mpc.geometry.regions import clip_to_reach, foot_polygon_world
 from mpc.multibody.model import MultibodyRobot, model_path
 from mpc.multibody.state import com_state
 from mpc.pattern.footstep import FootSide, Footstep, other_side
@@ -40,6 +41,8 @@ INITIAL_KNEE_HALF_BEND_RAD = 0.38
 CONTACT_FORCE_N = 5.0
 # Fallen: pelvis lower than this fraction of its initial height. [-]
 FALL_HEIGHT_FRACTION = 0.6
+# The commanded CoP is kept this far inside a sole's edges. [m]
+COP_MARGIN_M = 0.015
 # Whole-body control rate (a divisor of the physics rate). [Hz]
 WBC_RATE_HZ = 500.0
 
@@ -123,6 +126,11 @@ class MujocoSimulator(SimulatorBackend):
         model: str = "biped",
     ) -> None:
         self._robot = robot
+        self._cop_sole = replace(
+            robot,
+            foot_length_m=robot.foot_length_m - 2.0 * COP_MARGIN_M,
+            foot_width_m=robot.foot_width_m - 2.0 * COP_MARGIN_M,
+        )
         self._mb = MultibodyRobot(model_path(model))
         m = self._mb.mj_model
         self._m, self._d = m, mujoco.MjData(m)
@@ -168,6 +176,7 @@ class MujocoSimulator(SimulatorBackend):
         self._tau = np.zeros(len(self._act))
         self._tick = 0
         self.wbc_solve_s: list[float] = []
+        self.pelvis_min_m = self.pelvis_max_m = self._pelvis_z0
         self.wbc_failures = 0
 
     def _place(self, left: Footstep, right: Footstep) -> None:
@@ -286,6 +295,30 @@ class MujocoSimulator(SimulatorBackend):
                 break
         return events
 
+    def stats(self) -> dict:
+        us = np.asarray(self.wbc_solve_s) * 1e6
+        wbc = (
+            {"p50": float(np.percentile(us, 50)), "p99": float(np.percentile(us, 99))}
+            if us.size
+            else None
+        )
+        return {
+            "pelvis_height_m": {"min": self.pelvis_min_m, "max": self.pelvis_max_m},
+            "wbc_qp_solve_us": wbc,
+            "wbc_failures": self.wbc_failures,
+            "simulator_warnings": self.warnings(),
+        }
+
+    def warnings(self) -> dict[str, int]:
+        """MuJoCo's warning counters that fired (instability, contact overflow, ...)."""
+        out = {}
+        for name in dir(mujoco.mjtWarning):
+            if name.startswith("mjWARN_"):
+                n = int(self._d.warning[int(getattr(mujoco.mjtWarning, name))].number)
+                if n:
+                    out[name] = n
+        return out
+
     # -- internals ------------------------------------------------------------------------
     def _lift(self, side: FootSide, t: float) -> None:
         self._stance[side] = False
@@ -305,12 +338,11 @@ class MujocoSimulator(SimulatorBackend):
         )
 
     def _clip_cop(self, cop: Vec2) -> Vec2:
-        """Into the stance sole (single support) or the hull of both (double support)."""
-        from mpc.geometry.polygon import polygon_union_hull
-        from mpc.geometry.regions import foot_polygon_world
-
+        """Into the stance sole (single support) or the hull of both (double support), kept
+        ``COP_MARGIN_M`` inside the sole's edges: the CoP needs room to balance the
+        angular momentum of the swing leg, or the whole-body QP must give up the CoM."""
         polys = [
-            foot_polygon_world(self._robot, fs.pos_world, fs.heading_rad)
+            foot_polygon_world(self._cop_sole, fs.pos_world, fs.heading_rad)
             for s in ("left", "right")
             if self._stance[s]
             for fs in [self._foot_state(s)]
@@ -339,6 +371,7 @@ class MujocoSimulator(SimulatorBackend):
                 else self._feet[self._swing_side].heading_rad
             )
             targets.swing_yaw_rad[name] = heading
+            targets.landing[name] = self._swing.descending
         try:
             res = self._wbc.solve(q, v, targets)
             self._tau = res.tau
@@ -387,6 +420,9 @@ class MujocoSimulator(SimulatorBackend):
 
     def _check_fall(self) -> bool:
         d = self._d
+        z = float(d.qpos[2])
+        self.pelvis_min_m = min(self.pelvis_min_m, z)
+        self.pelvis_max_m = max(self.pelvis_max_m, z)
         if d.qpos[2] < FALL_HEIGHT_FRACTION * self._pelvis_z0:
             self._fell = True
             self._fall_reason = (

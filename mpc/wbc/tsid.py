@@ -23,15 +23,18 @@ import math
 from dataclasses import dataclass, field
 
 import numpy as np
-import osqp
 import pinocchio as pin
 from scipy import sparse
 
 from mpc.errors import SolverError
 from mpc.multibody.model import MultibodyRobot
+from mpc.qp.solvers import QpSolver, make_solver
 
 LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 INF = 1e20
+# DAQP solves this dense ~40-variable QP several times faster than OSQP, which must
+# refactorise every tick (measured: benchmarks/realtime_factor.py --sim mujoco).
+WBC_DEFAULT_SOLVER = "daqp"
 GRAVITY_MPS2 = 9.81
 
 
@@ -52,10 +55,13 @@ class TsidGains:
     w_com: float = 10000.0
     w_torso: float = 1.0
     w_swing: float = 100.0
+    # A sole coming down for a commanded touchdown outranks the CoM: landing is the
+    # recovery, and with the CoP at the sole's edge the two conflict.
+    w_swing_landing: float = 100.0
     w_posture: float = 0.3
     w_force: float = 1e-5
     friction: float = 0.7  # pyramid coefficient (inside the model's 1.0) [-]
-    min_normal_n: float = 0.0  # least normal force per stance corner [N]
+    min_normal_n: float = 15.0  # least normal force per stance corner (keeps soles flat) [N]
 
 
 @dataclass
@@ -70,6 +76,7 @@ class TsidTargets:
     swing_vel: dict[str, np.ndarray] = field(default_factory=dict)  # (3,) [m/s]
     swing_acc: dict[str, np.ndarray] = field(default_factory=dict)  # (3,) [m/s^2]
     swing_yaw_rad: dict[str, float] = field(default_factory=dict)
+    landing: dict[str, bool] = field(default_factory=dict)  # sole coming down to touch down
 
 
 @dataclass(frozen=True)
@@ -97,6 +104,7 @@ class Tsid:
         q_posture: np.ndarray,
         tau_max: np.ndarray,
         gains: TsidGains | None = None,
+        solver: QpSolver | None = None,
     ) -> None:
         self.robot = robot
         self.g = gains or TsidGains()
@@ -114,7 +122,8 @@ class Tsid:
         self.q_posture = np.asarray(q_posture, dtype=float)
         self.tau_max = np.asarray(tau_max, dtype=float)
         self._build_constraint_layout()
-        self._solver: osqp.OSQP | None = None
+        self._solver = solver or make_solver(WBC_DEFAULT_SOLVER)
+        self._is_setup = False
         self._P_mask = np.triu(np.ones((self.n, self.n), dtype=bool))
         self.last_solve_s = 0.0
         self.com_acc_error = np.zeros(3)
@@ -225,7 +234,8 @@ class Tsid:
                 a_lin = a_ff + g.swing_kp * (p_des - pos) + g.swing_kd * (v_des - vel[:3])
                 e_rot = pin.log3(_yaw_rotation(targets.swing_yaw_rad[name]) @ Rf.T)
                 a_ang = g.swing_kp * e_rot - g.swing_kd * vel[3:]
-                task(J, drift, np.concatenate([a_lin, a_ang]), g.w_swing)
+                w_sw = g.w_swing_landing if targets.landing.get(name, False) else g.w_swing
+                task(J, drift, np.concatenate([a_lin, a_ang]), w_sw)
 
         # Posture of the joints.
         dq = pin.difference(pm, q, self.q_posture)[6:]
@@ -245,6 +255,7 @@ class Tsid:
         hi[self.rows_tau] = self.tau_max - h[6:]
 
         x = self._qp(H, c, A, lo, hi)
+        self._qp_solution = x  # [a, f] (for tests)
         a, f = x[:nv], x[nv:]
         self.com_acc_error = Jcom @ a + com_drift - acc_com  # task residual (3,) [m/s^2]
         tau = M[6:] @ a + h[6:] - Jc_all.T[6:] @ f
@@ -256,33 +267,20 @@ class Tsid:
     def _qp(self, H, c, A, lo, hi) -> np.ndarray:
         Px = H.T[self._P_mask.T]  # column-major upper triangle
         Ax = A.T[self._A_mask.T]
-        if self._solver is None:
+        solver = self._solver
+        if not self._is_setup:
             P = sparse.csc_matrix(np.where(self._P_mask, 1.0, 0.0))
             P.data[:] = Px
             Am = sparse.csc_matrix(np.where(self._A_mask, 1.0, 0.0))
             Am.data[:] = Ax
-            self._solver = osqp.OSQP()
-            self._solver.setup(
-                P,
-                c,
-                Am,
-                lo,
-                hi,
-                verbose=False,
-                warm_starting=True,
-                polishing=False,
-                eps_abs=1e-5,
-                eps_rel=1e-5,
-                max_iter=400,
-                adaptive_rho=True,
-            )
+            solver.setup(P, c, Am, lo, hi)
+            self._is_setup = True
         else:
-            self._solver.update(q=c, l=lo, u=hi, Px=Px, Ax=Ax)
-        res = self._solver.solve()
-        self.last_iter = int(res.info.iter)
-        self.last_status = str(res.info.status)
-        self.last_solve_s = float(res.info.solve_time + res.info.setup_time)
-        x = res.x
-        if x is None or not np.all(np.isfinite(x)):
-            raise SolverError(f"whole-body QP not solved: {res.info.status}")
-        return x
+            solver.update(c, Px, Ax, lo, hi)
+        sol = solver.solve()
+        self.last_solve_s = sol.solve_time_s
+        self.last_iter = sol.iterations
+        self.last_status = sol.status
+        if not sol.ok or sol.x is None or not np.all(np.isfinite(sol.x)):
+            raise SolverError(f"whole-body QP not solved: {sol.status}")
+        return sol.x

@@ -96,7 +96,7 @@ def test_matches_independent_solver(t_s, dv, direction):
 
 def test_daqp_matches_osqp():
     pytest.importorskip("daqp")
-    from mpc.footstep_mpc.solvers import DaqpSolver
+    from mpc.qp.solvers import DaqpSolver
 
     sim = walk_until(pushed(0.6, 30.0), 2.62)
     mpc = sim.controller.chooser.mpc
@@ -176,7 +176,7 @@ def test_injected_failure_falls_back_and_keeps_walking():
 
 def test_solver_names_are_checked():
     from mpc.errors import ConfigError
-    from mpc.footstep_mpc.solvers import make_solver
+    from mpc.qp.solvers import make_solver
 
     with pytest.raises(ConfigError, match="available: osqp, daqp"):
         make_solver("gurobi")

@@ -1,4 +1,4 @@
-"""QP solvers behind one small interface: OSQP (default) and DAQP (optional).
+"""QP solvers behind one small interface: OSQP and DAQP.
 
 A solver is set up once with the problem's sparsity and then updated with new vectors
 and matrix values every tick. Solver exceptions are wrapped in
@@ -70,11 +70,18 @@ class OsqpSolver(QpSolver):
 
     name = "osqp"
 
-    def __init__(self) -> None:
+    def __init__(
+        self,
+        eps_abs: float = OSQP_EPS_ABS,
+        eps_rel: float = OSQP_EPS_REL,
+        max_iter: int = OSQP_MAX_ITER,
+    ) -> None:
         import osqp
 
         self._osqp = osqp
         self._solver = osqp.OSQP()
+        self._eps = (eps_abs, eps_rel)
+        self._max_iter = max_iter
 
     def setup(self, P_upper, q, A, l, u) -> None:
         try:
@@ -87,9 +94,9 @@ class OsqpSolver(QpSolver):
                 verbose=False,
                 warm_starting=True,
                 polishing=False,
-                eps_abs=OSQP_EPS_ABS,
-                eps_rel=OSQP_EPS_REL,
-                max_iter=OSQP_MAX_ITER,
+                eps_abs=self._eps[0],
+                eps_rel=self._eps[1],
+                max_iter=self._max_iter,
             )
         except Exception as err:  # OSQPException, ValueError: wrap, never leak
             raise SolverError(f"OSQP setup failed: {err}") from err

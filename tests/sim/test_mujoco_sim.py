@@ -1,0 +1,62 @@
+"""The MuJoCo backend: the same controller walks the multibody biped."""
+
+import math
+
+import numpy as np
+import pytest
+
+from mpc.config.loader import list_scenarios, load_scenario
+from mpc.run.runner import build_simulation, run_scenario, run_simulation
+
+MUJOCO = ["simulator.backend=mujoco"]
+# The pelvis stays within this band around its initial height while walking. [m]
+PELVIS_BAND_M = 0.06
+
+
+def test_measured_cp_is_pinocchio_on_the_joint_state_and_matches_mujoco():
+    sim = build_simulation(load_scenario("walk", [*MUJOCO, "pushes=[]"]))
+    run_simulation(sim, until_s=1.5)  # mid-stride, the base moving and turning slightly
+    meas = sim.backend.measure()
+    np.testing.assert_allclose(meas.cp_world, sim.backend.true_cp_world, atol=1e-9)
+
+
+def test_walks_30_steps_at_half_a_metre_per_second():
+    sc = load_scenario("walk", [*MUJOCO, "pushes=[]", "gait.stop_s=null", "duration_s=17.0"])
+    result = run_scenario(sc)
+    assert not result.fell, result.fall_reason
+    assert len(result.touchdowns) >= 30
+    first, last = result.touchdowns[2], result.touchdowns[-1]
+    speed = (last.actual_xy[0] - first.actual_xy[0]) / (last.t - first.t)
+    assert speed == pytest.approx(0.5, rel=0.1)
+    z0 = sim_pelvis_height(sc)
+    band = result.extra["pelvis_height_m"]
+    assert z0 - PELVIS_BAND_M <= band["min"] and band["max"] <= z0 + PELVIS_BAND_M
+    assert result.extra["simulator_warnings"] == {}
+    assert result.extra["wbc_failures"] == 0
+
+
+def sim_pelvis_height(sc) -> float:
+    return float(build_simulation(sc).backend.data.qpos[2])
+
+
+def test_turns_90_degrees_on_an_arc():
+    result = run_scenario(load_scenario("turn", MUJOCO))
+    assert not result.fell, result.fall_reason
+    assert result.touchdowns[-1].heading_rad == pytest.approx(math.pi / 2, abs=0.1)
+
+
+def test_stops_and_starts_again():
+    result = run_scenario(load_scenario("stop_and_go", MUJOCO))
+    assert not result.fell, result.fall_reason
+    times = [td.t for td in result.touchdowns]
+    gaps = np.diff(times)
+    assert np.max(gaps) > 1.5  # standing still between the two walks
+    pause = int(np.argmax(gaps))
+    assert len(times) - pause - 1 >= 6  # walked on after the stop
+
+
+@pytest.mark.parametrize("name", list_scenarios())
+def test_every_shipped_scenario_runs_without_nan_or_simulator_warnings(name):
+    result = run_scenario(load_scenario(name, MUJOCO))
+    assert result.extra["simulator_warnings"] == {}
+    assert np.all(np.isfinite(result.log.data[:, :13]))

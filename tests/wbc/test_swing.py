@@ -1,0 +1,71 @@
+"""Swing-foot trajectory: quintic boundary conditions, smooth re-planning, landing."""
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from mpc.wbc.swing import SwingSettings, SwingTrajectory, evaluate, quintic
+
+
+def test_quintic_meets_both_ends_and_its_derivatives_match_finite_differences():
+    c = quintic(0.1, -0.4, 2.0, 0.7, 0.3, -1.0, 0.35)
+    p, v, a = evaluate(c, 0.0)
+    assert (p, v, a) == pytest.approx((0.1, -0.4, 2.0))
+    p, v, a = evaluate(c, 0.35)
+    assert (p, v, a) == pytest.approx((0.7, 0.3, -1.0))
+    h = 1e-6
+    for t in (0.05, 0.2, 0.3):
+        fd_v = (evaluate(c, t + h)[0] - evaluate(c, t - h)[0]) / (2 * h)
+        fd_a = (evaluate(c, t + h)[1] - evaluate(c, t - h)[1]) / (2 * h)
+        assert evaluate(c, t)[1] == pytest.approx(fd_v, abs=1e-6)
+        assert evaluate(c, t)[2] == pytest.approx(fd_a, abs=1e-4)
+
+
+def test_replanning_to_the_same_target_changes_nothing():
+    a = SwingTrajectory(0.0, np.array([0.0, 0.1, 0.0]), 0.5)
+    b = SwingTrajectory(0.0, np.array([0.0, 0.1, 0.0]), 0.5)
+    a.set_target(0.0, np.array([0.3, 0.1]))
+    b.set_target(0.0, np.array([0.3, 0.1]))
+    for t in np.arange(0.0, 0.4, 0.01):
+        b.set_target(t, np.array([0.3, 0.1]))  # same target: no re-plan
+        np.testing.assert_allclose(a.reference(t)[0], b.reference(t)[0], atol=1e-12)
+
+
+def test_touchdown_lands_at_the_commanded_time_with_the_landing_speed():
+    s = SwingSettings()
+    traj = SwingTrajectory(0.0, np.array([0.0, 0.1, 0.0]), 0.5, s)
+    traj.set_target(0.0, np.array([0.25, 0.12]))
+    z_top = max(traj.reference(t)[0][2] for t in np.arange(0.0, 0.3, 0.01))
+    assert z_top == pytest.approx(s.clearance_m, abs=1e-3)
+    traj.touch_down(0.3, 0.06)  # an early touchdown
+    p, v, _ = traj.reference(0.36)
+    assert p[2] == pytest.approx(0.0, abs=1e-9)
+    assert v[2] == pytest.approx(-s.landing_speed_mps)
+    np.testing.assert_allclose(p[:2], (0.25, 0.12), atol=1e-9)
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    tx=st.floats(-0.4, 0.5),
+    ty=st.floats(-0.5, 0.5),
+    t_move=st.floats(0.0, 0.45),
+    t_down=st.floats(0.05, 0.8),
+    delay=st.floats(0.0, 0.2),
+)
+def test_no_nan_and_the_foot_never_goes_below_ground_before_touchdown(
+    tx, ty, t_move, t_down, delay
+):
+    traj = SwingTrajectory(0.0, np.array([0.0, 0.1, 0.0]), 0.5)
+    traj.set_target(0.0, np.array([0.2, 0.1]))
+    touched = False
+    for t in np.arange(0.0, 1.0, 0.005):
+        if not touched and t >= t_move:
+            traj.set_target(t, np.array([tx, ty]))
+        if not touched and t >= t_down:
+            traj.touch_down(t, delay)
+            touched = True
+        p, v, a = traj.reference(t)
+        assert np.all(np.isfinite(p)) and np.all(np.isfinite(v)) and np.all(np.isfinite(a))
+        if not touched:
+            assert p[2] >= -1e-9

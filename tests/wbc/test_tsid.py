@@ -1,0 +1,91 @@
+"""The whole-body QP: its solution obeys the multibody dynamics (checked with pinocchio's
+RNEA and finite-difference contact Jacobians, not the QP's own matrices), the friction
+pyramids and the contact constraints."""
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from mpc.multibody import MultibodyRobot, model_path
+from mpc.sim.mujoco_sim import SOLES, standing_qpos
+from mpc.wbc.tsid import Tsid, TsidTargets
+
+# OSQP is approximate (eps 1e-5 on a problem scaled by masses of ~60 kg).
+DYNAMICS_TOL = 0.5  # [N or N m]
+FORCE_TOL_N = 0.05
+
+
+@pytest.fixture(scope="module")
+def setup():
+    robot = MultibodyRobot(model_path("biped"))
+    m = robot.mj_model
+    qpos = standing_qpos(m, None, None)
+    q = robot.pin_q(qpos)
+    pm = robot.pin_model
+    tau_max = np.array([m.actuator(pm.names[j]).ctrlrange[1] for j in range(2, pm.njoints)])
+    tsid = Tsid(robot, (SOLES["left"], SOLES["right"]), (0.11, 0.05), "pelvis", q, tau_max)
+    return robot, tsid, q
+
+
+def corner_jacobian_fd(robot, q, frame, corner_local, h=1e-7):
+    """d(corner position)/dv by finite differences of pin.integrate (world frame)."""
+    pm, data = robot.pin_model, robot.pin_model.createData()
+
+    def pos(qq):
+        pin.framesForwardKinematics(pm, data, qq)
+        placement = data.oMf[pm.getFrameId(frame)]
+        return placement.translation + placement.rotation @ corner_local
+
+    J = np.zeros((3, pm.nv))
+    for i in range(pm.nv):
+        dv = np.zeros(pm.nv)
+        dv[i] = h
+        J[:, i] = (pos(pin.integrate(pm, q, dv)) - pos(pin.integrate(pm, q, -dv))) / (2 * h)
+    return J
+
+
+@pytest.mark.parametrize("stance", [(True, True), (True, False)])
+def test_solution_obeys_dynamics_friction_and_contacts(setup, stance):
+    robot, tsid, q = setup
+    pm = robot.pin_model
+    rng = np.random.default_rng(3)
+    v = 0.05 * rng.normal(size=pm.nv)
+    data = pm.createData()
+    pin.centerOfMass(pm, data, q)
+    targets = TsidTargets(
+        cop_world=data.com[0][:2] + np.array([0.01, -0.02]),
+        com_height_m=float(data.com[0][2]),
+        torso_yaw_rad=0.0,
+        stance={SOLES["left"]: stance[0], SOLES["right"]: stance[1]},
+    )
+    if not stance[1]:
+        pin.framesForwardKinematics(pm, data, q)
+        p = data.oMf[pm.getFrameId(SOLES["right"])].translation + np.array([0.02, 0.0, 0.03])
+        targets.swing_pos[SOLES["right"]] = p
+        targets.swing_vel[SOLES["right"]] = np.zeros(3)
+        targets.swing_acc[SOLES["right"]] = np.zeros(3)
+        targets.swing_yaw_rad[SOLES["right"]] = 0.0
+    res = tsid.solve(q, v, targets)
+    a = tsid._qp_solution[: pm.nv]
+    forces = res.forces
+    # Dynamics, independently: RNEA(q, v, a) = S^T tau + sum J_corner^T f.
+    generalised = np.zeros(pm.nv)
+    for i, foot in enumerate((SOLES["left"], SOLES["right"])):
+        for k, corner in enumerate(tsid.corners_local):
+            Jc = corner_jacobian_fd(robot, q, foot, corner)
+            generalised += Jc.T @ forces[4 * i + k]
+    rnea = pin.rnea(pm, pm.createData(), q, v, a)
+    residual = rnea - generalised
+    assert np.max(np.abs(residual[:6])) <= DYNAMICS_TOL
+    np.testing.assert_allclose(residual[6:], res.tau, atol=DYNAMICS_TOL)
+    # Friction pyramids; a swing foot carries nothing.
+    mu = tsid.g.friction
+    for i, on in enumerate(stance):
+        f = forces[4 * i : 4 * i + 4]
+        if on:
+            assert np.all(f[:, 2] >= -FORCE_TOL_N)
+            assert np.all(np.abs(f[:, :2]) <= mu * f[:, 2, None] + FORCE_TOL_N)
+        else:
+            assert np.all(np.abs(f) <= FORCE_TOL_N)
+    # Standing still: the robot's weight is carried.
+    assert forces[:, 2].sum() == pytest.approx(robot.total_mass_kg * 9.81, rel=0.05)
