@@ -1,10 +1,11 @@
 """Footstep-MPC wall time per tick (parameters, evaluation, solve, checks) per QP solver.
 
     python benchmarks/mpc_solve_time.py [SCENARIO] [--duration 20] [--solvers osqp daqp]
+                                        [--sim lipm|mujoco]
 
-Runs the scenario (default: walk, with its push) for ``--duration`` seconds with each
-solver and prints p50 / p99 / max of the MPC's wall time per tick and of the solver's
-own time, plus the fallbacks.
+Runs the scenario (default: walk, with its pushes, on the LIPM simulator) for
+``--duration`` seconds with each solver and prints p50 / p99 / max of the MPC's wall time
+per tick and of the solver's own time, plus the fallbacks.
 """
 
 from __future__ import annotations
@@ -21,11 +22,17 @@ def main() -> None:
     parser.add_argument("scenario", nargs="?", default="walk")
     parser.add_argument("--duration", type=float, default=20.0)
     parser.add_argument("--solvers", nargs="+", default=list(SOLVERS))
+    parser.add_argument("--sim", choices=("lipm", "mujoco"), default="lipm")
     args = parser.parse_args()
     for solver in args.solvers:
         sc = load_scenario(
             args.scenario,
-            [f"duration_s={args.duration}", "gait.stop_s=null", f"controller.mpc.solver={solver}"],
+            [
+                f"duration_s={args.duration}",
+                "gait.stop_s=null",
+                f"controller.mpc.solver={solver}",
+                f"simulator.backend={args.sim}",
+            ],
         )
         result = run_scenario(sc)
         wall, own = result.extra["mpc_solve_us"], result.extra["qp_solver_time_us"]

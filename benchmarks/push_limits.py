@@ -1,6 +1,7 @@
-"""Largest survivable 0.1 s push per direction, mechanical vs clock timing (LIPM).
+"""Largest survivable 0.1 s push per direction, mechanical vs clock timing.
 
     python benchmarks/push_limits.py [SCENARIO] [--directions 8] [--phase 0.5] [--step 8]
+                                     [--sim lipm|mujoco]
 
 Bisection on dv = F dt / m (mpc.analysis.push_limit); prints one row per direction.
 """
@@ -19,9 +20,11 @@ def main() -> None:
     parser.add_argument("--directions", type=int, default=8)
     parser.add_argument("--phase", type=float, default=0.5)
     parser.add_argument("--step", type=int, default=8)
+    parser.add_argument("--sim", choices=("lipm", "mujoco"), default="lipm")
     args = parser.parse_args()
     # The scenario's own pushes and stop are replaced by the trial's push.
-    base = load_scenario(args.scenario, ["pushes=[]", "gait.stop_s=null"])
+    overrides = ["pushes=[]", "gait.stop_s=null", f"simulator.backend={args.sim}"]
+    base = load_scenario(args.scenario, overrides)
     print(f"{base.name}: push at step {args.step}, phase {args.phase}, 0.1 s; dv [m/s]")
     print("direction_deg  mechanical  clock  mechanical/clock")
     for i in range(args.directions):

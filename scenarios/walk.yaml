@@ -1,6 +1,8 @@
-# The default scenario: start from standing, walk at 0.5 m/s, take a sideways push in
-# mid-swing, adjust the next step, recover, and stop.
-description: Walk at 0.5 m/s, an inward push at mid-swing of step 8, stop at 13 s
+# The default scenario: the MuJoCo biped starts from standing, walks at 0.5 m/s, takes an
+# inward push in mid-swing and later a forward one, adjusts its steps, recovers, and stops.
+# In MuJoCo the robot's body (mass, CoM height, leg length, soles) is read from
+# models/biped.xml; the values below are the LIPM simulator's (`--sim lipm`).
+description: MuJoCo biped at 0.5 m/s, an inward and a forward push in mid-swing, stop at 13 s
 duration_s: 16.0
 robot:
   mass_kg: 60.0
@@ -18,8 +20,9 @@ gait:
   stop_s: 13.0
 pushes:
   - {step: 8, phase: 0.5, direction: inward, magnitude_n: 150.0, duration_s: 0.1}
+  - {step: 16, phase: 0.5, direction: forward, magnitude_n: 300.0, duration_s: 0.1}
 controller:
   timing: mechanical
   rate_hz: 333.0
 simulator:
-  backend: lipm
+  backend: mujoco

@@ -11,7 +11,13 @@ import numpy as np
 from mpc.run.runner import RunResult
 
 # Fields that depend on the machine, not the scenario (excluded when comparing runs).
-WALL_CLOCK_FIELDS = ("wall_time_s", "realtime_factor", "mpc_solve_us", "qp_solver_time_us")
+WALL_CLOCK_FIELDS = (
+    "wall_time_s",
+    "realtime_factor",
+    "mpc_solve_us",
+    "qp_solver_time_us",
+    "wbc_qp_solve_us",
+)
 
 
 # Figures a backend adds (MuJoCo: whole-body QP timing and failures, simulator warnings).
