@@ -21,7 +21,14 @@ WALL_CLOCK_FIELDS = (
 
 
 # Figures a backend adds (MuJoCo: whole-body QP timing and failures, simulator warnings).
-BACKEND_STATS = ("pelvis_height_m", "wbc_qp_solve_us", "wbc_failures", "simulator_warnings")
+BACKEND_STATS = (
+    "pelvis_height_m",
+    "wbc_qp_solve_us",
+    "wbc_failures",
+    "wbc_backup_solves",
+    "wbc_torque_relaxed_solves",
+    "simulator_warnings",
+)
 
 
 def _finite_or_none(v: float) -> float | None:

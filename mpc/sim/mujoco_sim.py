@@ -155,7 +155,7 @@ class MujocoSimulator(SimulatorBackend):
         self._wbc = Tsid(
             self._mb,
             (SOLES["left"], SOLES["right"]),
-            (0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m),
+            tuple(float(h) for h in m.geom(SOLES["left"]).size[:2]),  # the real sole
             PELVIS_FRAME,
             q0,
             tau_max,
@@ -197,9 +197,16 @@ class MujocoSimulator(SimulatorBackend):
     def fall_reason(self) -> str | None:
         return self._fall_reason
 
+    def _sync_kinematics(self) -> None:
+        """Positions and CoM for the current state (``mj_step`` leaves them one step old)."""
+        mujoco.mj_kinematics(self._m, self._d)
+        mujoco.mj_comPos(self._m, self._d)
+
     @property
     def true_cp_world(self) -> Vec2:
         d = self._d
+        self._sync_kinematics()
+        mujoco.mj_comVel(self._m, d)
         mujoco.mj_subtreeVel(self._m, d)
         c, v = d.subtree_com[0], d.subtree_linvel[0]
         return (float(c[0] + v[0] / self._w), float(c[1] + v[1] / self._w))
@@ -225,6 +232,7 @@ class MujocoSimulator(SimulatorBackend):
 
     def measure(self) -> Measurement:
         d = self._d
+        self._sync_kinematics()  # sole positions of the current state
         st = com_state(self._mb, d.qpos, d.qvel)
         cp = st.capture_point(self._w)
         cpx, cpy = float(cp[0]), float(cp[1])
@@ -306,6 +314,8 @@ class MujocoSimulator(SimulatorBackend):
             "pelvis_height_m": {"min": self.pelvis_min_m, "max": self.pelvis_max_m},
             "wbc_qp_solve_us": wbc,
             "wbc_failures": self.wbc_failures,
+            "wbc_backup_solves": self._wbc.backup_solves,
+            "wbc_torque_relaxed_solves": self._wbc.relaxed_solves,
             "simulator_warnings": self.warnings(),
         }
 

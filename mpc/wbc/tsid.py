@@ -28,13 +28,16 @@ from scipy import sparse
 
 from mpc.errors import SolverError
 from mpc.multibody.model import MultibodyRobot
-from mpc.qp.solvers import QpSolver, make_solver
+from mpc.qp.solvers import OsqpSolver, QpSolver, make_solver
 
 LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 INF = 1e20
 # DAQP solves this dense ~40-variable QP several times faster than OSQP, which must
 # refactorise every tick (measured: benchmarks/realtime_factor.py --sim mujoco).
 WBC_DEFAULT_SOLVER = "daqp"
+# OSQP takes over a solve DAQP fails (tolerance and iterations for that backup).
+BACKUP_EPS = 1e-4
+BACKUP_MAX_ITER = 2000
 GRAVITY_MPS2 = 9.81
 
 
@@ -53,12 +56,12 @@ class TsidGains:
     posture_kd: float = 12.0
     contact_kd: float = 20.0  # stance sole velocity damping [1/s]
     w_com: float = 10000.0
-    w_torso: float = 1.0
+    w_torso: float = 0.1
     w_swing: float = 100.0
     # A sole coming down for a commanded touchdown outranks the CoM: landing is the
     # recovery, and with the CoP at the sole's edge the two conflict.
     w_swing_landing: float = 100.0
-    w_posture: float = 0.3
+    w_posture: float = 0.01
     w_force: float = 1e-5
     friction: float = 0.7  # pyramid coefficient (inside the model's 1.0) [-]
     min_normal_n: float = 15.0  # least normal force per stance corner (keeps soles flat) [N]
@@ -123,7 +126,12 @@ class Tsid:
         self.tau_max = np.asarray(tau_max, dtype=float)
         self._build_constraint_layout()
         self._solver = solver or make_solver(WBC_DEFAULT_SOLVER)
-        self._is_setup = False
+        self._backup: QpSolver | None = (
+            OsqpSolver(BACKUP_EPS, BACKUP_EPS, BACKUP_MAX_ITER) if solver is None else None
+        )
+        self._is_setup: set = set()
+        self.backup_solves = 0  # solves the backup solver took over
+        self.relaxed_solves = 0  # solves without torque limits (torques clipped after)
         self._P_mask = np.triu(np.ones((self.n, self.n), dtype=bool))
         self.last_solve_s = 0.0
         self.com_acc_error = np.zeros(3)
@@ -267,20 +275,34 @@ class Tsid:
     def _qp(self, H, c, A, lo, hi) -> np.ndarray:
         Px = H.T[self._P_mask.T]  # column-major upper triangle
         Ax = A.T[self._A_mask.T]
-        solver = self._solver
-        if not self._is_setup:
-            P = sparse.csc_matrix(np.where(self._P_mask, 1.0, 0.0))
-            P.data[:] = Px
-            Am = sparse.csc_matrix(np.where(self._A_mask, 1.0, 0.0))
-            Am.data[:] = Ax
-            solver.setup(P, c, Am, lo, hi)
-            self._is_setup = True
-        else:
-            solver.update(c, Px, Ax, lo, hi)
-        sol = solver.solve()
+        sol = self._run(self._solver, Px, c, Ax, lo, hi)
+        if not sol.ok:
+            # Infeasible within the torque limits (a leg near full extension holding the
+            # body): solve without them; the torques are clipped to the limits afterwards.
+            lo, hi = lo.copy(), hi.copy()
+            lo[self.rows_tau], hi[self.rows_tau] = -INF, INF
+            sol = self._run(self._solver, Px, c, Ax, lo, hi)
+            self.relaxed_solves += 1
+        if not sol.ok and self._backup is not None:
+            # The active-set solver can still fail on a degenerate problem; the first-order
+            # solver returns a usable answer.
+            sol = self._run(self._backup, Px, c, Ax, lo, hi)
+            self.backup_solves += 1
         self.last_solve_s = sol.solve_time_s
         self.last_iter = sol.iterations
         self.last_status = sol.status
         if not sol.ok or sol.x is None or not np.all(np.isfinite(sol.x)):
             raise SolverError(f"whole-body QP not solved: {sol.status}")
         return sol.x
+
+    def _run(self, solver: QpSolver, Px, c, Ax, lo, hi):
+        if solver not in self._is_setup:
+            P = sparse.csc_matrix(np.where(self._P_mask, 1.0, 0.0))
+            P.data[:] = Px
+            Am = sparse.csc_matrix(np.where(self._A_mask, 1.0, 0.0))
+            Am.data[:] = Ax
+            solver.setup(P, c, Am, lo, hi)
+            self._is_setup.add(solver)
+        else:
+            solver.update(c, Px, Ax, lo, hi)
+        return solver.solve()

@@ -6,6 +6,8 @@ import numpy as np
 import pytest
 
 from mpc.config.loader import list_scenarios, load_scenario
+from mpc.footstep_mpc.chooser import make_step_chooser
+from mpc.pattern.footstep import Footstep
 from mpc.run.runner import build_simulation, run_scenario, run_simulation
 
 MUJOCO = ["simulator.backend=mujoco"]
@@ -57,6 +59,13 @@ def test_stops_and_starts_again():
 
 @pytest.mark.parametrize("name", list_scenarios())
 def test_every_shipped_scenario_runs_without_nan_or_simulator_warnings(name):
-    result = run_scenario(load_scenario(name, MUJOCO))
+    sc = load_scenario(name, MUJOCO)
+    result = run_scenario(sc)
     assert result.extra["simulator_warnings"] == {}
     assert np.all(np.isfinite(result.log.data[:, :13]))
+    if not sc.pushes:  # the push_* scenarios are sized for the LIPM comparison
+        assert not result.fell, result.fall_reason
+    terrain = make_step_chooser(sc).terrain
+    for td in result.touchdowns:
+        landed = Footstep(tuple(td.actual_xy), td.heading_rad, td.foot)
+        assert not terrain.blocks(landed), f"{name}: footstep on a keep-out at t={td.t:.2f}"
