@@ -69,3 +69,18 @@ def test_every_shipped_scenario_runs_without_nan_or_simulator_warnings(name):
     for td in result.touchdowns:
         landed = Footstep(tuple(td.actual_xy), td.heading_rad, td.foot)
         assert not terrain.blocks(landed), f"{name}: footstep on a keep-out at t={td.t:.2f}"
+
+
+# 0.1 s pushes on the torso in mid-swing [m/s], below the limits `mpc sweep --sim mujoco`
+# measures (docs/mujoco.md), at least the published humanoid levels the issue names.
+PUSHES_DV_MPS = {"forward": 0.8, "backward": 0.5, "inward": 0.3, "outward": 0.3}
+
+
+@pytest.mark.parametrize("direction", sorted(PUSHES_DV_MPS))
+def test_survives_mid_swing_pushes_on_the_torso(direction):
+    from mpc.analysis.push_limit import PushTrial, survives_push
+
+    base = load_scenario("walk", [*MUJOCO, "pushes=[]", "gait.stop_s=null"])
+    # Step 8 is a left swing: inward is +y (90 deg), outward -y (270 deg).
+    angle = {"forward": 0.0, "inward": 90.0, "backward": 180.0, "outward": 270.0}[direction]
+    assert survives_push(base, PushTrial(angle, phase=0.5), PUSHES_DV_MPS[direction], "mechanical")
