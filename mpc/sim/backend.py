@@ -80,6 +80,28 @@ class TouchdownEvent:
     early_clipped: bool
 
 
+# Slack when comparing event times with a physics clock. [s]
+TIME_EPS_S = 1e-9
+
+
+@dataclass(frozen=True, slots=True)
+class HeldPush:
+    """A horizontal force held on the body from ``start_s`` to ``end_s``."""
+
+    force_world_n: Vec2  # [N]
+    start_s: float  # [s]
+    end_s: float  # [s]
+
+    def force_at(self, t_s: float) -> Vec2:
+        """The force acting at ``t_s`` [N] (zero outside the interval)."""
+        if self.start_s - TIME_EPS_S <= t_s < self.end_s - TIME_EPS_S:
+            return self.force_world_n
+        return (0.0, 0.0)
+
+
+NO_PUSH = HeldPush((0.0, 0.0), 0.0, 0.0)
+
+
 class SimulatorBackend(ABC):
     """A simulator the walking controller can run on."""
 

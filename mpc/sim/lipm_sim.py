@@ -20,10 +20,16 @@ from mpc.geometry.polygon import polygon_union_hull
 from mpc.geometry.regions import clip_to_foot, clip_to_reach, foot_polygon_world
 from mpc.lipm.model import omega
 from mpc.pattern.footstep import FootSide, Footstep, other_side
-from mpc.sim.backend import Command, FootState, Measurement, SimulatorBackend, TouchdownEvent
-
-# Slack when comparing event times with the physics clock. [s]
-TIME_EPS_S = 1e-9
+from mpc.sim.backend import (
+    NO_PUSH,
+    TIME_EPS_S,
+    Command,
+    FootState,
+    HeldPush,
+    Measurement,
+    SimulatorBackend,
+    TouchdownEvent,
+)
 
 
 class LipmSimulator(SimulatorBackend):
@@ -74,7 +80,7 @@ class LipmSimulator(SimulatorBackend):
         self._touchdown_target: Footstep | None = None
         self._early_clipped = False
         self._cop: Vec2 = (self._cx, self._cy)
-        self._push: tuple[float, float, float, float] | None = None  # fx, fy, t0, t1
+        self._push = NO_PUSH
         self._fell = False
         self._fall_reason: str | None = None
 
@@ -109,10 +115,7 @@ class LipmSimulator(SimulatorBackend):
 
     @property
     def push_force_world_n(self) -> Vec2:
-        p = self._push
-        if p is None or not (p[2] - TIME_EPS_S <= self._t < p[3] - TIME_EPS_S):
-            return (0.0, 0.0)
-        return (p[0], p[1])
+        return self._push.force_at(self._t)
 
     def com_state(self) -> tuple[Vec2, Vec2]:
         """True CoM position [m] and velocity [m/s] (for tests and logs)."""
@@ -142,12 +145,8 @@ class LipmSimulator(SimulatorBackend):
         )
 
     def apply_push(self, force_world_n: Vec2, duration_s: float) -> None:
-        self._push = (
-            float(force_world_n[0]),
-            float(force_world_n[1]),
-            self._t,
-            self._t + duration_s,
-        )
+        f = (float(force_world_n[0]), float(force_world_n[1]))
+        self._push = HeldPush(f, self._t, self._t + duration_s)
 
     def step(self, command: Command) -> list[TouchdownEvent]:
         events: list[TouchdownEvent] = []
@@ -256,10 +255,9 @@ class LipmSimulator(SimulatorBackend):
 
     def _integrate(self) -> None:
         px, py = self._cop
-        p = self._push
-        if p is not None and p[2] - TIME_EPS_S <= self._t < p[3] - TIME_EPS_S:
-            px -= p[0] * self._inv_mw2
-            py -= p[1] * self._inv_mw2
+        fx, fy = self._push.force_at(self._t)
+        px -= fx * self._inv_mw2
+        py -= fy * self._inv_mw2
         ch, sh, w = self._ch, self._sh, self._w
         rx, ry = self._cx - px, self._cy - py
         self._cx = px + rx * ch + self._vx * sh / w

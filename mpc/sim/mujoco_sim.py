@@ -27,7 +27,15 @@ from mpc.geometry.regions import clip_to_reach, foot_polygon_world
 from mpc.multibody.model import MultibodyRobot, model_path
 from mpc.multibody.state import com_state
 from mpc.pattern.footstep import FootSide, Footstep, other_side
-from mpc.sim.backend import Command, FootState, Measurement, SimulatorBackend, TouchdownEvent
+from mpc.sim.backend import (
+    NO_PUSH,
+    Command,
+    FootState,
+    HeldPush,
+    Measurement,
+    SimulatorBackend,
+    TouchdownEvent,
+)
 from mpc.wbc.swing import SwingTrajectory
 from mpc.wbc.tsid import Tsid, TsidTargets
 
@@ -170,7 +178,7 @@ class MujocoSimulator(SimulatorBackend):
         self._commanded = False
         self._early_clipped = False
         self._cop: Vec2 = self._support_centre()
-        self._push: tuple[float, float, float, float] | None = None
+        self._push = NO_PUSH
         self._fell = False
         self._fall_reason: str | None = None
         self._tau = np.zeros(len(self._act))
@@ -217,10 +225,7 @@ class MujocoSimulator(SimulatorBackend):
 
     @property
     def push_force_world_n(self) -> Vec2:
-        p = self._push
-        if p is None or not (p[2] - 1e-9 <= self._d.time < p[3] - 1e-9):
-            return (0.0, 0.0)
-        return (p[0], p[1])
+        return self._push.force_at(float(self._d.time))
 
     @property
     def data(self) -> mujoco.MjData:
@@ -256,7 +261,8 @@ class MujocoSimulator(SimulatorBackend):
 
     def apply_push(self, force_world_n: Vec2, duration_s: float) -> None:
         t = float(self._d.time)
-        self._push = (float(force_world_n[0]), float(force_world_n[1]), t, t + duration_s)
+        f = (float(force_world_n[0]), float(force_world_n[1]))
+        self._push = HeldPush(f, t, t + duration_s)
 
     def step(self, command: Command) -> list[TouchdownEvent]:
         events: list[TouchdownEvent] = []
