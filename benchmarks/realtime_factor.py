@@ -66,7 +66,7 @@ def main() -> None:
     )
     # The p99 of the real-time factor is its slow tail: the 1st percentile.
     print(
-        f"  real-time factor: median {np.median(f):.0f}x, p99 (slowest) {np.percentile(f, 1):.0f}x"
+        f"  real-time factor: median {np.median(f):.1f}x, p99 (slowest) {np.percentile(f, 1):.1f}x"
     )
     print(f"  wall time per tick: median {np.median(t):.1f} us, p99 {np.percentile(t, 99):.1f} us")
     c = controller_tick_us(scenario)
