@@ -25,6 +25,8 @@
   </visual>
 
   <asset>
+    <texture name="sky" type="skybox" builtin="gradient" rgb1="0.65 0.78 0.92" rgb2="0.25 0.35 0.5"
+             width="256" height="256"/>
     <texture name="grid" type="2d" builtin="checker" rgb1="0.82 0.84 0.86" rgb2="0.72 0.74 0.76"
              width="256" height="256"/>
     <material name="grid" texture="grid" texrepeat="8 8" reflectance="0"/>

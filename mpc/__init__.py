@@ -5,6 +5,13 @@ footstep pattern, not when a clock says so; on a disturbance the next footstep m
 inside a reach-limited step constraint region. See README.md and docs/.
 """
 
+import os
+
+# MuJoCo picks its OpenGL backend when first imported: without a display, render
+# offscreen with EGL (software on a CPU-only machine) unless the user chose.
+if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+    os.environ.setdefault("MUJOCO_GL", "egl")
+
 from mpc.analysis.push_limit import PushTrial, max_survivable_push
 from mpc.config.loader import list_scenarios, load_scenario, scenario_from_dict
 from mpc.config.schema import Scenario

@@ -1,0 +1,1 @@
+"""The closed loop: runner, pushes, logs, summary and run directories."""
