@@ -2,8 +2,10 @@
 
 Every tick the analytic chooser picks the touchdown time among those the timing rule
 allows (one time when the CP follows its target trajectory or under clock timing); the
-MPC then places the footsteps and the stance CoP for that time. A failed solve falls
-back to the analytic choice, is counted, and the loop goes on.
+MPC then places the footsteps and the stance CoP for that time. While a push toward the
+swing side is modelled the MPC picks the time itself among a few candidates (the one-step
+analytic choice misjudges it then: docs/math.md). A failed solve falls back to the
+analytic choice, is counted, and the loop goes on.
 """
 
 from __future__ import annotations
@@ -87,8 +89,10 @@ class MpcStepChooser(StepChooser):
         )
 
     def _solve_over_times(self, request: StepRequest, analytic_s: float):
-        """The analytic time alone, or on a disturbed tick (several candidate times) a few
-        spread over them plus the analytic one: the cheapest solve and its time."""
+        """The analytic chooser's time alone; while a push toward the swing side is modelled
+        (a ``PushedCpRay``), ``time_candidates`` times spread over the timing rule's
+        candidates plus the analytic one, keeping the cheapest solve (QP objective plus
+        ``timing_weight (r - r_nom)^2``). Returns the solution and its time to contact."""
         times = list(request.remaining_s)
         k = self.mpc.config.time_candidates
         ray = request.ray
