@@ -44,7 +44,7 @@ TOUCH_SENSORS: dict[FootSide, str] = {"left": "l_touch", "right": "r_touch"}
 TORSO_BODY = "torso"
 PELVIS_FRAME = "pelvis"
 # Knee bend of the initial stance: hip pitch -a, knee 2a, ankle pitch -a. [rad]
-INITIAL_KNEE_HALF_BEND_RAD = 0.38
+INITIAL_KNEE_HALF_BEND_RAD = 0.5
 # A sole bears weight when its touch sensor reads more than this. [N]
 CONTACT_FORCE_N = 5.0
 # Fallen: pelvis lower than this fraction of its initial height. [-]

@@ -87,5 +87,9 @@ def test_solution_obeys_dynamics_friction_and_contacts(setup, stance):
             assert np.all(np.abs(f[:, :2]) <= mu * f[:, 2, None] + FORCE_TOL_N)
         else:
             assert np.all(np.abs(f) <= FORCE_TOL_N)
-    # Standing still: the robot's weight is carried.
-    assert forces[:, 2].sum() == pytest.approx(robot.total_mass_kg * 9.81, rel=0.05)
+    # Newton on the whole robot: the contact forces are mass times (CoM acceleration + g).
+    pin.centerOfMass(pm, data, q, v, a)
+    gravity = np.array([0.0, 0.0, 9.81])
+    np.testing.assert_allclose(
+        forces.sum(axis=0), robot.total_mass_kg * (data.acom[0] + gravity), atol=DYNAMICS_TOL
+    )
