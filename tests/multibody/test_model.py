@@ -48,14 +48,22 @@ def test_total_mass_agrees(robot):
     assert robot.total_mass_kg == pytest.approx(60.0)
 
 
-def test_com_and_foot_frames_agree_at_random_states(robot):
-    rng = np.random.default_rng(SEED)
+def forwarded_states(robot, seed):
+    """Random states, each with MuJoCo's data computed for it."""
+    rng = np.random.default_rng(seed)
     m = robot.mj_model
     d = mujoco.MjData(m)
     for _ in range(N_STATES):
         qpos, qvel = random_state(robot, rng)
         d.qpos[:], d.qvel[:] = qpos, qvel
         mujoco.mj_forward(m, d)
+        mujoco.mj_subtreeVel(m, d)
+        yield qpos, qvel, d
+
+
+def test_com_and_foot_frames_agree_at_random_states(robot):
+    m = robot.mj_model
+    for qpos, qvel, d in forwarded_states(robot, SEED):
         state = com_state(robot, qpos, qvel)
         np.testing.assert_allclose(state.pos_world, d.subtree_com[0], atol=1e-9)
         q = robot.pin_q(qpos)
@@ -69,14 +77,7 @@ def test_com_and_foot_frames_agree_at_random_states(robot):
 def test_com_velocity_from_joint_state_matches_mujoco_on_a_rotating_base(robot):
     """pinocchio's CoM velocity from the measured joints equals MuJoCo's own (the base's
     linear velocity has to go from the world frame to the base frame on the way)."""
-    rng = np.random.default_rng(SEED + 1)
-    m = robot.mj_model
-    d = mujoco.MjData(m)
-    for _ in range(N_STATES):
-        qpos, qvel = random_state(robot, rng)
-        d.qpos[:], d.qvel[:] = qpos, qvel
-        mujoco.mj_forward(m, d)
-        mujoco.mj_subtreeVel(m, d)
+    for qpos, qvel, d in forwarded_states(robot, SEED + 1):
         state = com_state(robot, qpos, qvel)
         np.testing.assert_allclose(state.vel_world, d.subtree_linvel[0], atol=1e-9)
 
