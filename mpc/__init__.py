@@ -7,9 +7,11 @@ inside a reach-limited step constraint region. See README.md and docs/.
 
 import os
 
+from mpc.viz.display import display_available
+
 # MuJoCo picks its OpenGL backend when first imported: without a display, render
 # offscreen with EGL (software on a CPU-only machine) unless the user chose.
-if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+if not display_available():
     os.environ.setdefault("MUJOCO_GL", "egl")
 
 from mpc.analysis.push_limit import PushTrial, max_survivable_push

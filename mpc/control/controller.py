@@ -14,7 +14,9 @@ import math
 from dataclasses import dataclass, replace
 from enum import Enum
 
-from mpc.config.schema import Scenario
+import numpy as np
+
+from mpc.config.schema import RobotConfig, Scenario
 from mpc.control.cop import reaching_cop, regulation_cop, sideways_correction_cop
 from mpc.control.step_adjuster import StepChooser, StepRequest
 from mpc.control.timing import TimingRule, make_timing
@@ -22,7 +24,7 @@ from mpc.geometry.frames import Vec2, rotate
 from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
 from mpc.geometry.regions import clip_to_foot, clip_to_reach, foot_polygon_world
 from mpc.lipm.estimator import CpRay, CpTrajectoryEstimator, PushedCpRay
-from mpc.lipm.model import omega
+from mpc.lipm.model import omega, propagate_com
 from mpc.lipm.nominal import nominal_offsets
 from mpc.lipm.threshold import crossing_rule, threshold_recursion, time_to_threshold
 from mpc.pattern.commands import BodyPose
@@ -168,6 +170,11 @@ class WalkingController:
     @property
     def w(self) -> float:
         return self._w
+
+    @property
+    def robot(self) -> RobotConfig:
+        """The robot parameters the controller plans with."""
+        return self._robot
 
     @property
     def timing(self) -> TimingRule:
@@ -389,11 +396,14 @@ class WalkingController:
         """The footstep pulled toward the CoM predicted at contact until the new stance leg
         can hold the CoM (within ``sqrt(l^2 - z0^2)``, less a margin): the reach box allows
         diagonal steps the leg cannot support at once."""
-        com, vel = self._com_world, self._com_vel_world
-        w = self._w
-        ch, sh = math.cosh(w * delay_s), math.sinh(w * delay_s)
-        cx = cop[0] + (com[0] - cop[0]) * ch + vel[0] * sh / w
-        cy = cop[1] + (com[1] - cop[1]) * ch + vel[1] * sh / w
+        com, _ = propagate_com(
+            np.array(self._com_world),
+            np.array(self._com_vel_world),
+            np.array(cop),
+            self._w,
+            delay_s,
+        )
+        cx, cy = float(com[0]), float(com[1])
         dx, dy = target.pos_world[0] - cx, target.pos_world[1] - cy
         dist = math.hypot(dx, dy)
         if not math.isfinite(dist) or dist <= self._max_lean_m:

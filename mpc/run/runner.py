@@ -9,8 +9,6 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-import numpy as np
-
 from mpc.config.schema import Scenario
 from mpc.control.controller import Phase, WalkingController, initial_feet
 from mpc.footstep_mpc.chooser import MpcStepChooser
@@ -20,7 +18,7 @@ from mpc.pattern.footstep import Footstep
 from mpc.pattern.planner import FootstepPlanner
 from mpc.run.log import TimeSeriesLog
 from mpc.run.pushes import AppliedPush, PushSchedule, push_force_world, push_label
-from mpc.sim.backend import SimulatorBackend, TouchdownEvent
+from mpc.sim.backend import SimulatorBackend, TouchdownEvent, percentiles_us
 from mpc.sim.lipm_sim import LipmSimulator
 
 # The robot starts standing here, facing +x. [m], [rad]
@@ -190,17 +188,6 @@ def run_simulation(
     )
 
 
-def _percentiles_us(samples_s: list[float]) -> dict[str, float] | None:
-    if not samples_s:
-        return None
-    us = np.asarray(samples_s) * 1e6
-    return {
-        "p50": float(np.percentile(us, 50)),
-        "p99": float(np.percentile(us, 99)),
-        "max": float(us.max()),
-    }
-
-
 def _chooser_stats(ctrl: WalkingController) -> dict[str, Any]:
     """Step-chooser figures for the summary: fallbacks and MPC timing."""
     chooser = ctrl.chooser
@@ -210,8 +197,8 @@ def _chooser_stats(ctrl: WalkingController) -> dict[str, Any]:
     }
     if isinstance(chooser, MpcStepChooser):
         stats["qp_solver"] = chooser.mpc.solver_name
-        stats["mpc_solve_us"] = _percentiles_us(chooser.solve_wall_s)
-        stats["qp_solver_time_us"] = _percentiles_us(chooser.solver_time_s)
+        stats["mpc_solve_us"] = percentiles_us(chooser.solve_wall_s)
+        stats["qp_solver_time_us"] = percentiles_us(chooser.solver_time_s)
         stats["mpc_last_error"] = chooser.last_error
     return stats
 

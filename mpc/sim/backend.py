@@ -8,7 +8,10 @@ and the MuJoCo backend will too.
 from __future__ import annotations
 
 from abc import ABC, abstractmethod
+from collections.abc import Sequence
 from dataclasses import dataclass
+
+import numpy as np
 
 from mpc.geometry.frames import Vec2
 from mpc.pattern.footstep import FootSide, Footstep
@@ -100,6 +103,18 @@ class HeldPush:
 
 
 NO_PUSH = HeldPush((0.0, 0.0), 0.0, 0.0)
+
+
+def percentiles_us(samples_s: Sequence[float]) -> dict[str, float] | None:
+    """``p50``, ``p99`` and ``max`` of timing samples, in microseconds (``None`` if empty)."""
+    if not samples_s:
+        return None
+    us = np.asarray(samples_s) * 1e6
+    return {
+        "p50": float(np.percentile(us, 50)),
+        "p99": float(np.percentile(us, 99)),
+        "max": float(us.max()),
+    }
 
 
 class SimulatorBackend(ABC):

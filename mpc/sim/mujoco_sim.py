@@ -24,6 +24,7 @@ from mpc.errors import SolverError
 from mpc.geometry.frames import Vec2
 from mpc.geometry.polygon import polygon_union_hull
 from mpc.geometry.regions import clip_to_reach, foot_polygon_world
+from mpc.lipm.model import omega
 from mpc.multibody.model import MultibodyRobot, model_path
 from mpc.multibody.state import com_state
 from mpc.pattern.footstep import FootSide, Footstep, other_side
@@ -35,6 +36,7 @@ from mpc.sim.backend import (
     Measurement,
     SimulatorBackend,
     TouchdownEvent,
+    percentiles_us,
 )
 from mpc.wbc.swing import SwingTrajectory
 from mpc.wbc.tsid import Tsid, TsidTargets
@@ -147,7 +149,7 @@ class MujocoSimulator(SimulatorBackend):
         self._n_sub = max(1, round(self._dt_ctrl / self._dt_phys))
         self._dt_ctrl = self._n_sub * self._dt_phys
         self._wbc_every = max(1, round(1.0 / (WBC_RATE_HZ * self._dt_phys)))
-        self._w = math.sqrt(9.81 / robot.com_height_m)
+        self._w = omega(robot.com_height_m)
         self._noise = sim.cp_noise_std_m
         self._rng = random.Random(seed)
         self._sole_site = {s: m.site(n).id for s, n in SOLES.items()}
@@ -157,6 +159,7 @@ class MujocoSimulator(SimulatorBackend):
         self._act = np.array([m.actuator(pm.names[j]).id for j in range(2, pm.njoints)])
         self._sole_geoms = {m.geom(n).id for n in SOLES.values()}
         self._floor = m.geom("floor").id
+        self._kinematics_t = math.nan  # time of the state the kinematics were computed for
         self._place(left, right)
         tau_max = np.array([m.actuator_ctrlrange[a, 1] for a in self._act])
         q0 = self._mb.pin_q(self._d.qpos)
@@ -206,9 +209,13 @@ class MujocoSimulator(SimulatorBackend):
         return self._fall_reason
 
     def _sync_kinematics(self) -> None:
-        """Positions and CoM for the current state (``mj_step`` leaves them one step old)."""
+        """Positions and CoM for the current state (``mj_step`` leaves them one step old);
+        once per state, as ``measure`` and the log's ``true_cp_world`` both ask."""
+        if self._kinematics_t == self._d.time:
+            return
         mujoco.mj_kinematics(self._m, self._d)
         mujoco.mj_comPos(self._m, self._d)
+        self._kinematics_t = float(self._d.time)
 
     @property
     def true_cp_world(self) -> Vec2:
@@ -310,15 +317,9 @@ class MujocoSimulator(SimulatorBackend):
         return events
 
     def stats(self) -> dict:
-        us = np.asarray(self.wbc_solve_s) * 1e6
-        wbc = (
-            {"p50": float(np.percentile(us, 50)), "p99": float(np.percentile(us, 99))}
-            if us.size
-            else None
-        )
         return {
             "pelvis_height_m": {"min": self.pelvis_min_m, "max": self.pelvis_max_m},
-            "wbc_qp_solve_us": wbc,
+            "wbc_qp_solve_us": percentiles_us(self.wbc_solve_s),
             "wbc_failures": self.wbc_failures,
             "wbc_backup_solves": self._wbc.backup_solves,
             "wbc_torque_relaxed_solves": self._wbc.relaxed_solves,
@@ -387,7 +388,6 @@ class MujocoSimulator(SimulatorBackend):
                 else self._feet[self._swing_side].heading_rad
             )
             targets.swing_yaw_rad[name] = heading
-            targets.landing[name] = self._swing.descending
         try:
             res = self._wbc.solve(q, v, targets)
             self._tau = res.tau
@@ -439,10 +439,10 @@ class MujocoSimulator(SimulatorBackend):
         z = float(d.qpos[2])
         self.pelvis_min_m = min(self.pelvis_min_m, z)
         self.pelvis_max_m = max(self.pelvis_max_m, z)
-        if d.qpos[2] < FALL_HEIGHT_FRACTION * self._pelvis_z0:
+        if z < FALL_HEIGHT_FRACTION * self._pelvis_z0:
             self._fell = True
             self._fall_reason = (
-                f"pelvis at {d.qpos[2]:.3f} m, below {FALL_HEIGHT_FRACTION:.0%} of its "
+                f"pelvis at {z:.3f} m, below {FALL_HEIGHT_FRACTION:.0%} of its "
                 f"initial height, at t={d.time:.3f} s"
             )
             return True

@@ -1,4 +1,5 @@
-"""Offscreen MP4 of a MuJoCo run (``MUJOCO_GL=egl`` on a headless machine).
+"""Offscreen MP4 of a MuJoCo run (``MUJOCO_GL=egl`` on a headless machine, which
+``import mpc`` sets by default before MuJoCo is loaded).
 
 A :class:`VideoRecorder` is called by the run loop every tick and renders a frame every
 ``1 / fps`` seconds of simulated time with a camera that follows the CoM, the plan drawn
@@ -7,7 +8,6 @@ in (:mod:`mpc.viz.markers`).
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import numpy as np
@@ -24,11 +24,6 @@ CAMERA_LOOKAT_Z_M = 0.6
 MAX_MARKER_GEOMS = 400
 
 
-def ensure_offscreen_gl() -> None:
-    """Use EGL (CPU software rendering where there is no GPU) unless the user chose."""
-    os.environ.setdefault("MUJOCO_GL", "egl")
-
-
 class VideoRecorder:
     """Renders the simulation into an MP4 at ``path``.
 
@@ -38,7 +33,6 @@ class VideoRecorder:
     """
 
     def __init__(self, path: Path, simulation) -> None:
-        ensure_offscreen_gl()
         import imageio.v2 as imageio
         import mujoco
 

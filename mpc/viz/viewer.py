@@ -3,16 +3,11 @@
 from __future__ import annotations
 
 import contextlib
-import os
 import time
 
 from mpc.config.schema import Scenario
 from mpc.errors import MpcError
-
-
-def display_available() -> bool:
-    """Whether a window can be opened (an X11 or Wayland display is set)."""
-    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
+from mpc.viz.display import display_available
 
 
 def view_scenario(scenario: Scenario) -> None:

@@ -70,20 +70,12 @@ class SwingTrajectory:
         self._vel = np.zeros(3)
         self._acc = np.zeros(3)
         self._ground_z = float(start_world[2])
-        self._t = t0_s
         self._land_t = t0_s + nominal_s
         self._descending = False
         self._lowering = False
         self._target = self._pos[:2].copy()
-        self._xy = None
-        self._z = None
-        self._seg_t0 = t0_s
         self._plan_z(t0_s)
         self._plan_xy(t0_s)
-
-    @property
-    def landing_time_s(self) -> float:
-        return self._land_t
 
     @property
     def descending(self) -> bool:
@@ -114,7 +106,6 @@ class SwingTrajectory:
     # -- internals ----------------------------------------------------------------------
     def _sync(self, t_s: float) -> None:
         """Advance the desired state to ``t_s`` along the current segments."""
-        self._t = t_s
         txy = min(t_s, self._land_xy_t) - self._xy_t0
         p, v, a = evaluate(self._xy, max(txy, 0.0))
         if t_s > self._land_xy_t:

@@ -1,4 +1,4 @@
-"""Task-space inverse dynamics as one QP per tick (OSQP), for a robot with flat feet.
+"""Task-space inverse dynamics as one QP per tick, for a robot with flat feet.
 
 Variables ``x = [a, f]``: the generalised accelerations ``a`` (nv) and a 3-D force at each
 sole corner (4 per foot). Torques follow from the actuated rows of the dynamics, so they
@@ -13,8 +13,9 @@ are not variables; their limits are constraints. Every tick:
   torso orientation, swing sole (position and orientation), posture; a small force
   regulariser.
 
-The patterns of ``P`` and ``A`` are dense and fixed, so OSQP is set up once and updated
-with new values every tick (warm-started).
+The patterns of ``P`` and ``A`` are dense and fixed, so the solver (DAQP, warm-started
+from the previous active set; OSQP as a backup) is set up once and updated with new values
+every tick.
 """
 
 from __future__ import annotations
@@ -27,6 +28,7 @@ import pinocchio as pin
 from scipy import sparse
 
 from mpc.errors import SolverError
+from mpc.lipm.model import omega
 from mpc.multibody.model import MultibodyRobot
 from mpc.qp.solvers import OsqpSolver, QpSolver, make_solver
 
@@ -38,7 +40,6 @@ WBC_DEFAULT_SOLVER = "daqp"
 # OSQP takes over a solve DAQP fails (tolerance and iterations for that backup).
 BACKUP_EPS = 1e-4
 BACKUP_MAX_ITER = 2000
-GRAVITY_MPS2 = 9.81
 
 
 @dataclass
@@ -47,7 +48,6 @@ class TsidGains:
 
     com_kp: float = 100.0
     com_kd: float = 20.0
-    com_xy_kd: float = 2.0  # damping of the CoM velocity error about the LIPM [1/s]
     torso_kp: float = 300.0
     torso_kd: float = 35.0
     swing_kp: float = 900.0
@@ -58,9 +58,6 @@ class TsidGains:
     w_com: float = 10000.0
     w_torso: float = 0.1
     w_swing: float = 100.0
-    # A sole coming down for a commanded touchdown outranks the CoM: landing is the
-    # recovery, and with the CoP at the sole's edge the two conflict.
-    w_swing_landing: float = 100.0
     w_posture: float = 0.01
     w_force: float = 1e-5
     friction: float = 0.7  # pyramid coefficient (inside the model's 1.0) [-]
@@ -79,13 +76,13 @@ class TsidTargets:
     swing_vel: dict[str, np.ndarray] = field(default_factory=dict)  # (3,) [m/s]
     swing_acc: dict[str, np.ndarray] = field(default_factory=dict)  # (3,) [m/s^2]
     swing_yaw_rad: dict[str, float] = field(default_factory=dict)
-    landing: dict[str, bool] = field(default_factory=dict)  # sole coming down to touch down
 
 
 @dataclass(frozen=True)
 class TsidResult:
     tau: np.ndarray  # joint torques, pinocchio's joint order [N m]
     forces: np.ndarray  # (8, 3) corner forces [N]
+    accelerations: np.ndarray  # generalised accelerations, pinocchio's order
     solve_time_s: float
 
 
@@ -134,7 +131,9 @@ class Tsid:
         self.relaxed_solves = 0  # solves without torque limits (torques clipped after)
         self._P_mask = np.triu(np.ones((self.n, self.n), dtype=bool))
         self.last_solve_s = 0.0
-        self.com_acc_error = np.zeros(3)
+        # Posture task: the joint accelerations, a constant selection of ``a``.
+        self._J_posture = np.zeros((self.na, self.nv))
+        self._J_posture[:, 6:] = np.eye(self.na)
 
     # -- layout ---------------------------------------------------------------------------
     def _build_constraint_layout(self) -> None:
@@ -187,13 +186,13 @@ class Tsid:
         H = np.zeros((self.n, self.n))
         c = np.zeros(self.n)
 
-        def task(J, drift, acc_des, w, cols=slice(0, nv)):
-            # w |J a + drift - acc_des|^2 on the variables in ``cols``.
-            H[cols, cols] += w * J.T @ J
-            c[cols] += w * J.T @ (drift - acc_des)
+        def task(J, drift, acc_des, w):
+            # w |J a + drift - acc_des|^2 on the accelerations.
+            H[:nv, :nv] += w * J.T @ J
+            c[:nv] += w * J.T @ (drift - acc_des)
 
         # CoM: horizontal from the LIPM with the commanded CoP, vertical to the height.
-        w0 = math.sqrt(GRAVITY_MPS2 / targets.com_height_m)
+        w0 = omega(targets.com_height_m)
         acc_com = np.zeros(3)
         acc_com[:2] = w0 * w0 * (com[:2] - targets.cop_world)
         acc_com[2] = g.com_kp * (targets.com_height_m - com[2]) - g.com_kd * vcom[2]
@@ -204,8 +203,8 @@ class Tsid:
         a_t = pin.getFrameClassicalAcceleration(pm, data, self.torso_id, LWA).angular
         R = data.oMf[self.torso_id].rotation
         err = pin.log3(_yaw_rotation(targets.torso_yaw_rad) @ R.T)
-        omega = J_t[3:] @ v
-        task(J_t[3:], a_t, g.torso_kp * err - g.torso_kd * omega, g.w_torso)
+        torso_rate = J_t[3:] @ v
+        task(J_t[3:], a_t, g.torso_kp * err - g.torso_kd * torso_rate, g.w_torso)
 
         # Feet: contact rows for stance, tracking tasks for swing.
         A = self._A_const.copy()
@@ -242,14 +241,12 @@ class Tsid:
                 a_lin = a_ff + g.swing_kp * (p_des - pos) + g.swing_kd * (v_des - vel[:3])
                 e_rot = pin.log3(_yaw_rotation(targets.swing_yaw_rad[name]) @ Rf.T)
                 a_ang = g.swing_kp * e_rot - g.swing_kd * vel[3:]
-                w_sw = g.w_swing_landing if targets.landing.get(name, False) else g.w_swing
-                task(J, drift, np.concatenate([a_lin, a_ang]), w_sw)
+                task(J, drift, np.concatenate([a_lin, a_ang]), g.w_swing)
 
         # Posture of the joints.
         dq = pin.difference(pm, q, self.q_posture)[6:]
-        Jp = np.zeros((self.na, nv))
-        Jp[:, 6:] = np.eye(self.na)
-        task(Jp, np.zeros(self.na), g.posture_kp * dq - g.posture_kd * v[6:], g.w_posture)
+        acc_posture = g.posture_kp * dq - g.posture_kd * v[6:]
+        task(self._J_posture, np.zeros(self.na), acc_posture, g.w_posture)
         H[nv:, nv:] += g.w_force * np.eye(self.nf)
         H[:nv, :nv] += 1e-6 * np.eye(nv)
 
@@ -263,13 +260,10 @@ class Tsid:
         hi[self.rows_tau] = self.tau_max - h[6:]
 
         x = self._qp(H, c, A, lo, hi)
-        self._qp_solution = x  # [a, f] (for tests)
         a, f = x[:nv], x[nv:]
-        self.com_acc_error = Jcom @ a + com_drift - acc_com  # task residual (3,) [m/s^2]
         tau = M[6:] @ a + h[6:] - Jc_all.T[6:] @ f
-        self.last_forces = f.reshape(-1, 3)
         return TsidResult(
-            np.clip(tau, -self.tau_max, self.tau_max), f.reshape(-1, 3), self.last_solve_s
+            np.clip(tau, -self.tau_max, self.tau_max), f.reshape(-1, 3), a, self.last_solve_s
         )
 
     def _qp(self, H, c, A, lo, hi) -> np.ndarray:
@@ -289,8 +283,6 @@ class Tsid:
             sol = self._run(self._backup, Px, c, Ax, lo, hi)
             self.backup_solves += 1
         self.last_solve_s = sol.solve_time_s
-        self.last_iter = sol.iterations
-        self.last_status = sol.status
         if not sol.ok or sol.x is None or not np.all(np.isfinite(sol.x)):
             raise SolverError(f"whole-body QP not solved: {sol.status}")
         return sol.x

@@ -66,7 +66,7 @@ def test_solution_obeys_dynamics_friction_and_contacts(setup, stance):
         targets.swing_acc[SOLES["right"]] = np.zeros(3)
         targets.swing_yaw_rad[SOLES["right"]] = 0.0
     res = tsid.solve(q, v, targets)
-    a = tsid._qp_solution[: pm.nv]
+    a = res.accelerations
     forces = res.forces
     # Dynamics, independently: RNEA(q, v, a) = S^T tau + sum J_corner^T f.
     generalised = np.zeros(pm.nv)
