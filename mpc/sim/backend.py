@@ -137,14 +137,20 @@ class SimulatorBackend(ABC):
     def apply_push(self, force_world_n: Vec2, duration_s: float) -> None:
         """Start a horizontal push on the body now, held for ``duration_s``."""
 
-    @property
-    @abstractmethod
-    def fell(self) -> bool:
-        """Whether the robot has fallen (judged by the simulator's own physics rules)."""
+    # Set once, by _record_fall, when the simulator's own rules judge a fall.
+    _fall_reason: str | None = None
 
     @property
-    @abstractmethod
-    def fall_reason(self) -> str | None: ...
+    def fell(self) -> bool:
+        """Whether the robot has fallen (judged by the simulator's own physics rules)."""
+        return self._fall_reason is not None
+
+    @property
+    def fall_reason(self) -> str | None:
+        return self._fall_reason
+
+    def _record_fall(self, reason: str) -> None:
+        self._fall_reason = reason
 
     @property
     @abstractmethod

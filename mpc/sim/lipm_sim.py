@@ -81,8 +81,6 @@ class LipmSimulator(SimulatorBackend):
         self._early_clipped = False
         self._cop: Vec2 = (self._cx, self._cy)
         self._push = NO_PUSH
-        self._fell = False
-        self._fall_reason: str | None = None
 
     # -- SimulatorBackend -------------------------------------------------------------
     @property
@@ -96,14 +94,6 @@ class LipmSimulator(SimulatorBackend):
     @property
     def t_s(self) -> float:
         return self._t
-
-    @property
-    def fell(self) -> bool:
-        return self._fell
-
-    @property
-    def fall_reason(self) -> str | None:
-        return self._fall_reason
 
     @property
     def true_cp_world(self) -> Vec2:
@@ -150,7 +140,7 @@ class LipmSimulator(SimulatorBackend):
 
     def step(self, command: Command) -> list[TouchdownEvent]:
         events: list[TouchdownEvent] = []
-        if self._fell:
+        if self.fell:
             self._t += self._dt_ctrl
             return events
         self._handle_liftoff(command)
@@ -234,8 +224,7 @@ class LipmSimulator(SimulatorBackend):
         self._cop = self._clip_cop(landed.cop_world)
         for k in self._keepouts:
             if k.overlaps_foot(self._robot, landed.pos_world, landed.heading_rad):
-                self._fell = True
-                self._fall_reason = (
+                self._record_fall(
                     f"{swing} foot landed on keep-out {k.name or 'patch'} at t={self._t:.3f} s"
                 )
         return event
@@ -274,9 +263,8 @@ class LipmSimulator(SimulatorBackend):
                 f = self._feet[side].pos_world  # type: ignore[index]
                 best = min(best, math.hypot(self._cx - f[0], self._cy - f[1]))
         if best > self._max_lean_m:
-            self._fell = True
-            self._fall_reason = (
+            self._record_fall(
                 f"CoM {best:.3f} m from the nearest stance foot exceeds the leg's reach "
                 f"{self._max_lean_m:.3f} m at t={self._t:.3f} s"
             )
-        return self._fell
+        return self.fell

@@ -182,8 +182,6 @@ class MujocoSimulator(SimulatorBackend):
         self._early_clipped = False
         self._cop: Vec2 = self._support_centre()
         self._push = NO_PUSH
-        self._fell = False
-        self._fall_reason: str | None = None
         self._tau = np.zeros(len(self._act))
         self._tick = 0
         self.wbc_solve_s: list[float] = []
@@ -199,14 +197,6 @@ class MujocoSimulator(SimulatorBackend):
     @property
     def control_period_s(self) -> float:
         return self._dt_ctrl
-
-    @property
-    def fell(self) -> bool:
-        return self._fell
-
-    @property
-    def fall_reason(self) -> str | None:
-        return self._fall_reason
 
     def _sync_kinematics(self) -> None:
         """Positions and CoM for the current state (``mj_step`` leaves them one step old);
@@ -273,7 +263,7 @@ class MujocoSimulator(SimulatorBackend):
 
     def step(self, command: Command) -> list[TouchdownEvent]:
         events: list[TouchdownEvent] = []
-        if self._fell:
+        if self.fell:
             self._advance_fallen()
             return events
         d = self._d
@@ -440,8 +430,7 @@ class MujocoSimulator(SimulatorBackend):
         self.pelvis_min_m = min(self.pelvis_min_m, z)
         self.pelvis_max_m = max(self.pelvis_max_m, z)
         if z < FALL_HEIGHT_FRACTION * self._pelvis_z0:
-            self._fell = True
-            self._fall_reason = (
+            self._record_fall(
                 f"pelvis at {z:.3f} m, below {FALL_HEIGHT_FRACTION:.0%} of its "
                 f"initial height, at t={d.time:.3f} s"
             )
@@ -452,12 +441,10 @@ class MujocoSimulator(SimulatorBackend):
             other = g2 if g1 == self._floor else g1 if g2 == self._floor else None
             if other is not None and other not in self._sole_geoms:
                 name = mujoco.mj_id2name(self._m, mujoco.mjtObj.mjOBJ_GEOM, other)
-                self._fell = True
-                self._fall_reason = f"{name} touched the floor at t={d.time:.3f} s"
+                self._record_fall(f"{name} touched the floor at t={d.time:.3f} s")
                 return True
         if not np.all(np.isfinite(d.qpos)):
-            self._fell = True
-            self._fall_reason = f"simulation diverged at t={d.time:.3f} s"
+            self._record_fall(f"simulation diverged at t={d.time:.3f} s")
             return True
         return False
 
