@@ -10,6 +10,7 @@ import argparse
 import sys
 from pathlib import Path
 
+from mpc.analysis.push_limit import SCAN_STEP_LIPM_MPS, SCAN_STEP_MULTIBODY_MPS
 from mpc.analysis.sweep import DEFAULT_PHASES
 from mpc.config.loader import DEFAULT_SCENARIO, list_scenarios, load_scenario, scenario_to_yaml
 from mpc.config.schema import SIM_BACKENDS, TIMING_MODES, Scenario
@@ -87,6 +88,12 @@ def _parser() -> argparse.ArgumentParser:
         help="swing phases of the push",
     )
     sweep.add_argument("--step", type=int, default=8, help="index of the pushed step (default 8)")
+    sweep.add_argument(
+        "--scan-step",
+        type=_positive_float,
+        help="grid of pushes tried upward before the bisection [m/s] "
+        f"(default {SCAN_STEP_MULTIBODY_MPS:g} on MuJoCo, {SCAN_STEP_LIPM_MPS:g} on the LIPM)",
+    )
     _add_scenario_args(sweep)
 
     plot = sub.add_parser("plot", help="(re)draw the plots of a run directory")
@@ -161,6 +168,7 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
         step=args.step,
         jobs=args.jobs,
         progress=lambda done, total: bar.update_count(done, total),
+        scan_step_mps=args.scan_step,
     )
     bar.close()
     write_sweep(records, out, f"{scenario.name}: 0.1 s pushes at step {args.step}")
@@ -218,6 +226,13 @@ def _positive_int(text: str) -> int:
     value = int(text)
     if value < 1:
         raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
+    return value
+
+
+def _positive_float(text: str) -> float:
+    value = float(text)
+    if not value > 0.0:
+        raise argparse.ArgumentTypeError(f"must be > 0, got {value}")
     return value
 
 

@@ -1,4 +1,10 @@
-"""The largest survivable push, by bisection on ``dv = F dt / m``."""
+"""The largest survivable push ``dv = F dt / m``: pushes tried upward on a grid until
+the first that fells, then bisection between it and the last one survived.
+
+Survival need not be monotone in ``dv`` on a multibody robot (a push can fell it while a
+larger one does not, through the whole body's response); a plain bisection would then
+report a limit above a push that was not survived. The upward scan makes the reported
+limit one below which every grid push was survived."""
 
 from __future__ import annotations
 
@@ -6,11 +12,16 @@ import copy
 from dataclasses import dataclass
 
 from mpc.config.schema import PushConfig, Scenario
+from mpc.errors import ConfigError
 from mpc.run.runner import run_scenario
 
-# Bisection bracket and resolution on dv [m/s].
+# Largest push tried, and the resolution of the final bisection. [m/s]
 DV_MAX_MPS = 3.0
 DV_RESOLUTION_MPS = 0.01
+# Grid of the upward scan: fine on a multibody robot, coarse on the LIPM, whose survival
+# is monotone in dv (its bisection then finds the same limit with fewer runs). [m/s]
+SCAN_STEP_MULTIBODY_MPS = 0.05
+SCAN_STEP_LIPM_MPS = 0.25
 # Run this long after the push, so recovery shows. [s]
 RECOVERY_TIME_S = 4.0
 # Recovered: the last steps are back within this fraction of the nominal swing period
@@ -67,20 +78,40 @@ def survives_push(base: Scenario, trial: PushTrial, dv_mps: float, timing: str) 
     )
 
 
+def default_scan_step_mps(scenario: Scenario) -> float:
+    """The scan grid for the scenario's simulator [m/s]."""
+    if scenario.simulator.backend == "lipm":
+        return SCAN_STEP_LIPM_MPS
+    return SCAN_STEP_MULTIBODY_MPS
+
+
 def max_survivable_push(
     base: Scenario,
     trial: PushTrial,
     timing: str,
     dv_max_mps: float = DV_MAX_MPS,
     resolution_mps: float = DV_RESOLUTION_MPS,
+    scan_step_mps: float | None = None,
 ) -> float:
-    """Largest ``dv`` [m/s] survived, to ``resolution_mps`` (0 if even a tiny push fells it).
+    """Largest ``dv`` [m/s] survived with every smaller grid push survived too.
 
-    Assumes survival is monotone in ``dv`` along a direction (bisection).
+    Pushes ``k * scan_step_mps`` (default: :func:`default_scan_step_mps`) are tried
+    upward to ``dv_max_mps``; the first that fells is refined by bisection from the last
+    survived one (or from 0) to ``resolution_mps``; ``dv_max_mps`` if no push fells it.
     """
-    lo, hi = 0.0, dv_max_mps
-    if survives_push(base, trial, hi, timing):
-        return hi
+    step = scan_step_mps if scan_step_mps is not None else default_scan_step_mps(base)
+    if not step > 0.0:
+        raise ConfigError(f"must be > 0 m/s, got {step}", field="scan_step_mps")
+    lo, hi = 0.0, None
+    k = 1
+    while hi is None and lo < dv_max_mps:
+        dv = min(k * step, dv_max_mps)
+        if survives_push(base, trial, dv, timing):
+            lo, k = dv, k + 1
+        else:
+            hi = dv
+    if hi is None:
+        return lo
     while hi - lo > resolution_mps:
         mid = 0.5 * (lo + hi)
         if survives_push(base, trial, mid, timing):

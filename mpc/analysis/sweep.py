@@ -32,11 +32,12 @@ class SweepRecord:
 
 
 def _job(
-    kind: str, scenario: Scenario, trial: PushTrial, timing: str
+    kind: str, scenario: Scenario, trial: PushTrial, timing: str, scan_step_mps: float | None
 ) -> tuple[str, PushTrial, str, float]:
     if kind == "ceiling":
         return kind, trial, timing, capturability_ceiling(scenario, trial)
-    return kind, trial, timing, max_survivable_push(scenario, trial, timing)
+    limit = max_survivable_push(scenario, trial, timing, scan_step_mps=scan_step_mps)
+    return kind, trial, timing, limit
 
 
 def run_sweep(
@@ -47,8 +48,11 @@ def run_sweep(
     step: int = 8,
     jobs: int | None = None,
     progress: Callable[[int, int], None] | None = None,
+    scan_step_mps: float | None = None,
 ) -> list[SweepRecord]:
-    """All trials of the sweep (``jobs`` processes; default: the machine's cores)."""
+    """All trials of the sweep (``jobs`` processes; default: the machine's cores).
+
+    ``scan_step_mps``: grid of the upward push scan (see :func:`max_survivable_push`)."""
     trials = [
         PushTrial(direction_deg=360.0 * i / directions, step=step, phase=ph)
         for ph in phases
@@ -62,13 +66,15 @@ def run_sweep(
     done = 0
     if workers == 1:
         for kind, t, tm in tasks:
-            results[(kind, t, tm)] = _job(kind, scenario, t, tm)[3]
+            results[(kind, t, tm)] = _job(kind, scenario, t, tm, scan_step_mps)[3]
             done += 1
             if progress:
                 progress(done, len(tasks))
     else:
         with ProcessPoolExecutor(max_workers=workers) as pool:
-            futures = [pool.submit(_job, kind, scenario, t, tm) for kind, t, tm in tasks]
+            futures = [
+                pool.submit(_job, kind, scenario, t, tm, scan_step_mps) for kind, t, tm in tasks
+            ]
             for fut in as_completed(futures):
                 kind, t, tm, value = fut.result()
                 results[(kind, t, tm)] = value

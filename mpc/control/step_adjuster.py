@@ -17,7 +17,7 @@ from __future__ import annotations
 import math
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from mpc.config.schema import ReachConfig
 from mpc.geometry.frames import Vec2, rotate
@@ -188,7 +188,7 @@ class AnalyticStepChooser(StepChooser):
         cands = step_candidates(request, self._reach, self.terrain)
         if not cands:
             raise ValueError("no candidate touchdown times")
-        best = min(cands, key=lambda c: c.cost)
+        best = self._refined(request, cands)
         return StepChoice(
             footstep=request.planned.moved_to(best.foot_world),
             threshold_world=best.threshold_world,
@@ -196,3 +196,38 @@ class AnalyticStepChooser(StepChooser):
             cp_error_m=best.cp_error_m,
             adjusted=best.deviation_m > ADJUSTED_TOLERANCE_M,
         )
+
+    def _refined(self, request: StepRequest, cands: list[StepCandidate]) -> StepCandidate:
+        """The cheapest candidate, its time refined between its neighbours.
+
+        The candidate times are a fixed grid in the swing's time, so the cheapest of them
+        jumps from one grid time to the next as the CP moves: the threshold and the footstep
+        would jump with it, a sawtooth the swing foot has to chase. The vertex of the
+        parabola through the best cost and its neighbours' makes the choice continuous
+        (kept only if it is indeed cheaper).
+        """
+        i = min(range(len(cands)), key=lambda k: cands[k].cost)
+        best = cands[i]
+        if i == 0 or i == len(cands) - 1:
+            return best
+        (r0, c0), (r1, c1), (r2, c2) = (
+            (cands[k].remaining_s, cands[k].cost) for k in (i - 1, i, i + 1)
+        )
+        r = parabola_vertex(r0, c0, r1, c1, r2, c2)
+        if r is None:
+            return best
+        refined = step_candidates(replace(request, remaining_s=(r,)), self._reach, self.terrain)
+        return refined[0] if refined[0].cost < best.cost else best
+
+
+def parabola_vertex(
+    x0: float, y0: float, x1: float, y1: float, x2: float, y2: float
+) -> float | None:
+    """Abscissa of the minimum of the parabola through three points with ``x0 < x1 < x2``
+    and ``y1`` the least, inside ``[x0, x2]``; ``None`` if the points are collinear."""
+    d0, d2 = x1 - x0, x2 - x1
+    num = d0 * d0 * (y1 - y2) - d2 * d2 * (y1 - y0)
+    den = d0 * (y1 - y2) + d2 * (y1 - y0)
+    if not (den < 0.0) or not math.isfinite(num / den):
+        return None
+    return min(max(x1 - 0.5 * num / den, x0), x2)

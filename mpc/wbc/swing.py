@@ -10,12 +10,15 @@ the commanded contact time with a small downward speed so contact is made for su
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 # Shortest time a quintic segment is planned over (a faster move is not asked of a leg). [s]
 MIN_SEGMENT_S = 0.03
+# Peak acceleration of a rest-to-rest quintic over distance h in time T is this * h / T^2.
+QUINTIC_PEAK_ACCEL = 10.0 / math.sqrt(3.0)
 
 
 def quintic(p0, v0, a0, p1, v1, a1, duration_s: float):
@@ -51,6 +54,9 @@ class SwingSettings:
     # The sole reaches its target above ground by this fraction of the nominal swing (or
     # the landing time, if sooner), so an early touchdown lands close to it. [-]
     arrive_fraction: float = 0.7
+    # A re-planned horizontal move asks no more than about this acceleration: a target
+    # moved late is reached a little after contact rather than by a jerk. [m/s^2]
+    max_accel_mps2: float = 30.0
 
 
 class SwingTrajectory:
@@ -129,7 +135,14 @@ class SwingTrajectory:
 
     def _plan_xy(self, t_s: float) -> None:
         arrive = min(self._land_t, self._t0 + self.s.arrive_fraction * self._nominal)
-        end = max(arrive, t_s + MIN_SEGMENT_S)
+        if arrive < t_s + MIN_SEGMENT_S:
+            # Past the arrival time: spread a late correction over the time left to contact.
+            arrive = self._land_t
+        # No faster than the acceleration a leg can give (peak of a rest-to-rest quintic
+        # over distance h in time T: QUINTIC_PEAK_ACCEL h / T^2).
+        dist = float(np.hypot(*(self._target - self._pos[:2])))
+        least = max(MIN_SEGMENT_S, math.sqrt(QUINTIC_PEAK_ACCEL * dist / self.s.max_accel_mps2))
+        end = max(arrive, t_s + least)
         self._xy_t0, self._land_xy_t = t_s, end
         self._xy = quintic(
             self._pos[:2],

@@ -4,10 +4,12 @@ import json
 
 import pytest
 
+from mpc.analysis import push_limit
 from mpc.analysis.ceiling import capturability_ceiling, capturable, state_at_push
 from mpc.analysis.push_limit import DV_RESOLUTION_MPS, PushTrial, max_survivable_push
 from mpc.cli import main
 from mpc.config.schema import Scenario
+from mpc.errors import ConfigError
 
 BASE = Scenario(name="sweep-test", duration_s=10.0)
 BASE.validate()
@@ -39,7 +41,8 @@ def test_ceiling_lp_basics():
 
 def test_sweep_cli_writes_records(tmp_path, capsys):
     out = tmp_path / "sw"
-    argv = ["sweep", "--directions", "4", "--phases", "0.5", "--jobs", "2", "--out", str(out)]
+    argv = ["sweep", "--sim", "lipm", "--directions", "4", "--phases", "0.5", "--jobs", "2"]
+    argv += ["--out", str(out)]
     assert main(argv) == 0
     rows = json.loads((out / "sweep.json").read_text())
     assert len(rows) == 4 * 2
@@ -61,3 +64,41 @@ def test_sweep_cli_writes_records(tmp_path, capsys):
 def test_sweep_rejects_bad_phase(capsys):
     assert main(["sweep", "--phases", "1.5", "--directions", "2"]) == 2
     assert "--phases" in capsys.readouterr().err
+
+
+def _fake_survival(monkeypatch, survives):
+    tried = []
+
+    def fake(base, trial, dv, timing):
+        tried.append(dv)
+        return survives(dv)
+
+    monkeypatch.setattr(push_limit, "survives_push", fake)
+    return tried
+
+
+def test_push_limit_is_below_the_first_push_that_fells(monkeypatch):
+    # Survival that is not monotone (as on the multibody robot): 0.32-0.5 fells, 0.5-0.7
+    # does not. The limit is the first boundary; a bisection from 3 m/s would pass 0.6.
+    tried = _fake_survival(monkeypatch, lambda dv: dv < 0.32 or 0.5 < dv < 0.7)
+    limit = max_survivable_push(BASE, PushTrial(0.0), "mechanical", scan_step_mps=0.05)
+    assert 0.32 - DV_RESOLUTION_MPS <= limit < 0.32
+    grid = [dv for dv in tried if dv <= 0.3 + 1e-9]
+    assert grid == pytest.approx([0.05 * k for k in range(1, 7)])  # every grid push below
+
+
+def test_push_limit_edges(monkeypatch):
+    _fake_survival(monkeypatch, lambda dv: True)
+    assert max_survivable_push(BASE, PushTrial(0.0), "clock", dv_max_mps=1.02) == 1.02
+    _fake_survival(monkeypatch, lambda dv: dv < 0.03)
+    limit = max_survivable_push(BASE, PushTrial(0.0), "clock", scan_step_mps=0.25)
+    assert 0.03 - DV_RESOLUTION_MPS <= limit < 0.03  # bisected from 0
+    with pytest.raises(ConfigError, match="scan_step_mps"):
+        max_survivable_push(BASE, PushTrial(0.0), "clock", scan_step_mps=0.0)
+
+
+def test_default_scan_grid_is_fine_on_the_multibody_robot():
+    mujoco = Scenario(name="m")
+    mujoco.simulator.backend = "mujoco"
+    assert push_limit.default_scan_step_mps(mujoco) == push_limit.SCAN_STEP_MULTIBODY_MPS
+    assert push_limit.default_scan_step_mps(BASE) == push_limit.SCAN_STEP_LIPM_MPS

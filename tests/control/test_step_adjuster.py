@@ -1,6 +1,7 @@
 """The analytic step chooser: footsteps stay reachable, one-step recovery holds."""
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -8,7 +9,12 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from mpc.config.schema import ReachConfig
-from mpc.control.step_adjuster import AnalyticStepChooser, StepRequest, step_candidates
+from mpc.control.step_adjuster import (
+    AnalyticStepChooser,
+    StepRequest,
+    parabola_vertex,
+    step_candidates,
+)
 from mpc.geometry.regions import reach_polygon_world
 from mpc.lipm.estimator import CpRay
 from mpc.lipm.model import omega, propagate_cp
@@ -78,3 +84,45 @@ def test_forward_push_chooses_earlier_touchdown():
     cp0 = nominal_cp(0.2)
     choice = AnalyticStepChooser(REACH).choose(request((cp0[0] + 0.08, cp0[1])))
     assert choice.remaining_s < T - 0.2
+
+
+@given(
+    x0=st.floats(-1.0, 1.0),
+    d0=st.floats(0.01, 0.5),
+    d2=st.floats(0.01, 0.5),
+    vertex=st.floats(-0.99, 0.99),
+    curvature=st.floats(0.1, 100.0),
+)
+def test_parabola_vertex_recovers_the_minimum_of_a_quadratic(x0, d0, d2, vertex, curvature):
+    x1, x2 = x0 + d0, x0 + d0 + d2
+    xv = x0 + (0.5 + 0.5 * vertex) * (x2 - x0)  # somewhere inside the bracket
+    f = lambda x: curvature * (x - xv) ** 2 + 3.0  # noqa: E731
+    got = parabola_vertex(x0, f(x0), x1, f(x1), x2, f(x2))
+    assert got == pytest.approx(xv, abs=1e-9 * (1.0 + abs(xv)))
+
+
+def test_parabola_vertex_of_collinear_points_is_none():
+    assert parabola_vertex(0.0, 1.0, 1.0, 2.0, 2.0, 3.0) is None
+
+
+@given(dx=st.floats(0.0, 0.1), dy=st.floats(-0.03, 0.03))
+def test_refined_touchdown_time_costs_no_more_than_the_best_grid_time(dx, dy):
+    cp0 = nominal_cp(0.2)
+    req = request((cp0[0] + dx, cp0[1] + dy))
+    grid_best = min(c.cost for c in step_candidates(req, REACH))
+    choice = AnalyticStepChooser(REACH).choose(req)
+    chosen = step_candidates(replace(req, remaining_s=(choice.remaining_s,)), REACH)[0]
+    assert chosen.cost <= grid_best + 1e-12
+
+
+def test_chosen_touchdown_time_moves_continuously_with_the_cp():
+    # On the 31-time grid (18.3 ms apart) the cheapest time jumps by whole grid steps;
+    # refined, each 1 mm of CP moves the chosen time by about 2 ms, steadily.
+    cp0 = nominal_cp(0.2)
+    chooser = AnalyticStepChooser(REACH)
+    times = [
+        chooser.choose(request((cp0[0] + 0.05 + 0.001 * k, cp0[1]))).remaining_s for k in range(20)
+    ]
+    steps = np.diff(times)
+    assert np.all(steps < 0.0)  # a CP further ahead lands sooner, every time
+    assert np.abs(steps).max() < 0.25 * (0.8 - 0.25) / 30

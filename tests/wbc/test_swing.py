@@ -69,3 +69,34 @@ def test_no_nan_and_the_foot_never_goes_below_ground_before_touchdown(
         assert np.all(np.isfinite(p)) and np.all(np.isfinite(v)) and np.all(np.isfinite(a))
         if not touched:
             assert p[2] >= -1e-9
+
+
+def _peak_horizontal_accel(traj, t0, t1):
+    return max(np.linalg.norm(traj.reference(t)[2][:2]) for t in np.arange(t0, t1, 1e-4))
+
+
+def test_a_late_target_move_is_spread_over_the_time_left_to_contact():
+    # Past the arrival time (70% of 0.5 s) the target moves 2 cm, then touchdown is
+    # commanded 40 ms out: the foot is at the new target at contact, not 30 ms after the
+    # move with a jerk.
+    s = SwingSettings()
+    traj = SwingTrajectory(0.0, np.array([0.0, 0.1, 0.0]), 0.5, s)
+    traj.set_target(0.0, np.array([0.25, 0.1]))
+    traj.set_target(0.40, np.array([0.27, 0.1]))
+    traj.touch_down(0.40, 0.08)
+    p, _, _ = traj.reference(0.48)
+    np.testing.assert_allclose(p[:2], (0.27, 0.1), atol=1e-9)
+    # The quintic over the 80 ms left asks for 5.77 * 0.02 / 0.08^2 = 18 m/s^2 at most.
+    assert _peak_horizontal_accel(traj, 0.40, 0.48) == pytest.approx(18.04, rel=0.02)
+
+
+@settings(max_examples=30, deadline=None)
+@given(jump=st.floats(0.005, 0.3), t_move=st.floats(0.36, 0.6))
+def test_a_late_target_move_asks_no_more_than_the_acceleration_limit(jump, t_move):
+    s = SwingSettings()
+    traj = SwingTrajectory(0.0, np.array([0.0, 0.1, 0.0]), 0.5, s)
+    traj.set_target(0.0, np.array([0.25, 0.1]))
+    traj.set_target(t_move, np.array([0.25 + jump, 0.1]))
+    traj.touch_down(t_move, 0.04)
+    # The foot is at rest when the target moves, so the rest-to-rest bound holds exactly.
+    assert _peak_horizontal_accel(traj, t_move, t_move + 0.5) <= s.max_accel_mps2 * 1.001
