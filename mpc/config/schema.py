@@ -85,6 +85,9 @@ class RobotConfig:
     min_swing_s: float = 0.25  # quickest executable swing [s]
     max_swing_s: float = 0.8  # longest swing before the foot must come down [s]
     touchdown_latency_s: float = 0.0  # from touchdown command to contact [s]
+    # Horizontal acceleration the swing foot may be asked for: bounds where it can still
+    # land in the time left, on a simulator that measures the swing foot (MuJoCo). [m/s^2]
+    swing_max_accel_mps2: float = 60.0
 
     def validate(self) -> None:
         for name in ("mass_kg", "com_height_m", "leg_length_m", "foot_length_m", "foot_width_m"):
@@ -101,6 +104,7 @@ class RobotConfig:
             f"must be > min_swing_s ({self.min_swing_s}), got {self.max_swing_s}",
         )
         _non_negative(self.touchdown_latency_s, "touchdown_latency_s")
+        _positive(self.swing_max_accel_mps2, "swing_max_accel_mps2")
         _require(
             self.touchdown_latency_s < self.min_swing_s,
             "touchdown_latency_s",

@@ -23,6 +23,7 @@ from mpc.control.timing import TimingRule, make_timing
 from mpc.geometry.frames import Vec2, rotate
 from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
 from mpc.geometry.regions import clip_to_foot, clip_to_reach, foot_polygon_world
+from mpc.geometry.swing_reach import SwingReach
 from mpc.lipm.estimator import CpRay, CpTrajectoryEstimator, PushedCpRay
 from mpc.lipm.model import omega, propagate_com
 from mpc.lipm.nominal import nominal_offsets
@@ -130,6 +131,7 @@ class WalkingController:
         self._push_threshold2 = scenario.controller.disturbance_threshold_mps2**2
         self._push_lookahead = scenario.controller.push_lookahead_s / self._w
         self._pushed = False
+        self._swing_reach: SwingReach | None = None
         self._push_seen_t = 0.0
         self._cp_unshifted: Vec2 = NAN2
         self._com_world: Vec2 = NAN2
@@ -208,6 +210,7 @@ class WalkingController:
         self._pushed = pushed
         self._cp_unshifted = cp
         self._com_world, self._com_vel_world = meas.com_world, meas.com_vel_world
+        self._swing_reach = self._measured_swing(meas)
         if pushed:
             # A push is on: plan for where it is taking the CP (the CP gains a dt / w).
             cp = (cp[0] + ax * self._push_lookahead, cp[1] + ay * self._push_lookahead)
@@ -338,6 +341,7 @@ class WalkingController:
                     nominal_remaining_s=nominal - elapsed,
                     plan=self._plan_feet,
                     b_world=self._b_all,
+                    swing=self._swing_reach,
                 )
                 choice = chooser.choose(request)
                 target, adjusted = choice.footstep, choice.adjusted
@@ -411,6 +415,15 @@ class WalkingController:
         k = self._max_lean_m / dist
         pos, _ = clip_to_reach(self._robot.reach, self._stance, (cx + dx * k, cy + dy * k))
         return target.moved_to(pos)
+
+    def _measured_swing(self, meas: Measurement) -> SwingReach | None:
+        """The swing foot's reach before contact, where the backend measures its motion."""
+        if self.status.phase is not Phase.WALKING:
+            return None
+        foot = meas.foot(other_side(self._stance.side))
+        if foot.in_contact or foot.vel_world is None:
+            return None
+        return SwingReach(foot.pos_world, foot.vel_world, self._robot.swing_max_accel_mps2)
 
     def _pushed_ray(self, cop: Vec2, t: float) -> PushedCpRay:
         """The ray with the sideways part of the push, assumed to last ASSUMED_PUSH_S from

@@ -23,6 +23,7 @@ from mpc.config.schema import ReachConfig
 from mpc.geometry.frames import Vec2, rotate
 from mpc.geometry.keepout import KeepOut, push_out
 from mpc.geometry.regions import clip_to_reach
+from mpc.geometry.swing_reach import SwingReach
 from mpc.lipm.estimator import CpRay, PushedCpRay
 from mpc.pattern.footstep import Footstep
 
@@ -65,6 +66,7 @@ class StepRequest:
     nominal_remaining_s: float  # time to the nominal touchdown [s]
     plan: Sequence[Footstep] = ()  # the pattern's next footsteps, ``planned`` first
     b_world: Sequence[Vec2] = ()  # per planned footstep: its threshold minus its CoP [m]
+    swing: SwingReach | None = None  # where the swing foot can get to (None: anywhere)
 
 
 @dataclass(frozen=True, slots=True)
@@ -142,7 +144,8 @@ def step_candidates(
             # (u = xi - b_start + D / E, D the push's share of the next step's CP).
             d = ray.after_contact(r, planned.stance_s, request.w)
             ideal = (ideal[0] + d[0] / e_next, ideal[1] + d[1] / e_next)
-        foot, _ = clip_to_reach(reach, request.stance, ideal)
+        foot = ideal if request.swing is None else request.swing.clip(ideal, r)
+        foot, _ = clip_to_reach(reach, request.stance, foot)
         foot, free = terrain.free(foot, planned.heading_rad, reach, request.stance)
         err = math.hypot(ideal[0] - foot[0], ideal[1] - foot[1])
         dev = math.hypot(foot[0] - planned.pos_world[0], foot[1] - planned.pos_world[1])

@@ -24,9 +24,10 @@ CoP near its target in the foot, and the current one near its target through the
 shift it causes (``|xi_1 - xi_1^ref|``, ``xi_1^ref`` the CP at touchdown with the CoP on
 target); smooth footstep changes between ticks; penalise the slack. Constraints: each
 footstep in the reach box of the previous footstep's frame (rotated with its heading),
-each CoP inside its foot (rotated), each footstep inside a convex free region (``M``
-half-planes, unused rows inactive), and the final CP offset inside the capturable box
-(soft).
+the first one also where the swing foot can still get to by contact (a world box that
+depends on ``r``: bounds only), each CoP inside its foot (rotated), each footstep inside a
+convex free region (``M`` half-planes, unused rows inactive), and the final CP offset
+inside the capturable box (soft).
 
 The problem's sparsity never changes. CasADi evaluates ``q``, the values of ``P``
 (upper triangle) and ``A``, and ``l``, ``u`` into numpy buffers.
@@ -102,6 +103,8 @@ def build_structure(horizon: int, free_halfspaces: int) -> QpStructure:
     par.add("term_half", 2)  # capturable box half-sizes in the last footstep's frame
     par.add("weights", 5)  # track, cp, cop, smooth, slack
     par.add("push_d", 2)  # CP added by a push still acting after the first contact
+    par.add("swing_lo", 2)  # where the swing foot can still land, world box [m]
+    par.add("swing_hi", 2)
 
     x, v = var.symbols("x")
     p, q = par.symbols("p")
@@ -142,6 +145,10 @@ def build_structure(horizon: int, free_halfspaces: int) -> QpStructure:
         g.append(rel)
         lo.append(q["reach_lo"][:, j])
         hi.append(q["reach_hi"][:, j])
+    # The first footstep where the swing foot can still get to by contact (world box).
+    g.append(f[:, 0])
+    lo.append(q["swing_lo"])
+    hi.append(q["swing_hi"])
     for j in range(n_steps):
         g.append(_rot_t(q["heading"][:, j + 1], d[:, j]))
         lo.append(-q["foot_half"][:, j + 1])

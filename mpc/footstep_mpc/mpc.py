@@ -162,6 +162,18 @@ class FootstepMpc:
             p["push_d"][0, :] = ray.after_contact(remaining_s, first.stance_s, self._w)
         else:
             p["push_d"][0, :] = (0.0, 0.0)
+        if request.swing is not None:
+            lo, hi = request.swing.box(remaining_s)
+            # Widened to the reachable point nearest its centre if it misses the reach
+            # range (a fast swing foot's box can), so the QP stays feasible.
+            centre = (0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]))
+            near, _ = clip_to_reach(self._robot.reach, request.stance, centre)
+            lo = (min(lo[0], near[0]), min(lo[1], near[1]))
+            hi = (max(hi[0], near[0]), max(hi[1], near[1]))
+            p["swing_lo"][0, :], p["swing_hi"][0, :] = lo, hi
+        else:
+            p["swing_lo"][0, :] = (-INFINITE_BOUND, -INFINITE_BOUND)
+            p["swing_hi"][0, :] = (INFINITE_BOUND, INFINITE_BOUND)
         # The rest changes only with the plan (new tuples at every replan).
         key = (id(request.plan), id(request.stance), request.planned.pos_world)
         if key == self._plan_key:
@@ -214,8 +226,12 @@ class FootstepMpc:
         feet = x[off : off + rows * cols].reshape(cols, rows).copy()
         stance = request.stance
         self._prev_feet = feet
-        # OSQP is approximate: put the first footstep and the CoP exactly inside their sets.
-        first, _ = clip_to_reach(self._robot.reach, stance, (float(feet[0, 0]), float(feet[0, 1])))
+        # OSQP is approximate: put the first footstep and the CoP exactly inside their sets
+        # (reach last: the hard limit, as in the analytic chooser).
+        first = (float(feet[0, 0]), float(feet[0, 1]))
+        if request.swing is not None:
+            first = request.swing.clip(first, remaining_s)
+        first, _ = clip_to_reach(self._robot.reach, stance, first)
         e0 = math.exp(self._w * max(remaining_s, 0.0))
         xi = _pushed_cp_now(request.ray, remaining_s, self._w)
         off_xi = self._xi_view[0]

@@ -24,6 +24,9 @@ class FootState:
     pos_world: Vec2  # foot centre [m, world]
     heading_rad: float  # [rad, world]
     in_contact: bool
+    # Horizontal velocity of the sole [m/s, world]; None where the backend does not model
+    # the swing foot's motion (the LIPM simulator puts it down where commanded).
+    vel_world: Vec2 | None = None
 
 
 @dataclass(frozen=True, slots=True)

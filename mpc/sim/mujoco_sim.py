@@ -38,7 +38,7 @@ from mpc.sim.backend import (
     TouchdownEvent,
     percentiles_us,
 )
-from mpc.wbc.swing import SwingTrajectory
+from mpc.wbc.swing import SwingSettings, SwingTrajectory
 from mpc.wbc.tsid import Tsid, TsidTargets
 
 SOLES: dict[FootSide, str] = {"left": "l_sole", "right": "r_sole"}
@@ -154,6 +154,8 @@ class MujocoSimulator(SimulatorBackend):
         self._rng = random.Random(seed)
         self._sole_site = {s: m.site(n).id for s, n in SOLES.items()}
         self._touch = {s: m.sensor(n).adr[0] for s, n in TOUCH_SENSORS.items()}
+        self._vel6 = np.zeros(6)
+        self._swing_settings = SwingSettings(max_accel_mps2=robot.swing_max_accel_mps2)
         self._torso = m.body(TORSO_BODY).id
         pm = self._mb.pin_model
         self._act = np.array([m.actuator(pm.names[j]).id for j in range(2, pm.njoints)])
@@ -254,7 +256,9 @@ class MujocoSimulator(SimulatorBackend):
         sid = self._sole_site[side]
         pos = self._d.site_xpos[sid]
         yaw = yaw_of(self._d.site_xmat[sid].reshape(3, 3))
-        return FootState((float(pos[0]), float(pos[1])), yaw, self._stance[side])
+        mujoco.mj_objectVelocity(self._m, self._d, mujoco.mjtObj.mjOBJ_SITE, sid, self._vel6, 0)
+        vel = (float(self._vel6[3]), float(self._vel6[4]))  # [angular; linear], world frame
+        return FootState((float(pos[0]), float(pos[1])), yaw, self._stance[side], vel)
 
     def apply_push(self, force_world_n: Vec2, duration_s: float) -> None:
         t = float(self._d.time)
@@ -332,7 +336,7 @@ class MujocoSimulator(SimulatorBackend):
         self._swing_side = side
         start = self._d.site_xpos[self._sole_site[side]].copy()
         nominal = self._feet[other_side(side)].stance_s
-        self._swing = SwingTrajectory(t, start, nominal)
+        self._swing = SwingTrajectory(t, start, nominal, self._swing_settings)
         self._liftoff_t = t
         self._commanded = False
         self._swing_target = None

@@ -15,10 +15,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from mpc.geometry.swing_reach import QUINTIC_PEAK_ACCEL
+
 # Shortest time a quintic segment is planned over (a faster move is not asked of a leg). [s]
 MIN_SEGMENT_S = 0.03
-# Peak acceleration of a rest-to-rest quintic over distance h in time T is this * h / T^2.
-QUINTIC_PEAK_ACCEL = 10.0 / math.sqrt(3.0)
 
 
 def quintic(p0, v0, a0, p1, v1, a1, duration_s: float):
@@ -55,8 +55,9 @@ class SwingSettings:
     # the landing time, if sooner), so an early touchdown lands close to it. [-]
     arrive_fraction: float = 0.7
     # A re-planned horizontal move asks no more than about this acceleration: a target
-    # moved late is reached a little after contact rather than by a jerk. [m/s^2]
-    max_accel_mps2: float = 30.0
+    # moved late is reached a little after contact rather than by a jerk (the robot's
+    # ``swing_max_accel_mps2``, which the controller plans with). [m/s^2]
+    max_accel_mps2: float = 60.0
 
 
 class SwingTrajectory:

@@ -2,6 +2,7 @@
 
 import copy
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -11,9 +12,11 @@ from hypothesis import strategies as st
 
 from mpc.config.loader import load_scenario
 from mpc.config.schema import PushConfig, Scenario
+from mpc.control.step_adjuster import AnalyticStepChooser
 from mpc.errors import SolverError
 from mpc.footstep_mpc import FootstepMpc, MpcStepChooser, QpSolution, QpSolver
 from mpc.geometry.regions import reach_polygon_world
+from mpc.geometry.swing_reach import SwingReach
 from mpc.pattern.footstep import Footstep
 from mpc.run.runner import build_simulation, run_scenario, run_simulation
 
@@ -243,3 +246,30 @@ def test_touchdown_time_search_keeps_the_cheapest_candidate():
     result = run_simulation(sim)
     assert searched > 0
     assert not result.fell
+
+
+def test_first_footstep_stays_where_the_swing_foot_can_get_to():
+    sim = build_simulation(pushed(0.6, 0.0))
+    chooser = sim.controller.chooser
+    seen = []
+    choose = chooser.choose
+    chooser.choose = lambda req: (seen.append(req), choose(req))[1]
+    run_simulation(sim, until_s=2.62)
+    req = seen[-1]
+    r = 0.12
+    # A swing foot 15 cm short of the pattern's footstep, moving at 1 m/s: in 0.12 s it
+    # reaches only 4-12 cm short of it.
+    px, py = req.planned.pos_world
+    swing = SwingReach((px - 0.15, py), (1.0, 0.0), 30.0)
+    lo, hi = swing.box(r)
+    assert hi[0] < px  # the constraint binds
+    request = replace(req, swing=swing, remaining_s=(r,))
+    sol = chooser.mpc.solve(request, r)
+    analytic = AnalyticStepChooser(sim.scenario.robot.reach).choose(request)
+    reach = reach_polygon_world(sim.scenario.robot.reach, req.stance)
+    for foot in (sol.footstep.pos_world, analytic.footstep.pos_world):
+        assert lo[0] - 1e-9 <= foot[0] <= hi[0] + 1e-9
+        assert lo[1] - 1e-9 <= foot[1] <= hi[1] + 1e-9
+        assert reach.contains(foot, tol_m=1e-9)
+    # The QP itself honours it, not only the clip after it.
+    assert lo[0] - VIOLATION_TOL <= sol.feet_world[0, 0] <= hi[0] + VIOLATION_TOL
