@@ -319,7 +319,11 @@ class WalkingController:
         else:
             chooser = self._chooser
             keep = None
-            if self._mechanical and not self._planned_blocked:
+            # The crossing rule keeps the planned footstep when the CP ray meets the target
+            # trajectory; under a push toward the swing side the CP keeps running sideways
+            # after the crossing, so the MPC chooses footstep and time instead.
+            swing_push = self._pushed and self._swing_side_push() != (0.0, 0.0)
+            if self._mechanical and not self._planned_blocked and not swing_push:
                 keep = self._keep_planned(cp, cop)
             if keep is not None and not chooser.every_tick:
                 threshold, target, adjusted, st.rule = keep[0], planned, False, Rule.CROSSING
@@ -425,17 +429,23 @@ class WalkingController:
             return None
         return SwingReach(foot.pos_world, foot.vel_world, self._robot.swing_max_accel_mps2)
 
-    def _pushed_ray(self, cop: Vec2, t: float) -> PushedCpRay:
-        """The ray with the sideways part of the push, assumed to last ASSUMED_PUSH_S from
-        when it was seen, before and after contact (the legs cannot cross to follow it);
-        the rest of the push enters as the look-ahead shift of the CP."""
+    def _swing_side_push(self) -> Vec2:
+        """The detected push's sideways part toward the swing side [m/s^2, world]; zero
+        toward the stance side (the other leg steps out next anyway)."""
         ax, ay = self._estimator.accel_world
         h = self._stance.heading_rad
         c, s = math.cos(h), math.sin(h)
         lateral = -s * ax + c * ay
         if lateral * -side_sign(self._stance.side) <= 0.0:
-            lateral = 0.0  # toward the stance side: the other leg steps out next anyway
-        modelled = (-s * lateral, c * lateral)
+            return (0.0, 0.0)
+        return (-s * lateral, c * lateral)
+
+    def _pushed_ray(self, cop: Vec2, t: float) -> PushedCpRay:
+        """The ray with the sideways part of the push, assumed to last ASSUMED_PUSH_S from
+        when it was seen, before and after contact (the legs cannot cross to follow it);
+        the rest of the push enters as the look-ahead shift of the CP."""
+        ax, ay = self._estimator.accel_world
+        modelled = self._swing_side_push()
         left = max(ASSUMED_PUSH_S - (t - self._push_seen_t), 0.0)
         raw, k = self._cp_unshifted, self._push_lookahead
         cp = (raw[0] + (ax - modelled[0]) * k, raw[1] + (ay - modelled[1]) * k)
