@@ -24,9 +24,5 @@ pushes:
 controller:
   timing: mechanical
   rate_hz: 333.0
-  # The push observer's threshold: the biped's pushes of interest are 0.3-1 m/s over 0.1 s
-  # (3-10 m/s^2) and its walk's own CP innovations stay below 1.9 m/s^2; the default 5 is
-  # set for 3 mm of CP noise on the LIPM.
-  disturbance_threshold_mps2: 2.5
 simulator:
   backend: mujoco

@@ -30,6 +30,8 @@ FREE_HALFSPACES = 4
 INACTIVE_B = 1.0
 # Below this ``E_0 - 1`` (about 0.3 ms to touchdown) the stance CoP has no lever on the CP.
 MIN_COP_LEVER = 1e-3
+# Solves the same QP when OSQP fails, before the analytic fallback.
+BACKUP_SOLVER = "daqp"
 
 
 @dataclass(frozen=True)
@@ -70,6 +72,12 @@ class FootstepMpc:
         self._buf = buf  # keep the buffer alive
         self._solver = solver or make_solver(config.solver)
         self._is_setup = False
+        # An exact active-set solve of the same data when OSQP does not converge (near
+        # touchdown the stance-CoP rows scale with 1 - E_0 and the QP turns ill-conditioned
+        # for a first-order method); None where the primary is already DAQP or a test's own.
+        self._backup: QpSolver | None = None
+        self._backup_name = BACKUP_SOLVER if self._solver.name == "osqp" else None
+        self.backup_solves = 0  # solves the backup solver took over
         self._f_view = qp.variables.blocks["f"]
         self._xi_view = qp.variables.blocks["xi"]
         self._plan_key: tuple | None = None
@@ -146,10 +154,29 @@ class FootstepMpc:
         else:
             self._solver.update(self._q, None, None, self._l, self._u)
         sol = self._solver.solve()
-        if not sol.ok or sol.x is None or not np.all(np.isfinite(sol.x)):
+        if not _solved(sol) and self._backup_name is not None:
+            first_status = sol.status
+            sol = self._backup_solve()
+            if not _solved(sol):
+                raise SolverError(f"QP not solved: {first_status}; backup: {sol.status}")
+            self.backup_solves += 1
+        if not _solved(sol):
             raise SolverError(f"QP not solved: {sol.status}")
         out = self._extract(request, remaining_s, sol.x, sol.solve_time_s, t0)
         return replace(out, objective=sol.objective)
+
+    def _backup_solve(self):
+        """The current QP data solved by the backup solver (set up on first use)."""
+        if self._backup is None:
+            self._backup = make_solver(self._backup_name)
+            P = self.qp.P_pattern.copy()
+            P.data[:] = self._Px
+            A = self.qp.A_pattern.copy()
+            A.data[:] = self._Ax
+            self._backup.setup(P, self._q, A, self._l, self._u)
+        else:
+            self._backup.update(self._q, self._Px, self._Ax, self._l, self._u)
+        return self._backup.solve()
 
     def _fill(self, request: StepRequest, remaining_s: float) -> bool:
         """Fill the parameters; True when the plan (hence ``P`` and ``A``) changed."""
@@ -253,6 +280,10 @@ class FootstepMpc:
             solver_time_s=solver_time_s,
             wall_time_s=time.perf_counter() - t0,
         )
+
+
+def _solved(sol) -> bool:
+    return sol.ok and sol.x is not None and bool(np.all(np.isfinite(sol.x)))
 
 
 def _pushed_cp_now(ray, remaining_s: float, w: float) -> Vec2:

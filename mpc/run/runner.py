@@ -200,6 +200,7 @@ def _chooser_stats(ctrl: WalkingController) -> dict[str, Any]:
         stats["mpc_solve_us"] = percentiles_us(chooser.solve_wall_s)
         stats["qp_solver_time_us"] = percentiles_us(chooser.solver_time_s)
         stats["mpc_last_error"] = chooser.last_error
+        stats["mpc_backup_solves"] = chooser.mpc.backup_solves
     return stats
 
 

@@ -79,6 +79,7 @@ def build_summary(result: RunResult) -> dict[str, Any]:
         "mpc_solve_us": result.extra.get("mpc_solve_us"),
         "qp_solver": result.extra.get("qp_solver"),
         "qp_solver_time_us": result.extra.get("qp_solver_time_us"),
+        "mpc_backup_solves": result.extra.get("mpc_backup_solves", 0),
         **{k: result.extra[k] for k in BACKEND_STATS if k in result.extra},
         "pushes": [dataclasses.asdict(p) for p in result.pushes],
         "touchdowns": [dataclasses.asdict(td) for td in result.touchdowns],

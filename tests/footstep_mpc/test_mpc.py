@@ -170,6 +170,7 @@ def test_injected_failure_falls_back_and_keeps_walking():
     chooser = sim.controller.chooser
     assert isinstance(chooser, MpcStepChooser)
     chooser.mpc._solver = FailingSolver()
+    chooser.mpc._backup = FailingSolver()  # the backup solver fails as well
     result = run_simulation(sim)
     assert not result.fell
     assert result.extra["fallbacks"] > 100
@@ -273,3 +274,35 @@ def test_first_footstep_stays_where_the_swing_foot_can_get_to():
         assert reach.contains(foot, tol_m=1e-9)
     # The QP itself honours it, not only the clip after it.
     assert lo[0] - VIOLATION_TOL <= sol.feet_world[0, 0] <= hi[0] + VIOLATION_TOL
+
+
+class UnsolvedOsqp(QpSolver):
+    """OSQP that never reports a solution (as on an ill-conditioned QP near touchdown)."""
+
+    name = "osqp"
+
+    def setup(self, P_upper, q, A, l, u):
+        pass
+
+    def update(self, q, Px, Ax, l, u):
+        pass
+
+    def solve(self):
+        return QpSolution(None, False, "maximum iterations reached", 0.0, 4000)
+
+
+def test_backup_solver_takes_over_when_osqp_does_not_converge():
+    pytest.importorskip("daqp")
+    sc = pushed(0.5, 0.0, duration_s=6.0)
+    reference = run_scenario(sc)
+    sim = build_simulation(sc)
+    mpc = sim.controller.chooser.mpc
+    mpc._solver = UnsolvedOsqp()
+    result = run_simulation(sim)
+    assert result.extra["fallbacks"] == 0  # no analytic fallback: DAQP solved every QP
+    assert result.extra["mpc_backup_solves"] > 100
+    assert not result.fell
+    # The same QPs solved exactly: the same footsteps as with OSQP, to OSQP's accuracy.
+    assert len(result.touchdowns) == len(reference.touchdowns)
+    for got, ref in zip(result.touchdowns, reference.touchdowns, strict=True):
+        assert math.dist(got.actual_xy, ref.actual_xy) < FOOTSTEP_TOL_M
