@@ -71,10 +71,9 @@ def test_every_shipped_scenario_runs_without_nan_or_simulator_warnings(name):
         assert not terrain.blocks(landed), f"{name}: footstep on a keep-out at t={td.t:.2f}"
 
 
-# 0.1 s pushes on the torso in mid-swing [m/s] that the biped survives, checked at these
-# levels and below (docs/mujoco.md). Survival is not monotone in dv on the biped (backward
-# 0.5 falls while 0.59 recovers; inward 0.4 falls while 0.46 recovers).
-# The targets: the levels of the best published humanoid push-recovery tests.
+# 0.1 s pushes on the torso in mid-swing [m/s]: the targets, the levels of the
+# best published humanoid push-recovery tests. `mpc sweep --sim mujoco` measures every
+# push up to 0.75-0.96 m/s survived in these directions (docs/mujoco.md).
 PUSHES_DV_MPS = {"forward": 0.8, "backward": 0.5, "inward": 0.25, "outward": 0.3}
 
 
