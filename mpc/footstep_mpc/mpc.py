@@ -83,6 +83,7 @@ class FootstepMpc:
         self._plan_key: tuple | None = None
         self._regions_changed = False
         self._prev_feet: np.ndarray | None = None
+        self._swing_bounded = True  # the swing bounds are written unbounded first
         self._fill_constants()
 
     @property
@@ -190,6 +191,7 @@ class FootstepMpc:
         else:
             p["push_d"][0, :] = (0.0, 0.0)
         if request.swing is not None:
+            self._swing_bounded = True
             lo, hi = request.swing.box(remaining_s)
             # Widened to the reachable point nearest its centre if it misses the reach
             # range (a fast swing foot's box can), so the QP stays feasible.
@@ -198,7 +200,8 @@ class FootstepMpc:
             lo = (min(lo[0], near[0]), min(lo[1], near[1]))
             hi = (max(hi[0], near[0]), max(hi[1], near[1]))
             p["swing_lo"][0, :], p["swing_hi"][0, :] = lo, hi
-        else:
+        elif self._swing_bounded:  # unbounded again (written only on the change)
+            self._swing_bounded = False
             p["swing_lo"][0, :] = (-INFINITE_BOUND, -INFINITE_BOUND)
             p["swing_hi"][0, :] = (INFINITE_BOUND, INFINITE_BOUND)
         # The rest changes only with the plan (new tuples at every replan).
