@@ -155,14 +155,14 @@ class FootstepMpc:
         else:
             self._solver.update(self._q, None, None, self._l, self._u)
         sol = self._solver.solve()
-        if not _solved(sol) and self._backup_name is not None:
+        if not _solved(sol):
+            if self._backup_name is None:
+                raise SolverError(f"QP not solved: {sol.status}")
             first_status = sol.status
             sol = self._backup_solve()
             if not _solved(sol):
                 raise SolverError(f"QP not solved: {first_status}; backup: {sol.status}")
             self.backup_solves += 1
-        if not _solved(sol):
-            raise SolverError(f"QP not solved: {sol.status}")
         out = self._extract(request, remaining_s, sol.x, sol.solve_time_s, t0)
         return replace(out, objective=sol.objective)
 
