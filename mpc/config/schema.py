@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from typing import Literal
 
 from mpc.errors import ConfigError
+from mpc.geometry.swing_reach import DEFAULT_SWING_MAX_ACCEL_MPS2
 
 TimingMode = Literal["mechanical", "clock"]
 SimBackendName = Literal["lipm", "mujoco"]
@@ -87,7 +88,7 @@ class RobotConfig:
     touchdown_latency_s: float = 0.0  # from touchdown command to contact [s]
     # Horizontal acceleration the swing foot may be asked for: bounds where it can still
     # land in the time left, on a simulator that measures the swing foot (MuJoCo). [m/s^2]
-    swing_max_accel_mps2: float = 60.0
+    swing_max_accel_mps2: float = DEFAULT_SWING_MAX_ACCEL_MPS2
 
     def validate(self) -> None:
         for name in ("mass_kg", "com_height_m", "leg_length_m", "foot_length_m", "foot_width_m"):

@@ -125,6 +125,16 @@ class Terrain:
 NO_TERRAIN = Terrain()
 
 
+def reachable_footstep(
+    reach: ReachConfig, request: StepRequest, foot_world: Vec2, remaining_s: float
+) -> Vec2:
+    """``foot_world`` moved where the swing foot can still get to in ``remaining_s`` (if
+    the request says), then into the reach range: the hard limit, so last."""
+    if request.swing is not None:
+        foot_world = request.swing.clip(foot_world, remaining_s)
+    return clip_to_reach(reach, request.stance, foot_world)[0]
+
+
 def step_candidates(
     request: StepRequest, reach: ReachConfig, terrain: Terrain = NO_TERRAIN
 ) -> list[StepCandidate]:
@@ -144,8 +154,7 @@ def step_candidates(
             # (u = xi - b_start + D / E, D the push's share of the next step's CP).
             d = ray.after_contact(r, planned.stance_s, request.w)
             ideal = (ideal[0] + d[0] / e_next, ideal[1] + d[1] / e_next)
-        foot = ideal if request.swing is None else request.swing.clip(ideal, r)
-        foot, _ = clip_to_reach(reach, request.stance, foot)
+        foot = reachable_footstep(reach, request, ideal, r)
         foot, free = terrain.free(foot, planned.heading_rad, reach, request.stance)
         err = math.hypot(ideal[0] - foot[0], ideal[1] - foot[1])
         dev = math.hypot(foot[0] - planned.pos_world[0], foot[1] - planned.pos_world[1])

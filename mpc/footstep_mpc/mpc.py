@@ -14,7 +14,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from mpc.config.schema import MpcConfig, RobotConfig
-from mpc.control.step_adjuster import StepRequest
+from mpc.control.step_adjuster import StepRequest, reachable_footstep
 from mpc.errors import SolverError
 from mpc.footstep_mpc.formulation import INFINITE_BOUND, QpStructure, build_structure
 from mpc.geometry.frames import Vec2, rotate
@@ -83,7 +83,6 @@ class FootstepMpc:
         self._plan_key: tuple | None = None
         self._regions_changed = False
         self._prev_feet: np.ndarray | None = None
-        self._swing_bounded = True  # the swing bounds are written unbounded first
         self._fill_constants()
 
     @property
@@ -155,12 +154,12 @@ class FootstepMpc:
         else:
             self._solver.update(self._q, None, None, self._l, self._u)
         sol = self._solver.solve()
-        if not _solved(sol):
+        if not sol.usable:
             if self._backup_name is None:
                 raise SolverError(f"QP not solved: {sol.status}")
             first_status = sol.status
             sol = self._backup_solve()
-            if not _solved(sol):
+            if not sol.usable:
                 raise SolverError(f"QP not solved: {first_status}; backup: {sol.status}")
             self.backup_solves += 1
         out = self._extract(request, remaining_s, sol.x, sol.solve_time_s, t0)
@@ -191,7 +190,6 @@ class FootstepMpc:
         else:
             p["push_d"][0, :] = (0.0, 0.0)
         if request.swing is not None:
-            self._swing_bounded = True
             lo, hi = request.swing.box(remaining_s)
             # Widened to the reachable point nearest its centre if it misses the reach
             # range (a fast swing foot's box can), so the QP stays feasible.
@@ -200,8 +198,7 @@ class FootstepMpc:
             lo = (min(lo[0], near[0]), min(lo[1], near[1]))
             hi = (max(hi[0], near[0]), max(hi[1], near[1]))
             p["swing_lo"][0, :], p["swing_hi"][0, :] = lo, hi
-        elif self._swing_bounded:  # unbounded again (written only on the change)
-            self._swing_bounded = False
+        else:
             p["swing_lo"][0, :] = (-INFINITE_BOUND, -INFINITE_BOUND)
             p["swing_hi"][0, :] = (INFINITE_BOUND, INFINITE_BOUND)
         # The rest changes only with the plan (new tuples at every replan).
@@ -258,10 +255,9 @@ class FootstepMpc:
         self._prev_feet = feet
         # OSQP is approximate: put the first footstep and the CoP exactly inside their sets
         # (reach last: the hard limit, as in the analytic chooser).
-        first = (float(feet[0, 0]), float(feet[0, 1]))
-        if request.swing is not None:
-            first = request.swing.clip(first, remaining_s)
-        first, _ = clip_to_reach(self._robot.reach, stance, first)
+        first = reachable_footstep(
+            self._robot.reach, request, (float(feet[0, 0]), float(feet[0, 1])), remaining_s
+        )
         e0 = math.exp(self._w * max(remaining_s, 0.0))
         xi = _pushed_cp_now(request.ray, remaining_s, self._w)
         off_xi = self._xi_view[0]
@@ -283,10 +279,6 @@ class FootstepMpc:
             solver_time_s=solver_time_s,
             wall_time_s=time.perf_counter() - t0,
         )
-
-
-def _solved(sol) -> bool:
-    return sol.ok and sol.x is not None and bool(np.all(np.isfinite(sol.x)))
 
 
 def _pushed_cp_now(ray, remaining_s: float, w: float) -> Vec2:

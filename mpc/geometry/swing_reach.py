@@ -29,6 +29,9 @@ QUINTIC_PEAK_ACCEL = 10.0 / math.sqrt(3.0)
 # acceleration -12 v0 (t^2 / T^3)(1 - t / T): peak STOP_PEAK |v0| / T at t = 2T/3.
 STOP_FRACTION = 0.6
 STOP_PEAK = 16.0 / 9.0
+# Horizontal acceleration a swing foot may be asked for, by default (the robot's
+# ``swing_max_accel_mps2``; a nominal 0.5 m swing needs about 24). [m/s^2]
+DEFAULT_SWING_MAX_ACCEL_MPS2 = 60.0
 # Least half-size of the box: a few centimetres are granted even when time is short (the
 # foot lands that little off, as it does anyway), and a box of zero width is a degenerate
 # constraint the MPC's first-order solver converges on badly. [m]

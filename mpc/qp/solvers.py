@@ -38,6 +38,11 @@ class QpSolution:
     iterations: int
     objective: float = 0.0  # 1/2 x'Px + q'x at the solution
 
+    @property
+    def usable(self) -> bool:
+        """Solved, with a finite primal solution."""
+        return self.ok and self.x is not None and bool(np.all(np.isfinite(self.x)))
+
 
 class QpSolver(ABC):
     """``min 1/2 x'Px + q'x  s.t.  l <= Ax <= u`` with a fixed sparsity."""

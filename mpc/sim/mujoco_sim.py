@@ -248,16 +248,20 @@ class MujocoSimulator(SimulatorBackend):
             cp_world=(cpx, cpy),
             com_world=(float(st.pos_world[0]), float(st.pos_world[1])),
             com_vel_world=(float(st.vel_world[0]), float(st.vel_world[1])),
-            left=self._foot_state("left"),
-            right=self._foot_state("right"),
+            left=self._foot_state("left", with_velocity=True),
+            right=self._foot_state("right", with_velocity=True),
         )
 
-    def _foot_state(self, side: FootSide) -> FootState:
+    def _foot_state(self, side: FootSide, with_velocity: bool = False) -> FootState:
+        """Sole pose and contact; its velocity only when asked (the measurement: the
+        whole-body control's many pose queries do not need it)."""
         sid = self._sole_site[side]
         pos = self._d.site_xpos[sid]
         yaw = yaw_of(self._d.site_xmat[sid].reshape(3, 3))
-        mujoco.mj_objectVelocity(self._m, self._d, mujoco.mjtObj.mjOBJ_SITE, sid, self._vel6, 0)
-        vel = (float(self._vel6[3]), float(self._vel6[4]))  # [angular; linear], world frame
+        vel = None
+        if with_velocity:
+            mujoco.mj_objectVelocity(self._m, self._d, mujoco.mjtObj.mjOBJ_SITE, sid, self._vel6, 0)
+            vel = (float(self._vel6[3]), float(self._vel6[4]))  # [angular; linear], world
         return FootState((float(pos[0]), float(pos[1])), yaw, self._stance[side], vel)
 
     def apply_push(self, force_world_n: Vec2, duration_s: float) -> None:

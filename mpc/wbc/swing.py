@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from mpc.geometry.swing_reach import QUINTIC_PEAK_ACCEL
+from mpc.geometry.swing_reach import DEFAULT_SWING_MAX_ACCEL_MPS2, QUINTIC_PEAK_ACCEL
 
 # Shortest time a quintic segment is planned over (a faster move is not asked of a leg). [s]
 MIN_SEGMENT_S = 0.03
@@ -57,7 +57,7 @@ class SwingSettings:
     # A re-planned horizontal move asks no more than about this acceleration: a target
     # moved late is reached a little after contact rather than by a jerk (the robot's
     # ``swing_max_accel_mps2``, which the controller plans with). [m/s^2]
-    max_accel_mps2: float = 60.0
+    max_accel_mps2: float = DEFAULT_SWING_MAX_ACCEL_MPS2
 
 
 class SwingTrajectory:

@@ -283,7 +283,7 @@ class Tsid:
             sol = self._run(self._backup, Px, c, Ax, lo, hi)
             self.backup_solves += 1
         self.last_solve_s = sol.solve_time_s
-        if not sol.ok or sol.x is None or not np.all(np.isfinite(sol.x)):
+        if not sol.usable:
             raise SolverError(f"whole-body QP not solved: {sol.status}")
         return sol.x
 
