@@ -1,8 +1,10 @@
 """Scenario files (YAML) into typed dataclasses, with errors that name file and field.
 
 A scenario argument is a path to a ``.yaml`` file or the name of a shipped scenario in
-``scenarios/``. ``--set FIELD=VALUE`` overrides are applied to the raw data before it is
-typed and validated, so they get the same checks as the file.
+``scenarios/``. A file may start from another with ``extends: NAME`` (a shipped name or a
+path relative to the file): its mappings are merged key by key over the base's, other
+values (lists included) replace the base's. ``--set FIELD=VALUE`` overrides are applied to
+the raw data before it is typed and validated, so they get the same checks as the file.
 """
 
 from __future__ import annotations
@@ -61,6 +63,16 @@ def load_scenario(
     """Load, override (``["gait.speed_mps=0.3", ...]``), type and validate a scenario."""
     path = resolve_scenario_path(name_or_path)
     source = str(path)
+    raw = _read_with_bases(path, ())
+    raw.setdefault("name", path.stem)
+    for item in overrides or []:
+        apply_override(raw, item)
+    return scenario_from_dict(raw, source=source)
+
+
+def _read_raw(path: Path) -> dict[str, Any]:
+    """One file's top-level mapping, unmerged."""
+    source = str(path)
     try:
         raw = yaml.safe_load(path.read_text())
     except (OSError, UnicodeDecodeError) as err:
@@ -73,10 +85,36 @@ def load_scenario(
         raise ConfigError(
             f"the top level must be a mapping, got {type(raw).__name__}", source=source
         )
-    raw.setdefault("name", path.stem)
-    for item in overrides or []:
-        apply_override(raw, item)
-    return scenario_from_dict(raw, source=source)
+    return raw
+
+
+def _read_with_bases(path: Path, chain: tuple[Path, ...]) -> dict[str, Any]:
+    """A file's data merged over the scenario it ``extends`` (recursively)."""
+    raw = _read_raw(path)
+    base = raw.pop("extends", None)
+    if base is None:
+        return raw
+    if not isinstance(base, str):
+        raise ConfigError(
+            f"must be a scenario name or a path, got {base!r}", source=str(path), field="extends"
+        )
+    local = path.parent / base
+    base_path = resolve_scenario_path(local if local.suffix in (".yaml", ".yml") else base)
+    if base_path.resolve() in (*chain, path.resolve()):
+        raise ConfigError(f"extends {base!r} in a loop", source=str(path), field="extends")
+    inherited = _read_with_bases(base_path, (*chain, path.resolve()))
+    inherited.pop("name", None)  # a scenario is named after its own file
+    return _merged(inherited, raw)
+
+
+def _merged(base: dict[str, Any], top: dict[str, Any]) -> dict[str, Any]:
+    out = dict(base)
+    for key, value in top.items():
+        if isinstance(value, dict) and isinstance(out.get(key), dict):
+            out[key] = _merged(out[key], value)
+        else:
+            out[key] = value
+    return out
 
 
 def scenario_from_dict(raw: dict[str, Any], source: str | None = None) -> Scenario:

@@ -26,6 +26,8 @@ TIMING_MODES: tuple[str, ...] = ("mechanical", "clock")
 STEP_CHOOSERS: tuple[str, ...] = ("mpc", "analytic")
 QP_SOLVERS: tuple[str, ...] = ("osqp", "daqp")
 SIM_BACKENDS: tuple[str, ...] = ("lipm", "mujoco")
+# Multibody robots in models/ the MuJoCo backend can run (their leg layouts: mpc/multibody/legs.py).
+ROBOT_MODELS: tuple[str, ...] = ("biped", "quadruped")
 
 # Control rates the patent allows: each tick the CP is measured (patent [0070]). [Hz]
 MIN_CONTROL_RATE_HZ = 100.0
@@ -59,13 +61,19 @@ class ReachConfig:
 
     forward_m: float = 0.45  # furthest step ahead of the stance foot [m]
     backward_m: float = 0.30  # furthest step behind it (a distance, >= 0) [m]
-    lateral_min_m: float = 0.10  # least sideways distance toward the swing side [m]
+    # Least sideways distance toward the swing side; negative lets the feet cross (the
+    # virtual feet of a trot, both under the body). [m]
+    lateral_min_m: float = 0.10
     lateral_max_m: float = 0.45  # largest sideways distance toward the swing side [m]
 
     def validate(self) -> None:
         _positive(self.forward_m, "forward_m")
         _non_negative(self.backward_m, "backward_m")
-        _non_negative(self.lateral_min_m, "lateral_min_m")
+        _require(
+            math.isfinite(self.lateral_min_m),
+            "lateral_min_m",
+            f"must be a finite distance, got {self.lateral_min_m}",
+        )
         _require(
             self.lateral_max_m > self.lateral_min_m,
             "lateral_max_m",
@@ -83,6 +91,10 @@ class RobotConfig:
     foot_length_m: float = 0.22  # sole length along the foot heading [m]
     foot_width_m: float = 0.10  # sole width [m]
     reach: ReachConfig = field(default_factory=ReachConfig)
+    # Point feet grouped into one planner foot (a trot's diagonal pair): the left foot's
+    # feet as [x, y] offsets from its centre in its frame, the right's mirrored; each bears
+    # a foot_length_m x foot_width_m CoP patch. [] : one sole. [m]
+    contact_points_m: list[list[float]] = field(default_factory=list)
     min_swing_s: float = 0.25  # quickest executable swing [s]
     max_swing_s: float = 0.8  # longest swing before the foot must come down [s]
     touchdown_latency_s: float = 0.0  # from touchdown command to contact [s]
@@ -110,6 +122,11 @@ class RobotConfig:
             self.touchdown_latency_s < self.min_swing_s,
             "touchdown_latency_s",
             f"must be < min_swing_s ({self.min_swing_s}), got {self.touchdown_latency_s}",
+        )
+        _require(
+            all(len(p) == 2 and all(math.isfinite(c) for c in p) for p in self.contact_points_m),
+            "contact_points_m",
+            f"must be a list of [x, y] offsets in metres, got {self.contact_points_m}",
         )
         _wrap(self.reach.validate, "reach")
 
@@ -141,7 +158,7 @@ class GaitConfig:
     speed_mps: float = 0.5  # forward speed; stride = speed * swing period (claim 12) [m/s]
     lateral_speed_mps: float = 0.0  # leftward speed [m/s]
     yaw_rate_radps: float = 0.0  # turning rate, + left [rad/s]
-    step_width_m: float = 0.20  # lateral distance between consecutive footsteps [m]
+    step_width_m: float = 0.20  # lateral distance between consecutive footsteps (0: a trot) [m]
     swing_period_s: float = 0.5  # nominal swing period T [s]
     start_s: float = 0.3  # standing still before the weight shift begins [s]
     initiation_s: float = 0.4  # weight shift onto the first stance foot [s]
@@ -157,7 +174,7 @@ class GaitConfig:
     def validate(self) -> None:
         for name in ("speed_mps", "lateral_speed_mps", "yaw_rate_radps"):
             _finite(getattr(self, name), name)
-        _positive(self.step_width_m, "step_width_m")
+        _non_negative(self.step_width_m, "step_width_m")
         _positive(self.swing_period_s, "swing_period_s")
         _non_negative(self.start_s, "start_s")
         _positive(self.initiation_s, "initiation_s")
@@ -389,6 +406,7 @@ class SimulatorConfig:
     """Which simulator closes the loop, and its settings."""
 
     backend: SimBackendName = "lipm"
+    model: str = "biped"  # robot model in models/ (MuJoCo backend)
     physics_rate_hz: float = (
         1000.0  # least physics rate; rounded up to a multiple of the control rate [Hz]
     )
@@ -399,6 +417,11 @@ class SimulatorConfig:
             self.backend in SIM_BACKENDS,
             "backend",
             f"must be one of {', '.join(SIM_BACKENDS)}, got {self.backend!r}",
+        )
+        _require(
+            self.model in ROBOT_MODELS,
+            "model",
+            f"must be one of {', '.join(ROBOT_MODELS)}, got {self.model!r}",
         )
         _require(
             self.physics_rate_hz >= MIN_PHYSICS_RATE_HZ,

@@ -22,7 +22,7 @@ from mpc.control.step_adjuster import StepChooser, StepRequest
 from mpc.control.timing import TimingRule, make_timing
 from mpc.geometry.frames import Vec2, rotate
 from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
-from mpc.geometry.regions import clip_to_foot, clip_to_reach, foot_polygon_world
+from mpc.geometry.regions import clip_to_foot, clip_to_reach, support_polygon_world
 from mpc.geometry.swing_reach import SwingReach
 from mpc.lipm.estimator import CpRay, CpTrajectoryEstimator, PushedCpRay
 from mpc.lipm.model import omega, propagate_com
@@ -538,10 +538,7 @@ class WalkingController:
 
     def _double_support_hull(self) -> ConvexPolygon:
         return polygon_union_hull(
-            [
-                foot_polygon_world(self._robot, f.pos_world, f.heading_rad)
-                for f in self._feet.values()
-            ]
+            [support_polygon_world(self._robot, f) for f in self._feet.values()]
         )
 
 

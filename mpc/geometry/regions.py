@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from mpc.config.schema import ReachConfig, RobotConfig
 from mpc.geometry.frames import Vec2, from_frame, to_frame
-from mpc.geometry.polygon import ConvexPolygon
+from mpc.geometry.polygon import ConvexPolygon, convex_hull
 from mpc.pattern.footstep import FootSide, Footstep, side_sign
 
 # A point moved less than this by clipping counts as already inside (round-off). [m]
@@ -19,6 +19,21 @@ def foot_polygon_foot(robot: RobotConfig) -> ConvexPolygon:
 
 def foot_polygon_world(robot: RobotConfig, pos_world: Vec2, heading_rad: float) -> ConvexPolygon:
     return foot_polygon_foot(robot).transformed(pos_world, heading_rad)
+
+
+def support_polygon_world(robot: RobotConfig, foot: Footstep) -> ConvexPolygon:
+    """Where the planner foot can bear its CoP [m, world]: its sole, or for a group of point
+    feet (``robot.contact_points_m``, the left foot's; mirrored for the right) the hull of
+    a foot-sized square at each."""
+    if not robot.contact_points_m:
+        return foot_polygon_world(robot, foot.pos_world, foot.heading_rad)
+    s = side_sign(foot.side)
+    square = foot_polygon_foot(robot)
+    pts = []
+    for x, y in robot.contact_points_m:
+        centre = from_frame((x, s * y), foot.pos_world, foot.heading_rad)
+        pts.extend(square.transformed(centre, foot.heading_rad).vertices)
+    return ConvexPolygon(tuple(convex_hull(pts)))
 
 
 def reach_polygon_stance(reach: ReachConfig, stance_side: FootSide) -> ConvexPolygon:

@@ -17,11 +17,12 @@ import mujoco
 import numpy as np
 import pinocchio as pin
 
+from mpc.config.schema import ROBOT_MODELS
 from mpc.errors import MpcError
 
 # The repository's models/ directory (next to the package).
 MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
-MODEL_NAMES = ("biped",)
+MODEL_NAMES = ROBOT_MODELS
 
 
 def model_path(name: str) -> Path:

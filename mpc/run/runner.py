@@ -114,7 +114,7 @@ def build_simulation(scenario: Scenario) -> Simulation:
         from mpc.sim.mujoco_sim import model_robot
 
         scenario = copy.deepcopy(scenario)
-        scenario.robot = model_robot(scenario.robot)
+        scenario.robot = model_robot(scenario.robot, scenario.simulator.model)
         scenario.validate()
     planner = FootstepPlanner(scenario.gait, command_source(scenario.gait, START_POSE.pos_world))
     left, right = initial_feet(planner, START_POSE, scenario.gait.swing_period_s)

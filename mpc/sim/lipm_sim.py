@@ -17,7 +17,7 @@ from mpc.config.schema import RobotConfig, SimulatorConfig
 from mpc.geometry.frames import Vec2
 from mpc.geometry.keepout import KeepOut
 from mpc.geometry.polygon import polygon_union_hull
-from mpc.geometry.regions import clip_to_foot, clip_to_reach, foot_polygon_world
+from mpc.geometry.regions import clip_to_foot, clip_to_reach, support_polygon_world
 from mpc.lipm.model import omega
 from mpc.pattern.footstep import FootSide, Footstep, other_side
 from mpc.sim.backend import (
@@ -233,10 +233,7 @@ class LipmSimulator(SimulatorBackend):
         swing = self._swing_side()
         if swing is None:
             hull = polygon_union_hull(
-                [
-                    foot_polygon_world(self._robot, f.pos_world, f.heading_rad)
-                    for f in self._feet.values()
-                ]
+                [support_polygon_world(self._robot, f) for f in self._feet.values()]
             )
             return hull.closest_point(cop_world)
         stance = self._feet[other_side(swing)]

@@ -21,10 +21,11 @@ import numpy as np
 
 from mpc.config.schema import RobotConfig, SimulatorConfig
 from mpc.errors import SolverError
-from mpc.geometry.frames import Vec2
+from mpc.geometry.frames import Vec2, wrap_angle
 from mpc.geometry.polygon import polygon_union_hull
 from mpc.geometry.regions import clip_to_reach, foot_polygon_world
 from mpc.lipm.model import omega
+from mpc.multibody.legs import BIPED, LegLayout, leg_layout
 from mpc.multibody.model import MultibodyRobot, model_path
 from mpc.multibody.state import com_state
 from mpc.pattern.footstep import FootSide, Footstep, other_side
@@ -39,71 +40,91 @@ from mpc.sim.backend import (
     percentiles_us,
 )
 from mpc.wbc.swing import SwingSettings, SwingTrajectory
-from mpc.wbc.tsid import Tsid, TsidTargets
+from mpc.wbc.tsid import Tsid, TsidTargets, wbc_gains
 
-SOLES: dict[FootSide, str] = {"left": "l_sole", "right": "r_sole"}
-TOUCH_SENSORS: dict[FootSide, str] = {"left": "l_touch", "right": "r_touch"}
-TORSO_BODY = "torso"
-PELVIS_FRAME = "pelvis"
-# Knee bend of the initial stance: hip pitch -a, knee 2a, ankle pitch -a. [rad]
-INITIAL_KNEE_HALF_BEND_RAD = 0.5
-# A sole bears weight when its touch sensor reads more than this. [N]
+# A foot bears weight when its touch sensor reads more than this. [N]
 CONTACT_FORCE_N = 5.0
-# Fallen: pelvis lower than this fraction of its initial height. [-]
+# Fallen: base lower than this fraction of its initial height. [-]
 FALL_HEIGHT_FRACTION = 0.6
 # The commanded CoP is kept this far inside a sole's edges. [m]
 COP_MARGIN_M = 0.015
+# Half size of the square a point foot's CoP may use around its centre. [m]
+POINT_COP_HALF_M = 0.005
 # Whole-body control rate (a divisor of the physics rate). [Hz]
 WBC_RATE_HZ = 500.0
 
 
-# Least time from a touchdown command to contact: the sole's descent from its hover height
+# Least time from a touchdown command to contact: the foot's descent from its hover height
 # (the controller compensates it as touchdown latency). [s]
 DESCENT_S = 0.04
 
 
 def model_robot(robot: RobotConfig, model: str = "biped") -> RobotConfig:
     """``robot`` with its body read from the model: mass, CoM height of the initial stance
-    (the height the WBC holds), effective leg length (sole to CoM with straight legs), sole
-    size, and the descent time as least touchdown latency. Reach and swing limits stay."""
+    (the height the WBC holds), effective leg length (ground to CoM with straight legs),
+    the planner's foot (a sole, or the small virtual foot of a pair of point feet and the
+    feet's offsets),
+    and the descent time as least touchdown latency. Reach and swing limits stay."""
+    layout = leg_layout(model)
     mb = MultibodyRobot(model_path(model))
     m = mb.mj_model
     d = mujoco.MjData(m)
     mujoco.mj_forward(m, d)
-    straight = float(d.subtree_com[0][2] - d.site_xpos[m.site(SOLES["left"]).id][2])
-    d.qpos[:] = standing_qpos(m, None, None)
+    straight = float(d.subtree_com[0][2] - _lowest_foot_z(m, d, layout))
+    d.qpos[:] = standing_qpos(m, None, None, layout)
     mujoco.mj_forward(m, d)
-    sole = m.geom(SOLES["left"]).size
+    if layout.sole_half_m is None:
+        foot_l = foot_w = layout.virtual_foot_m
+        points = [list(f.offset_foot) for f in layout.feet["left"]]
+    else:
+        foot_l, foot_w = (2.0 * h for h in layout.sole_half_m)
+        points = []
     return replace(
         robot,
         mass_kg=mb.total_mass_kg,
         com_height_m=float(d.subtree_com[0][2]),
         leg_length_m=straight,
-        foot_length_m=2.0 * float(sole[0]),
-        foot_width_m=2.0 * float(sole[1]),
+        foot_length_m=foot_l,
+        foot_width_m=foot_w,
+        contact_points_m=points,
         touchdown_latency_s=max(robot.touchdown_latency_s, DESCENT_S),
     )
 
 
-def standing_qpos(m: mujoco.MjModel, left: Footstep | None, right: Footstep | None) -> np.ndarray:
-    """The initial pose: knees bent, soles flat on the ground (at the footsteps if given)."""
+def _geom_bottom_z(m: mujoco.MjModel, d: mujoco.MjData, gid: int) -> float:
+    """Lowest point of a sphere or box geom [m, world]."""
+    size = m.geom_size[gid]
+    if m.geom_type[gid] == mujoco.mjtGeom.mjGEOM_SPHERE:
+        return float(d.geom_xpos[gid][2] - size[0])
+    rot = d.geom_xmat[gid].reshape(3, 3)
+    return float(d.geom_xpos[gid][2] - np.abs(rot[2]) @ size)
+
+
+def _lowest_foot_z(m: mujoco.MjModel, d: mujoco.MjData, layout: LegLayout) -> float:
+    return min(_geom_bottom_z(m, d, m.geom(f.geom).id) for f in layout.all_feet)
+
+
+def standing_qpos(
+    m: mujoco.MjModel,
+    left: Footstep | None,
+    right: Footstep | None,
+    layout: LegLayout = BIPED,
+) -> np.ndarray:
+    """The initial pose (the layout's joint angles), feet on the ground, the feet's
+    centre at the footsteps' centre if they are given."""
     d = mujoco.MjData(m)
     qpos = m.qpos0.copy()
-    a = INITIAL_KNEE_HALF_BEND_RAD
-    for s in "lr":
-        qpos[m.joint(f"{s}_hip_pitch").qposadr[0]] = -a
-        qpos[m.joint(f"{s}_knee").qposadr[0]] = 2 * a
-        qpos[m.joint(f"{s}_ankle_pitch").qposadr[0]] = -a
+    for name, angle in layout.standing_joints_rad.items():
+        qpos[m.joint(name).qposadr[0]] = angle
     d.qpos[:] = qpos
     mujoco.mj_forward(m, d)
-    ls, rs = (d.site_xpos[m.site(SOLES[side]).id] for side in ("left", "right"))
-    mid_sole = 0.5 * (ls + rs)
+    mid_feet_model = np.mean([d.site_xpos[m.site(f.site).id] for f in layout.all_feet], axis=0)
     if left is not None and right is not None:
         mid_feet = 0.5 * (np.array(left.pos_world) + np.array(right.pos_world))
         heading = 0.5 * (left.heading_rad + right.heading_rad)
-        qpos[0:2] += mid_feet - mid_sole[:2]
+        qpos[0:2] += mid_feet - mid_feet_model[:2]
         qpos[3:7] = (math.cos(0.5 * heading), 0.0, 0.0, math.sin(0.5 * heading))
-    qpos[2] -= mid_sole[2]
+    qpos[2] -= _lowest_foot_z(m, d, layout)
     return qpos
 
 
@@ -113,16 +134,20 @@ def yaw_of(rot: np.ndarray) -> float:
 
 
 class MujocoSimulator(SimulatorBackend):
-    """The biped model in MuJoCo under whole-body control.
+    """A multibody robot in MuJoCo under whole-body control.
+
+    The planner's two feet are the model's feet as its leg layout groups them
+    (:mod:`mpc.multibody.legs`): a biped's soles, or a quadruped's diagonal pairs. A
+    planner foot lifts, swings and lands as a group; it has landed when every foot of the
+    group has touched down.
 
     Args:
         robot: the robot's walking parameters (``com_height_m`` is the height the WBC
             holds; the reach box and swing limits as for the LIPM simulator).
-        sim: simulator settings (measurement noise).
+        sim: simulator settings (measurement noise, robot model).
         control_rate_hz: how often :meth:`step` is called [Hz].
-        left, right: initial footsteps (both in contact).
+        left, right: initial planner footsteps (both in contact).
         seed: seeds the measurement noise.
-        model: robot model name in ``models/``.
     """
 
     def __init__(
@@ -133,15 +158,19 @@ class MujocoSimulator(SimulatorBackend):
         left: Footstep,
         right: Footstep,
         seed: int = 0,
-        model: str = "biped",
     ) -> None:
         self._robot = robot
-        self._cop_sole = replace(
-            robot,
-            foot_length_m=robot.foot_length_m - 2.0 * COP_MARGIN_M,
-            foot_width_m=robot.foot_width_m - 2.0 * COP_MARGIN_M,
-        )
-        self._mb = MultibodyRobot(model_path(model))
+        self._layout = layout = leg_layout(sim.model)
+        if layout.sole_half_m is None:
+            patch = 2.0 * POINT_COP_HALF_M
+            self._cop_patch = replace(robot, foot_length_m=patch, foot_width_m=patch)
+        else:
+            self._cop_patch = replace(
+                robot,
+                foot_length_m=2.0 * layout.sole_half_m[0] - 2.0 * COP_MARGIN_M,
+                foot_width_m=2.0 * layout.sole_half_m[1] - 2.0 * COP_MARGIN_M,
+            )
+        self._mb = MultibodyRobot(model_path(sim.model))
         m = self._mb.mj_model
         self._m, self._d = m, mujoco.MjData(m)
         self._dt_phys = float(m.opt.timestep)
@@ -152,14 +181,14 @@ class MujocoSimulator(SimulatorBackend):
         self._w = omega(robot.com_height_m)
         self._noise = sim.cp_noise_std_m
         self._rng = random.Random(seed)
-        self._sole_site = {s: m.site(n).id for s, n in SOLES.items()}
-        self._touch = {s: m.sensor(n).adr[0] for s, n in TOUCH_SENSORS.items()}
+        self._site = {f.site: m.site(f.site).id for f in layout.all_feet}
+        self._touch = {f.site: m.sensor(f.touch_sensor).adr[0] for f in layout.all_feet}
         self._vel6 = np.zeros(6)
         self._swing_settings = SwingSettings(max_accel_mps2=robot.swing_max_accel_mps2)
-        self._torso = m.body(TORSO_BODY).id
+        self._torso = m.body(layout.pushed_body).id
         pm = self._mb.pin_model
         self._act = np.array([m.actuator(pm.names[j]).id for j in range(2, pm.njoints)])
-        self._sole_geoms = {m.geom(n).id for n in SOLES.values()}
+        self._foot_geoms = {m.geom(f.geom).id for f in layout.all_feet}
         self._floor = m.geom("floor").id
         self._kinematics_t = math.nan  # time of the state the kinematics were computed for
         self._place(left, right)
@@ -167,16 +196,18 @@ class MujocoSimulator(SimulatorBackend):
         q0 = self._mb.pin_q(self._d.qpos)
         self._wbc = Tsid(
             self._mb,
-            (SOLES["left"], SOLES["right"]),
-            tuple(float(h) for h in m.geom(SOLES["left"]).size[:2]),  # the real sole
-            PELVIS_FRAME,
+            tuple(f.site for f in layout.all_feet),
+            layout.sole_half_m,
+            layout.base_frame,
             q0,
             tau_max,
+            gains=wbc_gains(sim.model),
         )
-        self._pelvis_z0 = float(self._d.qpos[2])
+        self._base_z0 = float(self._d.qpos[2])
         self._feet: dict[FootSide, Footstep] = {"left": left, "right": right}
-        self._stance: dict[FootSide, bool] = {"left": True, "right": True}
-        self._swing: SwingTrajectory | None = None
+        # Weight-bearing per model foot (a group's feet may land at different ticks).
+        self._in_contact: dict[str, bool] = {f.site: True for f in layout.all_feet}
+        self._swings: dict[str, SwingTrajectory] = {}  # per model foot of the swing group
         self._swing_side: FootSide | None = None
         self._swing_target: Footstep | None = None
         self._liftoff_t = 0.0
@@ -187,13 +218,16 @@ class MujocoSimulator(SimulatorBackend):
         self._tau = np.zeros(len(self._act))
         self._tick = 0
         self.wbc_solve_s: list[float] = []
-        self.pelvis_min_m = self.pelvis_max_m = self._pelvis_z0
+        self.pelvis_min_m = self.pelvis_max_m = self._base_z0
         self.wbc_failures = 0
 
     def _place(self, left: Footstep, right: Footstep) -> None:
-        self._d.qpos[:] = standing_qpos(self._m, left, right)
+        self._d.qpos[:] = standing_qpos(self._m, left, right, self._layout)
         self._d.qvel[:] = 0.0
         mujoco.mj_forward(self._m, self._d)
+
+    def _stance(self, side: FootSide) -> bool:
+        return all(self._in_contact[f.site] for f in self._layout.feet[side])
 
     # -- SimulatorBackend -------------------------------------------------------------
     @property
@@ -234,9 +268,13 @@ class MujocoSimulator(SimulatorBackend):
     def model(self) -> mujoco.MjModel:
         return self._m
 
+    @property
+    def layout(self) -> LegLayout:
+        return self._layout
+
     def measure(self) -> Measurement:
         d = self._d
-        self._sync_kinematics()  # sole positions of the current state
+        self._sync_kinematics()  # foot positions of the current state
         st = com_state(self._mb, d.qpos, d.qvel)
         cp = st.capture_point(self._w)
         cpx, cpy = float(cp[0]), float(cp[1])
@@ -253,16 +291,29 @@ class MujocoSimulator(SimulatorBackend):
         )
 
     def _foot_state(self, side: FootSide, with_velocity: bool = False) -> FootState:
-        """Sole pose and contact; its velocity only when asked (the measurement: the
-        whole-body control's many pose queries do not need it)."""
-        sid = self._sole_site[side]
-        pos = self._d.site_xpos[sid]
-        yaw = yaw_of(self._d.site_xmat[sid].reshape(3, 3))
+        """The planner foot's pose (the centre of its model feet; a sole's own heading, a
+        pair's from the line between its feet) and contact; its velocity only when asked
+        (the measurement: the whole-body control's many pose queries do not need it)."""
+        group = self._layout.feet[side]
+        sids = [self._site[f.site] for f in group]
+        pts = np.array([self._d.site_xpos[sid][:2] for sid in sids])
+        pos = pts.mean(axis=0)
+        if len(group) == 1:
+            yaw = yaw_of(self._d.site_xmat[sids[0]].reshape(3, 3))
+        else:
+            (ox0, oy0), (ox1, oy1) = group[0].offset_foot, group[-1].offset_foot
+            dx, dy = pts[0] - pts[-1]
+            yaw = wrap_angle(math.atan2(dy, dx) - math.atan2(oy0 - oy1, ox0 - ox1))
         vel = None
         if with_velocity:
-            mujoco.mj_objectVelocity(self._m, self._d, mujoco.mjtObj.mjOBJ_SITE, sid, self._vel6, 0)
-            vel = (float(self._vel6[3]), float(self._vel6[4]))  # [angular; linear], world
-        return FootState((float(pos[0]), float(pos[1])), yaw, self._stance[side], vel)
+            v = np.zeros(2)
+            for sid in sids:
+                mujoco.mj_objectVelocity(
+                    self._m, self._d, mujoco.mjtObj.mjOBJ_SITE, sid, self._vel6, 0
+                )
+                v += self._vel6[3:5]  # [angular; linear], world
+            vel = (float(v[0] / len(sids)), float(v[1] / len(sids)))
+        return FootState((float(pos[0]), float(pos[1])), yaw, self._stance(side), vel)
 
     def apply_push(self, force_world_n: Vec2, duration_s: float) -> None:
         t = float(self._d.time)
@@ -276,9 +327,9 @@ class MujocoSimulator(SimulatorBackend):
             return events
         d = self._d
         t = float(d.time)
-        if command.liftoff is not None and self._swing is None:
+        if command.liftoff is not None and not self._swings:
             self._lift(command.liftoff, t)
-        if self._swing is not None and command.swing_target is not None:
+        if self._swings and command.swing_target is not None:
             target, _ = clip_to_reach(
                 self._robot.reach,
                 self._feet[other_side(self._swing_side)],
@@ -286,21 +337,23 @@ class MujocoSimulator(SimulatorBackend):
             )
             self._swing_target = command.swing_target.moved_to(target)
             if not self._commanded:
-                self._swing.set_target(t, np.array(target))
-        if self._swing is not None and command.touchdown and not self._commanded:
+                self._set_swing_targets(t)
+        if self._swings and command.touchdown and not self._commanded:
             elapsed = t - self._liftoff_t
             delay = max(command.touchdown_in_s, self._robot.touchdown_latency_s)
             self._early_clipped = elapsed + delay < self._robot.min_swing_s
             delay = max(delay, self._robot.min_swing_s - elapsed)
-            self._swing.set_target(t, np.array(self._swing_target.pos_world))
-            self._swing.touch_down(t, delay)
+            self._set_swing_targets(t)
+            for swing in self._swings.values():
+                swing.touch_down(t, delay)
             self._commanded = True
         self._cop = self._clip_cop(command.cop_world)
         for _ in range(self._n_sub):
-            if self._swing is not None:
+            if self._swings:
                 elapsed = float(d.time) - self._liftoff_t
                 if not self._commanded and elapsed >= self._robot.max_swing_s:
-                    self._swing.touch_down(float(d.time), 0.0)
+                    for swing in self._swings.values():
+                        swing.touch_down(float(d.time), 0.0)
                     self._commanded = True
             if self._tick % self._wbc_every == 0:
                 self._control()
@@ -336,56 +389,75 @@ class MujocoSimulator(SimulatorBackend):
 
     # -- internals ------------------------------------------------------------------------
     def _lift(self, side: FootSide, t: float) -> None:
-        self._stance[side] = False
-        self._swing_side = side
-        start = self._d.site_xpos[self._sole_site[side]].copy()
         nominal = self._feet[other_side(side)].stance_s
-        self._swing = SwingTrajectory(t, start, nominal, self._swing_settings)
+        self._swings = {}
+        for f in self._layout.feet[side]:
+            self._in_contact[f.site] = False
+            start = self._d.site_xpos[self._site[f.site]].copy()
+            self._swings[f.site] = SwingTrajectory(t, start, nominal, self._swing_settings)
+        self._swing_side = side
         self._liftoff_t = t
         self._commanded = False
         self._swing_target = None
 
+    def _set_swing_targets(self, t: float) -> None:
+        """Each swinging model foot toward its place at the planner's target footstep."""
+        target, side = self._swing_target, self._swing_side
+        if target is None or side is None:
+            return
+        places = self._layout.foot_positions_world(side, target.pos_world, target.heading_rad)
+        for f, place in zip(self._layout.feet[side], places, strict=True):
+            if f.site in self._swings:
+                self._swings[f.site].set_target(t, np.array(place))
+
     def _support_centre(self) -> Vec2:
-        feet = [self._foot_state(s).pos_world for s in ("left", "right") if self._stance[s]]
+        feet = [self._foot_state(s).pos_world for s in ("left", "right") if self._stance(s)]
         return (
             float(np.mean([f[0] for f in feet])),
             float(np.mean([f[1] for f in feet])),
         )
 
     def _clip_cop(self, cop: Vec2) -> Vec2:
-        """Into the stance sole (single support) or the hull of both (double support), kept
-        ``COP_MARGIN_M`` inside the sole's edges: the CoP needs room to balance the
-        angular momentum of the swing leg, or the whole-body QP must give up the CoM."""
-        polys = [
-            foot_polygon_world(self._cop_sole, fs.pos_world, fs.heading_rad)
-            for s in ("left", "right")
-            if self._stance[s]
-            for fs in [self._foot_state(s)]
-        ]
+        """Into the hull of the weight-bearing feet: a sole kept ``COP_MARGIN_M`` inside its
+        edges (the CoP needs room to balance the angular momentum of the swing leg, or the
+        whole-body QP must give up the CoM), a point foot a small square around it."""
+        d = self._d
+        polys = []
+        for f in self._layout.all_feet:
+            if not self._in_contact[f.site]:
+                continue
+            sid = self._site[f.site]
+            pos = (float(d.site_xpos[sid][0]), float(d.site_xpos[sid][1]))
+            yaw = yaw_of(d.site_xmat[sid].reshape(3, 3))
+            polys.append(foot_polygon_world(self._cop_patch, pos, yaw))
         return polygon_union_hull(polys).closest_point(cop)
 
     def _control(self) -> None:
         d, mb = self._d, self._mb
         q = mb.pin_q(d.qpos)
         v = mb.pin_v(d.qpos, d.qvel)
-        stance_names = {SOLES[s]: self._stance[s] for s in ("left", "right")}
-        yaws = [self._foot_state(s).heading_rad for s in ("left", "right") if self._stance[s]]
+        yaws = [self._foot_state(s).heading_rad for s in ("left", "right") if self._stance(s)]
+        if not yaws:  # a group half landed: hold the heading of the last footsteps
+            yaws = [self._feet[s].heading_rad for s in ("left", "right")]
         targets = TsidTargets(
             cop_world=np.array(self._cop),
             com_height_m=self._robot.com_height_m,
-            torso_yaw_rad=float(np.mean(yaws)),
-            stance=stance_names,
+            torso_yaw_rad=circular_mean(yaws),
+            stance=dict(self._in_contact),
         )
-        if self._swing is not None:
-            name = SOLES[self._swing_side]
-            p, vel, acc = self._swing.reference(float(d.time))
-            targets.swing_pos[name], targets.swing_vel[name], targets.swing_acc[name] = p, vel, acc
+        if self._swings:
             heading = (
                 self._swing_target.heading_rad
                 if self._swing_target is not None
                 else self._feet[self._swing_side].heading_rad
             )
-            targets.swing_yaw_rad[name] = heading
+            for name, swing in self._swings.items():
+                if self._in_contact[name]:
+                    continue
+                p, vel, acc = swing.reference(float(d.time))
+                targets.swing_pos[name], targets.swing_vel[name] = p, vel
+                targets.swing_acc[name] = acc
+                targets.swing_yaw_rad[name] = heading
         try:
             res = self._wbc.solve(q, v, targets)
             self._tau = res.tau
@@ -401,20 +473,22 @@ class MujocoSimulator(SimulatorBackend):
 
     def _detect_touchdown(self) -> TouchdownEvent | None:
         side = self._swing_side
-        if self._swing is None or side is None or not self._commanded:
+        if not self._swings or side is None or not self._commanded:
             return None
-        if self._d.sensordata[self._touch[side]] < CONTACT_FORCE_N:
+        for name in self._swings:
+            if self._d.sensordata[self._touch[name]] >= CONTACT_FORCE_N:
+                self._in_contact[name] = True  # bears weight from now on
+        if not self._stance(side):
             return None
         t = float(self._d.time)
         fs = self._foot_state(side)
         target = self._swing_target or self._feet[side]
-        # Landed where the sole is, with the commanded heading (the swing task holds it; a
+        # Landed where the feet are, with the commanded heading (the swing task holds it; a
         # few mrad of measured yaw must not steer the pattern).
         landed = target.moved_to(fs.pos_world)
         self._feet[side] = landed
-        self._stance[side] = True
         swing_s = t - self._liftoff_t
-        self._swing, self._swing_side, self._commanded = None, None, False
+        self._swings, self._swing_side, self._commanded = {}, None, False
         early = self._early_clipped
         self._early_clipped = False
         if not landed.is_stop:
@@ -437,17 +511,17 @@ class MujocoSimulator(SimulatorBackend):
         z = float(d.qpos[2])
         self.pelvis_min_m = min(self.pelvis_min_m, z)
         self.pelvis_max_m = max(self.pelvis_max_m, z)
-        if z < FALL_HEIGHT_FRACTION * self._pelvis_z0:
+        if z < FALL_HEIGHT_FRACTION * self._base_z0:
             self._record_fall(
-                f"pelvis at {z:.3f} m, below {FALL_HEIGHT_FRACTION:.0%} of its "
-                f"initial height, at t={d.time:.3f} s"
+                f"{self._layout.base_frame} at {z:.3f} m, below {FALL_HEIGHT_FRACTION:.0%} of "
+                f"its initial height, at t={d.time:.3f} s"
             )
             return True
         for i in range(d.ncon):
             con = d.contact[i]
             g1, g2 = int(con.geom1), int(con.geom2)
             other = g2 if g1 == self._floor else g1 if g2 == self._floor else None
-            if other is not None and other not in self._sole_geoms:
+            if other is not None and other not in self._foot_geoms:
                 name = mujoco.mj_id2name(self._m, mujoco.mjtObj.mjOBJ_GEOM, other)
                 self._record_fall(f"{name} touched the floor at t={d.time:.3f} s")
                 return True
@@ -458,3 +532,8 @@ class MujocoSimulator(SimulatorBackend):
 
     def _advance_fallen(self) -> None:
         self._d.time += self._dt_ctrl
+
+
+def circular_mean(angles_rad: list[float]) -> float:
+    """Mean direction of headings [rad] (no jump at +-pi)."""
+    return math.atan2(sum(math.sin(a) for a in angles_rad), sum(math.cos(a) for a in angles_rad))

@@ -1,17 +1,19 @@
-"""Task-space inverse dynamics as one QP per tick, for a robot with flat feet.
+"""Task-space inverse dynamics as one QP per tick, for a robot with flat or point feet.
 
 Variables ``x = [a, f]``: the generalised accelerations ``a`` (nv) and a 3-D force at each
-sole corner (4 per foot). Torques follow from the actuated rows of the dynamics, so they
-are not variables; their limits are constraints. Every tick:
+contact point: the 4 corners of a flat sole, or the centre of a point foot. Torques follow
+from the actuated rows of the dynamics, so they are not variables; their limits are
+constraints. Every tick:
 
 - floating-base dynamics ``M_u a + h_u = J_c,u^T f`` (equality, 6 rows);
 - torque limits ``|M_a a + h_a - J_c,a^T f| <= tau_max``;
-- a stance sole does not accelerate (``J a + Jdot v = -K_d v``, 6 rows per foot);
-- friction pyramids ``|f_x|, |f_y| <= mu f_z``, ``f_z >= 0`` (so the CoP stays in the
+- a stance foot does not accelerate (``J a + Jdot v = -K_d v``; 6 rows for a sole, which
+  must not tilt either, 3 for a point foot);
+- friction pyramids ``|f_x|, |f_y| <= mu f_z``, ``f_z >= f_min`` (so the CoP stays in the
   sole); a swing foot's forces are zero;
 - weighted tasks: CoM acceleration (from the commanded CoP via the LIPM, plus height),
-  torso orientation, swing sole (position and orientation), posture; a small force
-  regulariser.
+  torso orientation, swing feet (position, and a sole's orientation), posture; a small
+  force regulariser.
 
 The patterns of ``P`` and ``A`` are dense and fixed, so the solver (DAQP, warm-started
 from the previous active set; OSQP as a backup) is set up once and updated with new values
@@ -64,6 +66,19 @@ class TsidGains:
     min_normal_n: float = 15.0  # least normal force per stance corner (keeps soles flat) [N]
 
 
+# Per robot model: the biped's gains are the defaults; a 16 kg quadruped on point feet
+# carries about 40-80 N per foot, so it asks less least normal force.
+MODEL_GAINS: dict[str, TsidGains] = {
+    "biped": TsidGains(),
+    "quadruped": TsidGains(min_normal_n=5.0),
+}
+
+
+def wbc_gains(model: str) -> TsidGains:
+    """The whole-body gains tuned for a shipped robot model (defaults for others)."""
+    return MODEL_GAINS.get(model, TsidGains())
+
+
 @dataclass
 class TsidTargets:
     """What the WBC tracks this tick (world frame)."""
@@ -81,7 +96,7 @@ class TsidTargets:
 @dataclass(frozen=True)
 class TsidResult:
     tau: np.ndarray  # joint torques, pinocchio's joint order [N m]
-    forces: np.ndarray  # (8, 3) corner forces [N]
+    forces: np.ndarray  # (contact points, 3) forces, foot by foot [N]
     accelerations: np.ndarray  # generalised accelerations, pinocchio's order
     solve_time_s: float
 
@@ -92,14 +107,15 @@ def _yaw_rotation(yaw: float) -> np.ndarray:
 
 
 class Tsid:
-    """The QP for one robot. ``feet``: sole frame names; ``sole_half``: half length and
-    width of a sole [m]; ``torso``: frame whose orientation is held upright."""
+    """The QP for one robot. ``feet``: foot frame names; ``sole_half``: half length and
+    width of a flat sole [m], or None for point feet; ``torso``: frame whose orientation is
+    held upright."""
 
     def __init__(
         self,
         robot: MultibodyRobot,
-        feet: tuple[str, str],
-        sole_half: tuple[float, float],
+        feet: tuple[str, ...],
+        sole_half: tuple[float, float] | None,
         torso: str,
         q_posture: np.ndarray,
         tau_max: np.ndarray,
@@ -115,9 +131,17 @@ class Tsid:
         self.feet = feet
         self.foot_ids = [pm.getFrameId(f) for f in feet]
         self.torso_id = pm.getFrameId(torso)
-        hl, hw = sole_half
-        self.corners_local = np.array([[hl, hw, 0], [hl, -hw, 0], [-hl, -hw, 0], [-hl, hw, 0]])
-        self.nf = 3 * 4 * len(feet)
+        if sole_half is None:
+            self.corners_local = np.zeros((1, 3))
+        else:
+            hl, hw = sole_half
+            self.corners_local = np.array(
+                [[hl, hw, 0], [hl, -hw, 0], [-hl, -hw, 0], [-hl, hw, 0]], dtype=float
+            )
+        # Rows a stance foot fixes: position and orientation of a sole, position of a point.
+        self.foot_dof = 3 if sole_half is None else 6
+        self.nc = len(self.corners_local)  # contact points per foot
+        self.nf = 3 * self.nc * len(feet)
         self.n = self.nv + self.nf
         self.q_posture = np.asarray(q_posture, dtype=float)
         self.tau_max = np.asarray(tau_max, dtype=float)
@@ -142,8 +166,8 @@ class Tsid:
         self.rows_dyn = slice(0, 6)
         self.rows_tau = slice(6, 6 + na)
         r = 6 + na
-        self.rows_contact = slice(r, r + 6 * len(self.feet))
-        r += 6 * len(self.feet)
+        self.rows_contact = slice(r, r + self.foot_dof * len(self.feet))
+        r += self.foot_dof * len(self.feet)
         self.rows_fric = slice(r, r + 4 * n_corners)
         r += 4 * n_corners
         self.rows_fbox = slice(r, r + nf)
@@ -211,24 +235,24 @@ class Tsid:
         lo = np.full(self.m, -INF)
         hi = np.full(self.m, INF)
         Jc_all = np.zeros((self.nf, nv))  # corner Jacobians (linear, world aligned)
+        nc, dof = self.nc, self.foot_dof
         for i, (name, fid) in enumerate(zip(self.feet, self.foot_ids, strict=True)):
-            J = pin.getFrameJacobian(pm, data, fid, LWA)
+            J = pin.getFrameJacobian(pm, data, fid, LWA)[:dof]
             acc = pin.getFrameClassicalAcceleration(pm, data, fid, LWA)
-            drift = np.concatenate([acc.linear, acc.angular])
+            drift = np.concatenate([acc.linear, acc.angular])[:dof]
             Rf = data.oMf[fid].rotation
             for k, corner in enumerate(self.corners_local):
-                r = Rf @ corner
-                skew = pin.skew(r)
-                Jc_all[12 * i + 3 * k : 12 * i + 3 * k + 3] = J[:3] - skew @ J[3:]
-            rows = slice(self.rows_contact.start + 6 * i, self.rows_contact.start + 6 * i + 6)
-            fbox = slice(self.rows_fbox.start + 12 * i, self.rows_fbox.start + 12 * i + 12)
-            fric = slice(self.rows_fric.start + 16 * i, self.rows_fric.start + 16 * i + 16)
+                rows_k = slice(3 * (nc * i + k), 3 * (nc * i + k) + 3)
+                Jc_all[rows_k] = J[:3] if dof == 3 else J[:3] - pin.skew(Rf @ corner) @ J[3:]
+            rows = slice(self.rows_contact.start + dof * i, self.rows_contact.start + dof * (i + 1))
+            fbox = slice(self.rows_fbox.start + 3 * nc * i, self.rows_fbox.start + 3 * nc * (i + 1))
+            fric = slice(self.rows_fric.start + 4 * nc * i, self.rows_fric.start + 4 * nc * (i + 1))
             if targets.stance[name]:
                 A[rows, :nv] = J
                 vel = J @ v
                 lo[rows] = hi[rows] = -g.contact_kd * vel - drift
                 lo[fric], hi[fric] = -INF, 0.0
-                lo[fbox] = np.tile([-INF, -INF, g.min_normal_n], 4)
+                lo[fbox] = np.tile([-INF, -INF, g.min_normal_n], nc)
                 hi[fbox] = INF
             else:
                 lo[fbox] = hi[fbox] = 0.0
@@ -238,10 +262,12 @@ class Tsid:
                 a_ff = targets.swing_acc[name]
                 pos = data.oMf[fid].translation
                 vel = J @ v
-                a_lin = a_ff + g.swing_kp * (p_des - pos) + g.swing_kd * (v_des - vel[:3])
-                e_rot = pin.log3(_yaw_rotation(targets.swing_yaw_rad[name]) @ Rf.T)
-                a_ang = g.swing_kp * e_rot - g.swing_kd * vel[3:]
-                task(J, drift, np.concatenate([a_lin, a_ang]), g.w_swing)
+                a_des = a_ff + g.swing_kp * (p_des - pos) + g.swing_kd * (v_des - vel[:3])
+                if dof == 6:  # a sole also holds its heading, flat
+                    e_rot = pin.log3(_yaw_rotation(targets.swing_yaw_rad[name]) @ Rf.T)
+                    a_ang = g.swing_kp * e_rot - g.swing_kd * vel[3:]
+                    a_des = np.concatenate([a_des, a_ang])
+                task(J, drift, a_des, g.w_swing)
 
         # Posture of the joints.
         dq = pin.difference(pm, q, self.q_posture)[6:]

@@ -9,6 +9,10 @@ from mpc.errors import ConfigError, ScenarioNotFoundError
 
 REQUIRED = {
     "walk",
+    "trot",
+    "trot_turn",
+    "trot_speed_change",
+    "trot_push",
     "speed_change",
     "turn",
     "stop_and_go",
@@ -51,6 +55,29 @@ def test_bad_fields_are_named(tmp_path, text, field, words):
         load_scenario(str(path))
     msg = str(info.value)
     assert str(path) in msg and field in msg and words in msg, msg
+
+
+def test_extends_merges_mappings_over_the_base(tmp_path):
+    write(tmp_path, "gait: {speed_mps: 0.3, step_width_m: 0.25}\nduration_s: 5.0\n", "base.yaml")
+    path = write(tmp_path, "extends: base.yaml\ngait: {speed_mps: 0.4}\n", "child.yaml")
+    sc = load_scenario(str(path))
+    assert sc.name == "child"
+    assert sc.gait.speed_mps == 0.4  # the child's value
+    assert sc.gait.step_width_m == 0.25 and sc.duration_s == 5.0  # the base's
+
+
+def test_shipped_trot_variants_extend_the_trot():
+    trot = load_scenario("trot")
+    turn = load_scenario("trot_turn")
+    assert turn.simulator.model == "quadruped" and turn.robot == trot.robot
+    assert turn.gait.commands and not trot.gait.commands
+
+
+def test_extends_in_a_loop_is_an_error(tmp_path):
+    write(tmp_path, "extends: b.yaml\n", "a.yaml")
+    path = write(tmp_path, "extends: a.yaml\n", "b.yaml")
+    with pytest.raises(ConfigError, match="loop"):
+        load_scenario(str(path))
 
 
 def test_unreadable_yaml(tmp_path):

@@ -1,4 +1,4 @@
-"""The biped model: MuJoCo and pinocchio read the same file and agree."""
+"""The robot models: MuJoCo and pinocchio read the same file and agree."""
 
 import mujoco
 import numpy as np
@@ -6,14 +6,36 @@ import pytest
 
 from mpc.errors import MpcError
 from mpc.multibody import MultibodyRobot, com_state, model_path
+from mpc.multibody.legs import LAYOUTS, leg_layout
+from mpc.sim.mujoco_sim import standing_qpos
 
 SEED = 7
 N_STATES = 20
+# Documented total masses (models/*.xml headers, docs/mujoco.md). [kg]
+TOTAL_MASS_KG = {"biped": 60.0, "quadruped": 16.0}
+JOINTS = {
+    "biped": [
+        f"{s}_{j}"
+        for s in ("l", "r")
+        for j in ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll")
+    ],
+    "quadruped": [
+        f"{leg}_{j}" for leg in ("fl", "fr", "rl", "rr") for j in ("hip_abd", "hip_pitch", "knee")
+    ],
+}
 
 
-@pytest.fixture(scope="module")
-def robot():
-    return MultibodyRobot(model_path("biped"))
+@pytest.fixture(scope="module", params=sorted(LAYOUTS))
+def robot(request):
+    return MultibodyRobot(model_path(request.param))
+
+
+def model_name(robot) -> str:
+    return robot.path.stem
+
+
+def foot_sites(robot) -> list[str]:
+    return [f.site for f in leg_layout(model_name(robot)).all_feet]
 
 
 def random_state(robot, rng):
@@ -33,19 +55,18 @@ def random_state(robot, rng):
 def test_model_has_the_required_structure(robot):
     m = robot.mj_model
     assert m.nu == 12 and len(robot.joint_names) == 12
-    for side in ("l", "r"):
-        for j in ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"):
-            name = f"{side}_{j}"
-            assert name in robot.joint_names
-            act = m.actuator(name)
-            assert act.ctrlrange[1] > 0  # torque-limited motor
-    for sensor in ("imu_gyro", "imu_accel", "imu_quat", "l_touch", "r_touch"):
+    for name in JOINTS[model_name(robot)]:
+        assert name in robot.joint_names
+        act = m.actuator(name)
+        assert act.ctrlrange[1] > 0  # torque-limited motor
+    touch = [f.touch_sensor for f in leg_layout(model_name(robot)).all_feet]
+    for sensor in ("imu_gyro", "imu_accel", "imu_quat", *touch):
         assert m.sensor(sensor).id >= 0
 
 
 def test_total_mass_agrees(robot):
     assert robot.total_mass_kg == pytest.approx(float(np.sum(robot.mj_model.body_mass)))
-    assert robot.total_mass_kg == pytest.approx(60.0)
+    assert robot.total_mass_kg == pytest.approx(TOTAL_MASS_KG[model_name(robot)])
 
 
 def forwarded_states(robot, seed):
@@ -67,7 +88,7 @@ def test_com_and_foot_frames_agree_at_random_states(robot):
         state = com_state(robot, qpos, qvel)
         np.testing.assert_allclose(state.pos_world, d.subtree_com[0], atol=1e-9)
         q = robot.pin_q(qpos)
-        for site in ("l_sole", "r_sole", "imu"):
+        for site in (*foot_sites(robot), "imu"):
             pose = robot.frame_pose(q, site)
             sid = m.site(site).id
             np.testing.assert_allclose(pose.translation, d.site_xpos[sid], atol=1e-9)
@@ -100,14 +121,36 @@ def test_com_velocity_matches_finite_differences(robot):
     np.testing.assert_allclose(com_state(robot, qpos, qvel).vel_world, fd, atol=1e-6)
 
 
-def test_standing_pose_puts_the_soles_on_the_floor(robot):
+def test_standing_pose_puts_every_foot_on_the_floor(robot):
+    """The initial stance: each foot's lowest point on z = 0, none below it."""
     m = robot.mj_model
+    layout = leg_layout(model_name(robot))
     d = mujoco.MjData(m)
+    d.qpos[:] = standing_qpos(m, None, None, layout)
     mujoco.mj_forward(m, d)
-    for site in ("l_sole", "r_sole"):
-        assert d.site_xpos[m.site(site).id][2] == pytest.approx(0.0, abs=1e-9)
+    for f in layout.all_feet:
+        gid = m.geom(f.geom).id
+        if m.geom_type[gid] == mujoco.mjtGeom.mjGEOM_SPHERE:
+            bottom = d.geom_xpos[gid][2] - m.geom_size[gid][0]
+        else:
+            bottom = d.site_xpos[m.site(f.site).id][2]  # the sole site is on its underside
+        assert bottom == pytest.approx(0.0, abs=1e-9)
+
+
+def test_leg_layout_offsets_match_the_standing_pose(robot):
+    """Each model foot stands at its layout offset from its planner foot's centre."""
+    m = robot.mj_model
+    layout = leg_layout(model_name(robot))
+    d = mujoco.MjData(m)
+    d.qpos[:] = standing_qpos(m, None, None, layout)
+    mujoco.mj_forward(m, d)
+    for group in layout.feet.values():
+        pts = np.array([d.site_xpos[m.site(f.site).id][:2] for f in group])
+        centre = pts.mean(axis=0)
+        for f, p in zip(group, pts, strict=True):
+            np.testing.assert_allclose(p - centre, f.offset_foot, atol=1e-9)
 
 
 def test_unknown_model_names_the_options():
-    with pytest.raises(MpcError, match="available: biped"):
+    with pytest.raises(MpcError, match="available: biped, quadruped"):
         model_path("humanoid")

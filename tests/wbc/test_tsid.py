@@ -7,24 +7,35 @@ import pinocchio as pin
 import pytest
 
 from mpc.multibody import MultibodyRobot, model_path
-from mpc.sim.mujoco_sim import SOLES, standing_qpos
-from mpc.wbc.tsid import Tsid, TsidTargets
+from mpc.multibody.legs import LAYOUTS
+from mpc.sim.mujoco_sim import standing_qpos
+from mpc.wbc.tsid import Tsid, TsidTargets, wbc_gains
 
 # OSQP is approximate (eps 1e-5 on a problem scaled by masses of ~60 kg).
 DYNAMICS_TOL = 0.5  # [N or N m]
 FORCE_TOL_N = 0.05
 
 
-@pytest.fixture(scope="module")
-def setup():
-    robot = MultibodyRobot(model_path("biped"))
+@pytest.fixture(scope="module", params=sorted(LAYOUTS))
+def setup(request):
+    layout = LAYOUTS[request.param]
+    robot = MultibodyRobot(model_path(layout.model))
     m = robot.mj_model
-    qpos = standing_qpos(m, None, None)
+    qpos = standing_qpos(m, None, None, layout)
     q = robot.pin_q(qpos)
     pm = robot.pin_model
     tau_max = np.array([m.actuator(pm.names[j]).ctrlrange[1] for j in range(2, pm.njoints)])
-    tsid = Tsid(robot, (SOLES["left"], SOLES["right"]), (0.11, 0.05), "pelvis", q, tau_max)
-    return robot, tsid, q
+    feet = tuple(f.site for f in layout.all_feet)
+    tsid = Tsid(
+        robot,
+        feet,
+        layout.sole_half_m,
+        layout.base_frame,
+        q,
+        tau_max,
+        gains=wbc_gains(layout.model),
+    )
+    return robot, tsid, q, layout
 
 
 def corner_jacobian_fd(robot, q, frame, corner_local, h=1e-7):
@@ -44,10 +55,12 @@ def corner_jacobian_fd(robot, q, frame, corner_local, h=1e-7):
     return J
 
 
-@pytest.mark.parametrize("stance", [(True, True), (True, False)])
-def test_solution_obeys_dynamics_friction_and_contacts(setup, stance):
-    robot, tsid, q = setup
+@pytest.mark.parametrize("right_in_stance", [True, False])
+def test_solution_obeys_dynamics_friction_and_contacts(setup, right_in_stance):
+    """Double support, and the planner's right foot (a sole, or a diagonal pair) swinging."""
+    robot, tsid, q, layout = setup
     pm = robot.pin_model
+    swing = set() if right_in_stance else {f.site for f in layout.feet["right"]}
     rng = np.random.default_rng(3)
     v = 0.05 * rng.normal(size=pm.nv)
     data = pm.createData()
@@ -56,33 +69,34 @@ def test_solution_obeys_dynamics_friction_and_contacts(setup, stance):
         cop_world=data.com[0][:2] + np.array([0.01, -0.02]),
         com_height_m=float(data.com[0][2]),
         torso_yaw_rad=0.0,
-        stance={SOLES["left"]: stance[0], SOLES["right"]: stance[1]},
+        stance={name: name not in swing for name in tsid.feet},
     )
-    if not stance[1]:
-        pin.framesForwardKinematics(pm, data, q)
-        p = data.oMf[pm.getFrameId(SOLES["right"])].translation + np.array([0.02, 0.0, 0.03])
-        targets.swing_pos[SOLES["right"]] = p
-        targets.swing_vel[SOLES["right"]] = np.zeros(3)
-        targets.swing_acc[SOLES["right"]] = np.zeros(3)
-        targets.swing_yaw_rad[SOLES["right"]] = 0.0
+    pin.framesForwardKinematics(pm, data, q)
+    for name in swing:
+        p = data.oMf[pm.getFrameId(name)].translation + np.array([0.02, 0.0, 0.03])
+        targets.swing_pos[name] = p
+        targets.swing_vel[name] = np.zeros(3)
+        targets.swing_acc[name] = np.zeros(3)
+        targets.swing_yaw_rad[name] = 0.0
     res = tsid.solve(q, v, targets)
     a = res.accelerations
     forces = res.forces
     # Dynamics, independently: RNEA(q, v, a) = S^T tau + sum J_corner^T f.
+    nc = len(tsid.corners_local)
     generalised = np.zeros(pm.nv)
-    for i, foot in enumerate((SOLES["left"], SOLES["right"])):
+    for i, foot in enumerate(tsid.feet):
         for k, corner in enumerate(tsid.corners_local):
             Jc = corner_jacobian_fd(robot, q, foot, corner)
-            generalised += Jc.T @ forces[4 * i + k]
+            generalised += Jc.T @ forces[nc * i + k]
     rnea = pin.rnea(pm, pm.createData(), q, v, a)
     residual = rnea - generalised
     assert np.max(np.abs(residual[:6])) <= DYNAMICS_TOL
     np.testing.assert_allclose(residual[6:], res.tau, atol=DYNAMICS_TOL)
     # Friction pyramids; a swing foot carries nothing.
     mu = tsid.g.friction
-    for i, on in enumerate(stance):
-        f = forces[4 * i : 4 * i + 4]
-        if on:
+    for i, foot in enumerate(tsid.feet):
+        f = forces[nc * i : nc * (i + 1)]
+        if foot not in swing:
             assert np.all(f[:, 2] >= -FORCE_TOL_N)
             assert np.all(np.abs(f[:, :2]) <= mu * f[:, 2, None] + FORCE_TOL_N)
         else:

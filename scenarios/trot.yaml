@@ -1,0 +1,29 @@
+# The quadruped trots at 0.5 m/s in MuJoCo: diagonal leg pairs are the planner's two feet
+# (front-left + rear-right, front-right + rear-left), each a virtual foot at the pair's
+# midpoint; a pair touches down when the CP reaches its threshold.
+# The robot's body (mass, CoM height, leg length) is read from models/quadruped.xml; the
+# values below are the LIPM simulator's (`--sim lipm`).
+description: MuJoCo quadruped trotting at 0.5 m/s for 30+ steps, stop at 12 s
+duration_s: 14.0
+robot:
+  mass_kg: 16.0
+  com_height_m: 0.30
+  leg_length_m: 0.42
+  foot_length_m: 0.02
+  foot_width_m: 0.02
+  # Pair reach: the virtual feet of a trot sit under the body, so the next pair may land
+  # either side of the last one (lateral_min_m < 0).
+  reach: {forward_m: 0.22, backward_m: 0.15, lateral_min_m: -0.10, lateral_max_m: 0.10}
+  min_swing_s: 0.15
+  max_swing_s: 0.5
+gait:
+  speed_mps: 0.5
+  step_width_m: 0.0
+  swing_period_s: 0.3
+  stop_s: 12.0
+controller:
+  timing: mechanical
+  rate_hz: 333.0
+simulator:
+  backend: mujoco
+  model: quadruped

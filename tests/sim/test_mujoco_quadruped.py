@@ -1,0 +1,65 @@
+"""The MuJoCo backend on the quadruped: the same planner and controller trot it, the
+diagonal leg pairs acting as the planner's two feet."""
+
+import math
+
+import pytest
+
+from mpc.config.loader import load_scenario
+from mpc.run.runner import build_simulation, run_scenario
+
+# The trunk stays within this band around its initial height while trotting. [m]
+TRUNK_BAND_M = 0.03
+
+
+def trunk_height(sc) -> float:
+    return float(build_simulation(sc).backend.data.qpos[2])
+
+
+def test_trots_30_steps_at_half_a_metre_per_second():
+    sc = load_scenario("trot")
+    result = run_scenario(sc)
+    assert not result.fell, result.fall_reason
+    assert len(result.touchdowns) >= 30
+    first, last = result.touchdowns[2], result.touchdowns[-2]
+    speed = (last.actual_xy[0] - first.actual_xy[0]) / (last.t - first.t)
+    assert speed == pytest.approx(0.5, rel=0.1)
+    z0 = trunk_height(sc)
+    band = result.extra["pelvis_height_m"]
+    assert z0 - TRUNK_BAND_M <= band["min"] and band["max"] <= z0 + TRUNK_BAND_M
+    assert result.extra["simulator_warnings"] == {}
+    assert result.extra["wbc_failures"] == 0
+    # Touchdown is CP-triggered: swing durations vary around the nominal period.
+    swings = [td.swing_duration_s for td in result.touchdowns[2:-1]]
+    assert max(swings) - min(swings) > 0.005
+
+
+def test_trot_turns_90_degrees():
+    result = run_scenario(load_scenario("trot_turn"))
+    assert not result.fell, result.fall_reason
+    assert result.touchdowns[-1].heading_rad == pytest.approx(math.pi / 2, abs=0.1)
+
+
+def test_trot_changes_speed():
+    result = run_scenario(load_scenario("trot_speed_change"))
+    assert not result.fell, result.fall_reason
+
+    def speed_between(t0: float, t1: float) -> float:
+        tds = [td for td in result.touchdowns if t0 <= td.t <= t1]
+        return (tds[-1].actual_xy[0] - tds[0].actual_xy[0]) / (tds[-1].t - tds[0].t)
+
+    assert speed_between(2.0, 4.0) == pytest.approx(0.3, rel=0.15)
+    assert speed_between(5.0, 7.0) == pytest.approx(0.6, rel=0.15)
+
+
+# 0.1 s pushes on the trunk in mid-swing, dv = F dt / m [m/s]: forward and both sides.
+PUSHES_DV_MPS = {0.0: 0.3, 90.0: 0.25, 270.0: 0.25}
+
+
+@pytest.mark.parametrize("direction_deg", sorted(PUSHES_DV_MPS))
+def test_survives_forward_and_lateral_pushes_in_mid_swing(direction_deg):
+    from mpc.analysis.push_limit import PushTrial, survives_push
+
+    base = load_scenario("trot", ["pushes=[]", "gait.stop_s=null"])
+    trial = PushTrial(direction_deg, phase=0.5)
+    assert survives_push(base, trial, PUSHES_DV_MPS[direction_deg], "mechanical")
