@@ -24,6 +24,9 @@ gait:
 controller:
   timing: mechanical
   rate_hz: 333.0
+  # A 16 kg robot: a 0.1 s push of 0.25 m/s is 2.5 m/s^2, half the biped's threshold
+  # (measured: at 5.0 pushes of 0.4 m/s went undetected and fell the trot).
+  disturbance_threshold_mps2: 2.5
 simulator:
   backend: mujoco
   model: quadruped

@@ -36,6 +36,23 @@ def _foot_corners(center, heading: float, length: float, width: float) -> np.nda
     return local @ rot.T + np.asarray(center)
 
 
+def _point_feet(robot: dict, center, heading: float, side: str) -> np.ndarray:
+    """World positions of a planner foot's point feet (``contact_points_m``, the left
+    foot's; mirrored for the right), (k, 2) [m]."""
+    pts = np.asarray(robot.get("contact_points_m") or [], dtype=float).reshape(-1, 2)
+    if side == "right":
+        pts = pts * np.array([1.0, -1.0])
+    c, s = math.cos(heading), math.sin(heading)
+    return pts @ np.array([[c, -s], [s, c]]).T + np.asarray(center)
+
+
+def _draw_point_feet(ax, robot: dict, center, heading: float, side: str, **style) -> None:
+    """A group of point feet: a dot at each foot, joined through the group's centre."""
+    pts = _point_feet(robot, center, heading, side)
+    ax.plot(pts[:, 0], pts[:, 1], "-", color=style["color"], lw=0.6, alpha=style["alpha"])
+    ax.plot(pts[:, 0], pts[:, 1], "o", color=style["color"], ms=4, alpha=style["alpha"])
+
+
 def plot_footsteps(data: RunData, path: Path) -> None:
     """Draw the top view of a run to ``path`` (PNG)."""
     robot = data.scenario["robot"]
@@ -70,8 +87,13 @@ def plot_footsteps(data: RunData, path: Path) -> None:
                 corners, closed=True, fc=FOOT_COLORS[side], alpha=0.15, ec=FOOT_COLORS[side]
             )
         )
+    point_feet = bool(robot.get("contact_points_m"))
     for i, td in enumerate(touchdowns):
         color = FOOT_COLORS[td["foot"]]
+        if point_feet:  # a trot's pair: the legs' feet as dots (the planner foot is tiny)
+            _draw_point_feet(
+                ax, robot, td["actual_xy"], td["heading_rad"], td["foot"], color=color, alpha=0.5
+            )
         corners = _foot_corners(td["actual_xy"], td["heading_rad"], foot_l, foot_w)
         ax.add_patch(PolygonPatch(corners, closed=True, fc=color, alpha=0.25, ec=color, lw=1.0))
         if td["adjusted"]:

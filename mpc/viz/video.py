@@ -16,10 +16,12 @@ from mpc.errors import MpcError
 
 VIDEO_FPS = 30
 VIDEO_SIZE_PX = (640, 480)  # width, height
-CAMERA_DISTANCE_M = 3.2
+# The camera scales with the robot: distance and look-at height per metre of CoM height
+# (the biped's CoM at 0.8 m: 3.2 m away, looking at 0.6 m). [-]
+CAMERA_DISTANCE_PER_COM_HEIGHT = 4.0
+CAMERA_LOOKAT_PER_COM_HEIGHT = 0.75
 CAMERA_AZIMUTH_DEG = 135.0
 CAMERA_ELEVATION_DEG = -20.0
-CAMERA_LOOKAT_Z_M = 0.6
 # Extra scene geoms for the markers.
 MAX_MARKER_GEOMS = 400
 
@@ -53,7 +55,9 @@ class VideoRecorder:
             ) from err
         self._cam = mujoco.MjvCamera()
         self._cam.type = mujoco.mjtCamera.mjCAMERA_FREE
-        self._cam.distance = CAMERA_DISTANCE_M
+        com_height_m = simulation.scenario.robot.com_height_m
+        self._cam.distance = CAMERA_DISTANCE_PER_COM_HEIGHT * com_height_m
+        self._lookat_z_m = CAMERA_LOOKAT_PER_COM_HEIGHT * com_height_m
         self._cam.azimuth = CAMERA_AZIMUTH_DEG
         self._cam.elevation = CAMERA_ELEVATION_DEG
         self._opt = mujoco.MjvOption()
@@ -75,7 +79,7 @@ class VideoRecorder:
         backend = self._sim.backend
         data = backend.data
         com = data.subtree_com[0]
-        self._cam.lookat[:] = (com[0], com[1], CAMERA_LOOKAT_Z_M)
+        self._cam.lookat[:] = (com[0], com[1], self._lookat_z_m)
         self._renderer.update_scene(data, self._cam, self._opt)
         draw_plan(self._renderer.scene, self._sim.controller)
         frame = self._renderer.render()
