@@ -1,7 +1,10 @@
 """Shared test helpers."""
 
+import pytest
+
+from mpc.config.schema import Scenario
 from mpc.pattern.footstep import Footstep
-from mpc.run.runner import RunResult
+from mpc.run.runner import RunResult, build_simulation, run_scenario
 
 
 def touchdowns_with_stance(result: RunResult):
@@ -12,3 +15,24 @@ def touchdowns_with_stance(result: RunResult):
         feet[td.foot] = Footstep(
             tuple(td.actual_xy), td.heading_rad, td.foot, feet[td.foot].cop_offset_foot
         )
+
+
+def assert_walks_steadily(
+    scenario: Scenario, min_steps: int, speed_mps: float, base_band_m: float
+) -> RunResult:
+    """Run a MuJoCo walk or trot and check it: no fall, at least ``min_steps`` steps,
+    the commanded speed within 10% (from the third touchdown to the one before the
+    last), the base within ``base_band_m`` of its initial height, no MuJoCo warning and
+    no failed whole-body solve."""
+    result = run_scenario(scenario)
+    assert not result.fell, result.fall_reason
+    assert len(result.touchdowns) >= min_steps
+    first, last = result.touchdowns[2], result.touchdowns[-2]
+    speed = (last.actual_xy[0] - first.actual_xy[0]) / (last.t - first.t)
+    assert speed == pytest.approx(speed_mps, rel=0.1)
+    z0 = float(build_simulation(scenario).backend.data.qpos[2])
+    band = result.extra["pelvis_height_m"]
+    assert z0 - base_band_m <= band["min"] and band["max"] <= z0 + base_band_m
+    assert result.extra["simulator_warnings"] == {}
+    assert result.extra["wbc_failures"] == 0
+    return result

@@ -1,13 +1,13 @@
-"""MuJoCo backend: the multibody biped under whole-body control, behind the same
-interface as the LIPM simulator.
+"""MuJoCo backend: a multibody robot (the biped, or the quadruped trotting on diagonal
+pairs) under whole-body control, behind the same interface as the LIPM simulator.
 
 The controller's plan (CoP, swing target, touchdown command) goes to a task-space
 inverse-dynamics QP (:mod:`mpc.wbc.tsid`) at ``wbc_rate_hz``; physics runs at the model's
 time step. What the controller measures comes from pinocchio on the joint state (CoM,
 its velocity, hence the CP), never from simulator internals. Touchdown is confirmed by
-the sole's touch sensor, and only once the foot was commanded down (or has swung for the
-maximum swing time). A fall: the pelvis below ``FALL_HEIGHT_FRACTION`` of its initial
-height, or any geom but a sole touching the floor.
+the feet's touch sensors, and only once the foot was commanded down (or has swung for the
+maximum swing time). A fall: the base below ``FALL_HEIGHT_FRACTION`` of its initial
+height, or any geom but a foot touching the floor.
 """
 
 from __future__ import annotations

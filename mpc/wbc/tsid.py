@@ -58,7 +58,10 @@ class TsidGains:
     posture_kd: float = 12.0
     contact_kd: float = 20.0  # stance sole velocity damping [1/s]
     w_com: float = 10000.0
-    w_torso: float = 0.1
+    # Torso orientation: at 0.1 the torso swung after a push and the biped's mechanical
+    # timing fell backward from 0.75 m/s; at 1.0 every backward push to 0.95 m/s was
+    # survived (measured: docs/mujoco.md).
+    w_torso: float = 1.0
     w_swing: float = 100.0
     w_posture: float = 0.01
     w_force: float = 1e-5
@@ -66,11 +69,13 @@ class TsidGains:
     min_normal_n: float = 15.0  # least normal force per stance corner (keeps soles flat) [N]
 
 
-# Per robot model: the biped's gains are the defaults; a 16 kg quadruped on point feet
-# carries about 40-80 N per foot, so it asks less least normal force.
+# Per robot model: the biped's gains are the defaults. A 16 kg quadruped on point feet
+# carries about 40-80 N per foot, so it asks less least normal force; its trunk is half
+# its mass and point feet give it no ankle torque, so its orientation weighs 100x (at 1
+# the trunk rolled and yawed +-0.1 rad after a push and the trot never settled).
 MODEL_GAINS: dict[str, TsidGains] = {
     "biped": TsidGains(),
-    "quadruped": TsidGains(min_normal_n=5.0),
+    "quadruped": TsidGains(min_normal_n=5.0, w_torso=100.0),
 }
 
 

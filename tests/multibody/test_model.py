@@ -121,13 +121,19 @@ def test_com_velocity_matches_finite_differences(robot):
     np.testing.assert_allclose(com_state(robot, qpos, qvel).vel_world, fd, atol=1e-6)
 
 
-def test_standing_pose_puts_every_foot_on_the_floor(robot):
-    """The initial stance: each foot's lowest point on z = 0, none below it."""
+def standing(robot):
+    """The model, its leg layout and MuJoCo's data at the initial stance."""
     m = robot.mj_model
     layout = leg_layout(model_name(robot))
     d = mujoco.MjData(m)
     d.qpos[:] = standing_qpos(m, None, None, layout)
     mujoco.mj_forward(m, d)
+    return m, layout, d
+
+
+def test_standing_pose_puts_every_foot_on_the_floor(robot):
+    """The initial stance: each foot's lowest point on z = 0, none below it."""
+    m, layout, d = standing(robot)
     for f in layout.all_feet:
         gid = m.geom(f.geom).id
         if m.geom_type[gid] == mujoco.mjtGeom.mjGEOM_SPHERE:
@@ -139,11 +145,7 @@ def test_standing_pose_puts_every_foot_on_the_floor(robot):
 
 def test_leg_layout_offsets_match_the_standing_pose(robot):
     """Each model foot stands at its layout offset from its planner foot's centre."""
-    m = robot.mj_model
-    layout = leg_layout(model_name(robot))
-    d = mujoco.MjData(m)
-    d.qpos[:] = standing_qpos(m, None, None, layout)
-    mujoco.mj_forward(m, d)
+    m, layout, d = standing(robot)
     for group in layout.feet.values():
         pts = np.array([d.site_xpos[m.site(f.site).id][:2] for f in group])
         centre = pts.mean(axis=0)

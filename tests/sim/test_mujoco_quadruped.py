@@ -6,29 +6,15 @@ import math
 import pytest
 
 from mpc.config.loader import load_scenario
-from mpc.run.runner import build_simulation, run_scenario
+from mpc.run.runner import run_scenario
+from tests.helpers import assert_walks_steadily
 
 # The trunk stays within this band around its initial height while trotting. [m]
 TRUNK_BAND_M = 0.03
 
 
-def trunk_height(sc) -> float:
-    return float(build_simulation(sc).backend.data.qpos[2])
-
-
 def test_trots_30_steps_at_half_a_metre_per_second():
-    sc = load_scenario("trot")
-    result = run_scenario(sc)
-    assert not result.fell, result.fall_reason
-    assert len(result.touchdowns) >= 30
-    first, last = result.touchdowns[2], result.touchdowns[-2]
-    speed = (last.actual_xy[0] - first.actual_xy[0]) / (last.t - first.t)
-    assert speed == pytest.approx(0.5, rel=0.1)
-    z0 = trunk_height(sc)
-    band = result.extra["pelvis_height_m"]
-    assert z0 - TRUNK_BAND_M <= band["min"] and band["max"] <= z0 + TRUNK_BAND_M
-    assert result.extra["simulator_warnings"] == {}
-    assert result.extra["wbc_failures"] == 0
+    result = assert_walks_steadily(load_scenario("trot"), 30, 0.5, TRUNK_BAND_M)
     # Touchdown is CP-triggered: swing durations vary around the nominal period.
     swings = [td.swing_duration_s for td in result.touchdowns[2:-1]]
     assert max(swings) - min(swings) > 0.005

@@ -9,6 +9,7 @@ from mpc.config.loader import list_scenarios, load_scenario
 from mpc.footstep_mpc.chooser import make_step_chooser
 from mpc.pattern.footstep import Footstep
 from mpc.run.runner import build_simulation, run_scenario, run_simulation
+from tests.helpers import assert_walks_steadily
 
 MUJOCO = ["simulator.backend=mujoco"]
 # The pelvis stays within this band around its initial height while walking. [m]
@@ -24,21 +25,7 @@ def test_measured_cp_is_pinocchio_on_the_joint_state_and_matches_mujoco():
 
 def test_walks_30_steps_at_half_a_metre_per_second():
     sc = load_scenario("walk", [*MUJOCO, "pushes=[]", "gait.stop_s=null", "duration_s=17.0"])
-    result = run_scenario(sc)
-    assert not result.fell, result.fall_reason
-    assert len(result.touchdowns) >= 30
-    first, last = result.touchdowns[2], result.touchdowns[-1]
-    speed = (last.actual_xy[0] - first.actual_xy[0]) / (last.t - first.t)
-    assert speed == pytest.approx(0.5, rel=0.1)
-    z0 = sim_pelvis_height(sc)
-    band = result.extra["pelvis_height_m"]
-    assert z0 - PELVIS_BAND_M <= band["min"] and band["max"] <= z0 + PELVIS_BAND_M
-    assert result.extra["simulator_warnings"] == {}
-    assert result.extra["wbc_failures"] == 0
-
-
-def sim_pelvis_height(sc) -> float:
-    return float(build_simulation(sc).backend.data.qpos[2])
+    assert_walks_steadily(sc, 30, 0.5, PELVIS_BAND_M)
 
 
 def test_turns_90_degrees_on_an_arc():
@@ -73,7 +60,8 @@ def test_every_shipped_scenario_runs_without_nan_or_simulator_warnings(name):
 
 # 0.1 s pushes on the torso in mid-swing [m/s]: the targets, the levels of the
 # best published humanoid push-recovery tests. `mpc sweep --sim mujoco` measures every
-# push up to 0.75-0.96 m/s survived in these directions (docs/mujoco.md).
+# push survived up to 1.05 forward, 0.98 backward, 0.58 inward, 0.48 m/s outward
+# (docs/mujoco.md).
 PUSHES_DV_MPS = {"forward": 0.8, "backward": 0.5, "inward": 0.25, "outward": 0.3}
 
 

@@ -1,13 +1,7 @@
 """Push sweeps on the multibody robots (marked slow: `pytest -m slow`, about 10 minutes
-for the biped and 8 for the quadruped on 2 cores): mechanical timing survives larger
-mid-swing pushes than clock timing in 7 of 8 directions on each.
-
-Backward (180 deg) it does not yet on either. The biped (measured 0.75 vs 0.79 m/s):
-after the long stance mechanical timing waits for, the backward reach limit leaves the
-CP outside the new foot sideways. The quadruped (0.74 vs 0.96 m/s): every backward push
-of 0.80-1.05 m/s is survived, but at 0.75 m/s the trot is left in a slow sideways
-oscillation whose swings run 20% over the nominal period, which the sweep counts as not
-recovered. Asserted as the exact set of losing directions, so a fix (or a new loss) shows.
+for the biped and 9 for the quadruped on 2 cores): mechanical timing survives larger
+mid-swing pushes than clock timing. Asserted as the exact set of directions where it does
+not (none), so a new loss shows.
 """
 
 import pytest
@@ -17,15 +11,15 @@ from mpc.config.loader import load_scenario
 
 pytestmark = pytest.mark.slow
 
-ROBOTS = {
+ROBOTS: dict[str, set[float]] = {
     # scenario: directions [deg] where mechanical timing does not beat the clock
-    "walk": {180.0},
-    "trot": {180.0},
+    "walk": set(),
+    "trot": set(),
 }
 
 
 @pytest.mark.parametrize("scenario", sorted(ROBOTS))
-def test_mechanical_beats_clock_in_7_of_8_directions(scenario, capsys):
+def test_mechanical_beats_clock_in_every_direction(scenario, capsys):
     base = load_scenario(scenario, ["simulator.backend=mujoco", "pushes=[]", "gait.stop_s=null"])
     records = run_sweep(base, 8, ["mechanical", "clock"], phases=(0.5,), jobs=2)
     limits: dict[float, dict[str, float]] = {}
