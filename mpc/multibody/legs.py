@@ -74,14 +74,9 @@ class LegLayout:
         return out
 
 
-def _knees(prefixes: tuple[str, ...], hip: str, knee: str, ankle: str | None, a: float):
-    out: dict[str, float] = {}
-    for p in prefixes:
-        out[f"{p}_{hip}"] = -a if ankle else a
-        out[f"{p}_{knee}"] = 2 * a if ankle else -2 * a
-        if ankle:
-            out[f"{p}_{ankle}"] = -a
-    return out
+def _same_on_every_leg(prefixes: tuple[str, ...], angles_rad: dict[str, float]) -> dict[str, float]:
+    """``{f"{leg}_{joint}": angle}`` for every leg prefix [rad]."""
+    return {f"{leg}_{joint}": a for leg in prefixes for joint, a in angles_rad.items()}
 
 
 # Biped knee bend of the initial stance: hip pitch -a, knee 2a, ankle pitch -a. [rad]
@@ -102,8 +97,13 @@ BIPED = LegLayout(
     sole_half_m=(0.11, 0.05),
     pushed_body="torso",
     base_frame="pelvis",
-    standing_joints_rad=_knees(
-        ("l", "r"), "hip_pitch", "knee", "ankle_pitch", BIPED_KNEE_HALF_BEND_RAD
+    standing_joints_rad=_same_on_every_leg(
+        ("l", "r"),
+        {
+            "hip_pitch": -BIPED_KNEE_HALF_BEND_RAD,
+            "knee": 2.0 * BIPED_KNEE_HALF_BEND_RAD,
+            "ankle_pitch": -BIPED_KNEE_HALF_BEND_RAD,
+        },
     ),
 )
 
@@ -123,8 +123,9 @@ QUADRUPED = LegLayout(
     sole_half_m=None,
     pushed_body="trunk",
     base_frame="trunk",
-    standing_joints_rad=_knees(
-        ("fl", "fr", "rl", "rr"), "hip_pitch", "knee", None, QUADRUPED_KNEE_HALF_BEND_RAD
+    standing_joints_rad=_same_on_every_leg(
+        ("fl", "fr", "rl", "rr"),
+        {"hip_pitch": QUADRUPED_KNEE_HALF_BEND_RAD, "knee": -2.0 * QUADRUPED_KNEE_HALF_BEND_RAD},
     ),
 )
 
@@ -135,4 +136,6 @@ def leg_layout(model: str) -> LegLayout:
     """The leg layout of a shipped model; the error lists the models there are."""
     if model not in LAYOUTS:
         raise MpcError(f"unknown robot model {model!r}; available: {', '.join(LAYOUTS)}")
-    return LAYOUTS[model]
+    layout = LAYOUTS[model]
+    layout.validate()
+    return layout
