@@ -25,6 +25,10 @@ class ContactFoot:
     geom: str  # its collision geom: the only geoms allowed to touch the floor
     touch_sensor: str  # touch sensor around it
     offset_foot: Vec2 = (0.0, 0.0)  # from the planner footstep's centre, footstep frame [m]
+    # A point foot's leg, for its reach: the hip joint whose anchor the foot swings about,
+    # and the knee, whose straightest allowed angle sets the leg's length ("": a sole).
+    hip_joint: str = ""
+    knee_joint: str = ""
 
 
 @dataclass(frozen=True)
@@ -112,12 +116,12 @@ QUADRUPED = LegLayout(
     model="quadruped",
     feet={
         "left": (
-            ContactFoot("fl_foot", "fl_foot", "fl_touch", (_QX, _QY)),
-            ContactFoot("rr_foot", "rr_foot", "rr_touch", (-_QX, -_QY)),
+            ContactFoot("fl_foot", "fl_foot", "fl_touch", (_QX, _QY), "fl_hip_pitch", "fl_knee"),
+            ContactFoot("rr_foot", "rr_foot", "rr_touch", (-_QX, -_QY), "rr_hip_pitch", "rr_knee"),
         ),
         "right": (
-            ContactFoot("fr_foot", "fr_foot", "fr_touch", (_QX, -_QY)),
-            ContactFoot("rl_foot", "rl_foot", "rl_touch", (-_QX, _QY)),
+            ContactFoot("fr_foot", "fr_foot", "fr_touch", (_QX, -_QY), "fr_hip_pitch", "fr_knee"),
+            ContactFoot("rl_foot", "rl_foot", "rl_touch", (-_QX, _QY), "rl_hip_pitch", "rl_knee"),
         ),
     },
     sole_half_m=None,

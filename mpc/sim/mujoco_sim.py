@@ -19,8 +19,8 @@ from dataclasses import replace
 import mujoco
 import numpy as np
 
-from mpc.config.schema import RobotConfig, SimulatorConfig
-from mpc.errors import SolverError
+from mpc.config.schema import ReachConfig, RobotConfig, SimulatorConfig
+from mpc.errors import ConfigError, SolverError
 from mpc.geometry.frames import Vec2, wrap_angle
 from mpc.geometry.polygon import polygon_union_hull
 from mpc.geometry.regions import clip_to_reach, foot_polygon_world
@@ -68,6 +68,8 @@ def model_robot(robot: RobotConfig, model: str = "biped") -> RobotConfig:
     layout = leg_layout(model)
     mb = MultibodyRobot(model_path(model))
     m = mb.mj_model
+    if layout.point_feet:
+        check_pair_reach(robot.reach, pair_reach_radius_m(m, layout), model)
     d = mujoco.MjData(m)
     mujoco.mj_forward(m, d)
     straight = float(d.subtree_com[0][2] - _lowest_foot_z(m, d, layout))
@@ -89,6 +91,51 @@ def model_robot(robot: RobotConfig, model: str = "biped") -> RobotConfig:
         contact_points_m=points,
         touchdown_latency_s=max(robot.touchdown_latency_s, DESCENT_S),
     )
+
+
+def pair_reach_radius_m(m: mujoco.MjModel, layout: LegLayout) -> float:
+    """How far a pair of point feet can step from the other pair [m]: the legs' reach
+    mapped to the pair. At the stance height ``h`` a leg of length ``L`` (hip anchor to
+    foot, knee at its straightest allowed angle) reaches ``sqrt(L^2 - h^2)`` around its
+    hip. Over a stance the body moves one step and the foot, fixed on the ground, goes from
+    half a step ahead of its hip to half a step behind: a step up to twice the leg's
+    reach, the shortest leg's."""
+    d = mujoco.MjData(m)
+    d.qpos[:] = standing_qpos(m, None, None, layout)
+    mujoco.mj_forward(m, d)
+    heights = {
+        f.site: float(d.xanchor[m.joint(f.hip_joint).id][2] - d.site_xpos[m.site(f.site).id][2])
+        for f in layout.all_feet
+    }
+    for f in layout.all_feet:
+        d.qpos[m.joint(f.knee_joint).qposadr[0]] = _straightest(m, f.knee_joint)
+    mujoco.mj_forward(m, d)
+    reach = []
+    for f in layout.all_feet:
+        hip = d.xanchor[m.joint(f.hip_joint).id]
+        length = float(np.linalg.norm(hip - d.site_xpos[m.site(f.site).id]))
+        reach.append(math.sqrt(max(length**2 - heights[f.site] ** 2, 0.0)))
+    return 2.0 * min(reach)
+
+
+def _straightest(m: mujoco.MjModel, knee_joint: str) -> float:
+    """The knee angle of the range end nearest a straight leg (0) [rad]."""
+    lo, hi = m.jnt_range[m.joint(knee_joint).id]
+    return float(min((lo, hi), key=abs))
+
+
+def check_pair_reach(reach: ReachConfig, radius_m: float, model: str) -> None:
+    """Every corner of the pair's reach box must be a step its legs can make."""
+    ahead = max(reach.forward_m, reach.backward_m)
+    side = max(abs(reach.lateral_min_m), abs(reach.lateral_max_m))
+    corner = math.hypot(ahead, side)
+    if corner > radius_m:
+        raise ConfigError(
+            f"the reach box's farthest corner is {corner:.3f} m from the stance pair, beyond "
+            f"the {radius_m:.3f} m the {model}'s legs can step (twice each leg's reach at the "
+            "stance height); shrink forward_m/backward_m/lateral_*_m",
+            field="robot.reach",
+        )
 
 
 def _geom_bottom_z(m: mujoco.MjModel, d: mujoco.MjData, gid: int) -> float:

@@ -49,3 +49,25 @@ def test_survives_forward_and_lateral_pushes_in_mid_swing(direction_deg):
     base = load_scenario("trot", ["pushes=[]", "gait.stop_s=null"])
     trial = PushTrial(direction_deg, phase=0.5)
     assert survives_push(base, trial, PUSHES_DV_MPS[direction_deg], "mechanical")
+
+
+def test_pair_reach_comes_from_the_legs():
+    """The trot's reach box fits the step the legs can make; a larger one is an error
+    that names the field. Independent check of the radius: the leg's geometry by hand
+    (thigh and calf 0.20 m, knee at its straightest -0.4 rad, stance hip pitch 0.8 rad)."""
+    from mpc.errors import ConfigError
+    from mpc.multibody.legs import QUADRUPED
+    from mpc.multibody.model import MultibodyRobot, model_path
+    from mpc.sim.mujoco_sim import check_pair_reach, model_robot, pair_reach_radius_m
+
+    m = MultibodyRobot(model_path("quadruped")).mj_model
+    radius = pair_reach_radius_m(m, QUADRUPED)
+    thigh = calf = 0.20
+    height = (thigh + calf) * math.cos(0.8)  # hip pitch a, knee -2a: both links at angle a
+    length = math.sqrt(thigh**2 + calf**2 + 2 * thigh * calf * math.cos(0.4))
+    assert radius == pytest.approx(2 * math.sqrt(length**2 - height**2), abs=1e-6)
+    sc = load_scenario("trot")
+    model_robot(sc.robot, "quadruped")  # fits
+    too_far = load_scenario("trot", ["robot.reach.forward_m=0.6"]).robot.reach
+    with pytest.raises(ConfigError, match=r"robot\.reach"):
+        check_pair_reach(too_far, radius, "quadruped")
