@@ -71,8 +71,8 @@ class TsidGains:
 
 # Per robot model: the biped's gains are the defaults. A 16 kg quadruped on point feet
 # carries about 40-80 N per foot, so it asks less least normal force; its trunk is half
-# its mass and point feet give it no ankle torque, so its orientation weighs 100x (at 1
-# the trunk rolled and yawed +-0.1 rad after a push and the trot never settled).
+# its mass and point feet give it no ankle torque, so its orientation weighs 100 (at 0.1
+# the trunk rolled and yawed up to 0.17 rad after a push and the trot never settled).
 MODEL_GAINS: dict[str, TsidGains] = {
     "biped": TsidGains(),
     "quadruped": TsidGains(min_normal_n=5.0, w_torso=100.0),
