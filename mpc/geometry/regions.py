@@ -21,17 +21,26 @@ def foot_polygon_world(robot: RobotConfig, pos_world: Vec2, heading_rad: float) 
     return foot_polygon_foot(robot).transformed(pos_world, heading_rad)
 
 
+def contact_points_world(
+    points_left_m: list[list[float]], side: FootSide, pos_world: Vec2, heading_rad: float
+) -> list[Vec2]:
+    """A planner foot's point feet in the world [m]: ``points_left_m`` are the left foot's
+    offsets in its frame (``robot.contact_points_m``); the right foot's are mirrored."""
+    s = side_sign(side)
+    return [from_frame((x, s * y), pos_world, heading_rad) for x, y in points_left_m]
+
+
 def support_polygon_world(robot: RobotConfig, foot: Footstep) -> ConvexPolygon:
     """Where the planner foot can bear its CoP [m, world]: its sole, or for a group of point
     feet (``robot.contact_points_m``, the left foot's; mirrored for the right) the hull of
     a foot-sized square at each."""
     if not robot.contact_points_m:
         return foot_polygon_world(robot, foot.pos_world, foot.heading_rad)
-    s = side_sign(foot.side)
     square = foot_polygon_foot(robot)
     pts = []
-    for x, y in robot.contact_points_m:
-        centre = from_frame((x, s * y), foot.pos_world, foot.heading_rad)
+    for centre in contact_points_world(
+        robot.contact_points_m, foot.side, foot.pos_world, foot.heading_rad
+    ):
         pts.extend(square.transformed(centre, foot.heading_rad).vertices)
     return ConvexPolygon(tuple(convex_hull(pts)))
 

@@ -9,6 +9,7 @@ from pathlib import Path
 import numpy as np
 from matplotlib.patches import Polygon as PolygonPatch
 
+from mpc.geometry.regions import contact_points_world
 from mpc.plots.rundata import RunData
 from mpc.plots.style import (
     COM_COLOR,
@@ -36,19 +37,9 @@ def _foot_corners(center, heading: float, length: float, width: float) -> np.nda
     return local @ rot.T + np.asarray(center)
 
 
-def _point_feet(robot: dict, center, heading: float, side: str) -> np.ndarray:
-    """World positions of a planner foot's point feet (``contact_points_m``, the left
-    foot's; mirrored for the right), (k, 2) [m]."""
-    pts = np.asarray(robot.get("contact_points_m") or [], dtype=float).reshape(-1, 2)
-    if side == "right":
-        pts = pts * np.array([1.0, -1.0])
-    c, s = math.cos(heading), math.sin(heading)
-    return pts @ np.array([[c, -s], [s, c]]).T + np.asarray(center)
-
-
 def _draw_point_feet(ax, robot: dict, center, heading: float, side: str, **style) -> None:
     """A group of point feet: a dot at each foot, joined through the group's centre."""
-    pts = _point_feet(robot, center, heading, side)
+    pts = np.array(contact_points_world(robot["contact_points_m"], side, tuple(center), heading))
     ax.plot(pts[:, 0], pts[:, 1], "-", color=style["color"], lw=0.6, alpha=style["alpha"])
     ax.plot(pts[:, 0], pts[:, 1], "o", color=style["color"], ms=4, alpha=style["alpha"])
 
