@@ -1,16 +1,27 @@
 """The ``mpc`` command line: run, sweep, show, plot, list and view scenarios.
 
-Invalid input (a bad scenario file, field or flag) prints one message naming the file,
-the field and what is allowed, and exits with status 2, leaving no run directory.
+Invalid input (a bad scenario file, field, flag or output path) prints one message
+naming its source (the file, the ``--set`` or the flag), the field and what is allowed,
+and exits with status 2 before any work; nothing of the user's is replaced or deleted
+(:mod:`mpc.run.outdir`). Ctrl-C (or SIGTERM) exits with status 130 and leaves no partial
+output; an interrupted sweep keeps its finished trials for ``--resume``.
 """
 
 from __future__ import annotations
 
 import argparse
+import math
+import signal
 import sys
 from pathlib import Path
 
-from mpc.analysis.push_limit import SCAN_STEP_LIPM_MPS, SCAN_STEP_MULTIBODY_MPS
+from mpc.analysis.engines import ENGINES
+from mpc.analysis.push_limit import (
+    DV_MAX_MPS,
+    DV_RESOLUTION_MPS,
+    SCAN_STEP_LIPM_MPS,
+    SCAN_STEP_MULTIBODY_MPS,
+)
 from mpc.analysis.sweep import DEFAULT_PHASES
 from mpc.config.loader import DEFAULT_SCENARIO, list_scenarios, load_scenario, scenario_to_yaml
 from mpc.config.schema import SIM_BACKENDS, TIMING_MODES, Scenario
@@ -18,8 +29,40 @@ from mpc.errors import ConfigError, MpcError
 
 EXIT_OK = 0
 EXIT_USAGE = 2
-DEFAULT_RUNS_DIR = Path("runs")
+EXIT_INTERRUPTED = 130
 VIDEO_FILE = "video.mp4"
+LATEST_SWEEP_LINK = "latest-sweep"
+# Sweep arguments' plausible ranges.
+MAX_DIRECTIONS = 72
+MAX_SWEEP_STEP = 200
+
+
+def _int_in(lo: int, hi: int):
+    def convert(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"must be a whole number, got {text!r}") from None
+        if not lo <= value <= hi:
+            raise argparse.ArgumentTypeError(f"must be in [{lo}, {hi}], got {value}")
+        return value
+
+    convert.__name__ = "whole number"
+    return convert
+
+
+def _float_in(lo: float, hi: float, unit: str = ""):
+    def convert(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
+        if not (math.isfinite(value) and lo <= value <= hi):
+            raise argparse.ArgumentTypeError(f"must be in [{lo:g}, {hi:g}]{unit}, got {text}")
+        return value
+
+    convert.__name__ = "number"
+    return convert
 
 
 def _add_scenario_args(p: argparse.ArgumentParser) -> None:
@@ -48,8 +91,15 @@ def _parser() -> argparse.ArgumentParser:
     )
     run.add_argument("--sim", choices=SIM_BACKENDS, help="simulator backend")
     run.add_argument("--timing", choices=TIMING_MODES, help="touchdown timing rule")
-    run.add_argument("--out", type=Path, help="run directory (default: runs/NAME-TIMING)")
-    run.add_argument("--seed", type=int, help="seed for measurement noise")
+    run.add_argument(
+        "--out",
+        type=Path,
+        help="run directory: new or empty (default: runs/NAME-TIMING-SIM-TIME, runs/latest)",
+    )
+    run.add_argument(
+        "--force", action="store_true", help="replace an earlier mpc run directory at --out"
+    )
+    run.add_argument("--seed", type=_int_in(0, 2**32 - 1), help="seed for measurement noise")
     run.add_argument("--no-plots", action="store_true", help="skip the PNG plots")
     run.add_argument(
         "--video",
@@ -65,6 +115,7 @@ def _parser() -> argparse.ArgumentParser:
 
     show = sub.add_parser("show", help="print a scenario with every default filled in")
     show.add_argument("scenario", nargs="?", default=DEFAULT_SCENARIO)
+    show.add_argument("--sim", choices=SIM_BACKENDS, help="simulator backend")
     _add_scenario_args(show)
 
     sweep = sub.add_parser(
@@ -72,25 +123,61 @@ def _parser() -> argparse.ArgumentParser:
     )
     sweep.add_argument("scenario", nargs="?", default=DEFAULT_SCENARIO)
     sweep.add_argument(
-        "--directions", type=_positive_int, default=8, help="push directions (default 8)"
+        "--directions",
+        type=_int_in(1, MAX_DIRECTIONS),
+        default=8,
+        help="push directions evenly around the circle (default 8)",
     )
-    sweep.add_argument("--out", type=Path, help="output folder (default: runs/sweep-NAME)")
+    sweep.add_argument(
+        "--angles",
+        type=_float_in(-360.0, 360.0, " deg"),
+        nargs="+",
+        metavar="DEG",
+        help="push directions [deg] (walking frame, 0 forward, 90 left) instead of --directions",
+    )
+    sweep.add_argument("--out", type=Path, help="sweep folder (default: runs/sweep-NAME-TIME)")
+    sweep.add_argument(
+        "--force", action="store_true", help="replace an earlier mpc folder at --out"
+    )
+    sweep.add_argument(
+        "--resume",
+        type=Path,
+        metavar="DIR",
+        help="continue the sweep in DIR (stopped or crashed) with the same command",
+    )
     sweep.add_argument(
         "--timing", choices=(*TIMING_MODES, "both"), default="both", help="timing rules to sweep"
     )
     sweep.add_argument("--sim", choices=SIM_BACKENDS, help="simulator backend")
-    sweep.add_argument("--jobs", type=_positive_int, help="parallel processes (default: all cores)")
+    sweep.add_argument(
+        "--jobs", type=_int_in(1, 1024), help="parallel workers (default: all cores)"
+    )
+    sweep.add_argument(
+        "--engine",
+        choices=ENGINES,
+        default="local",
+        help="where trials run: local processes (default) or Ray tasks",
+    )
+    sweep.add_argument(
+        "--address",
+        help="Ray cluster address (with --engine ray; default: start a local Ray)",
+    )
     sweep.add_argument(
         "--phases",
-        type=float,
+        type=_float_in(0.0, 1.0),
         nargs="+",
         default=list(DEFAULT_PHASES),
-        help="swing phases of the push",
+        help="swing phases of the push, in [0, 1]",
     )
-    sweep.add_argument("--step", type=int, default=8, help="index of the pushed step (default 8)")
+    sweep.add_argument(
+        "--step",
+        type=_int_in(0, MAX_SWEEP_STEP),
+        default=8,
+        help="index of the pushed step (default 8)",
+    )
     sweep.add_argument(
         "--scan-step",
-        type=_positive_float,
+        type=_float_in(DV_RESOLUTION_MPS, DV_MAX_MPS, " m/s"),
         help="grid of pushes tried upward before the bisection [m/s] "
         f"(default {SCAN_STEP_MULTIBODY_MPS:g} on MuJoCo, {SCAN_STEP_LIPM_MPS:g} on the LIPM)",
     )
@@ -114,64 +201,135 @@ def _load(args: argparse.Namespace) -> Scenario:
     return load_scenario(args.scenario, overrides)
 
 
+def format_realtime(factor: float) -> str:
+    """A real-time factor as people read it: ``120x``, ``2.4x``, ``0.35x``."""
+    if not math.isfinite(factor):
+        return "inf x"
+    if factor >= 10.0:
+        return f"{factor:.0f}x"
+    return f"{factor:.1f}x" if factor >= 1.0 else f"{factor:.2f}x"
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
-    from mpc.run.output import write_run
+    from mpc.run.outdir import StagedDir, default_out_dir, point_latest
+    from mpc.run.output import RUN_KIND, write_run_files
     from mpc.run.progress import ProgressBar
     from mpc.run.runner import run_scenario
 
     scenario = _load(args)
-    out = args.out or DEFAULT_RUNS_DIR / f"{scenario.name}-{scenario.controller.timing}"
-    bar = ProgressBar(scenario.duration_s, label=f"{scenario.name}", unit="s sim")
     if args.video:
-        result, video = _run_with_video(scenario, bar)
-    else:
-        result, video = run_scenario(scenario, progress=bar.update), None
-    bar.close()
-    write_run(result, out, plots=not args.no_plots)
-    if video is not None:
-        video.replace(out / VIDEO_FILE)
+        _check_video(scenario)
+    stem = f"{scenario.name}-{scenario.controller.timing}-{scenario.simulator.backend}"
+    out = args.out if args.out is not None else default_out_dir(stem)
+    with StagedDir(out, RUN_KIND, force=args.force) as staged:
+        bar = ProgressBar(scenario.duration_s, label=f"{scenario.name}", unit="s sim")
+        if args.video:
+            result = _run_with_video(scenario, bar, staged.path / VIDEO_FILE)
+        else:
+            result = run_scenario(scenario, progress=bar.update)
+        bar.close()
+        write_run_files(result, staged.path, plots=not args.no_plots)
+        staged.commit()
+    if args.out is None:
+        point_latest(out)
     verdict = f"FELL ({result.fall_reason})" if result.fell else "no fall"
     adjusted = sum(td.adjusted for td in result.touchdowns)
+    loop = "with video rendering, " if args.video else ""
     print(
         f"{scenario.name}: {scenario.controller.timing} timing on {scenario.simulator.backend}: "
         f"{verdict}; {len(result.touchdowns)} steps ({adjusted} adjusted), "
         f"{result.sim_time_s:.2f} s simulated in {result.wall_time_s:.2f} s "
-        f"({result.realtime_factor:.0f}x real time)"
+        f"({loop}{format_realtime(result.realtime_factor)} real time)"
     )
+    for when in [] if result.fell else result.missed_pushes:
+        print(f"mpc: warning: the push at {when} never started (the run ended)", file=sys.stderr)
     files = "summary.json, timeseries.csv, scenario.yaml" + ("" if args.no_plots else ", plots")
-    files += f", {VIDEO_FILE}" if video is not None else ""
+    files += f", {VIDEO_FILE}" if args.video else ""
     print(f"wrote {out}/ ({files})")
     return EXIT_OK
 
 
+def _sweep_spec(args: argparse.Namespace, scenario: Scenario, angles: list[float], timings):
+    from mpc.config.loader import scenario_to_dict
+
+    return {
+        "scenario": scenario_to_dict(scenario),
+        "angles_deg": angles,
+        "phases": list(args.phases),
+        "step": args.step,
+        "timings": timings,
+        "scan_step_mps": args.scan_step,
+    }
+
+
+def _check_sweep_step(scenario: Scenario, step: int) -> None:
+    """The pushed step must come within the longest run a trial may take."""
+    from mpc.analysis.push_limit import PushTrial, trial_scenario
+
+    try:
+        trial_scenario(scenario, PushTrial(0.0, step=step), 0.0, "mechanical")
+    except ConfigError as err:
+        raise ConfigError(
+            f"step {step} cannot be pushed in a trial of this scenario ({err.reason})",
+            source="--step",
+        ) from None
+
+
 def _cmd_sweep(args: argparse.Namespace) -> int:
-    from mpc.analysis.sweep import run_sweep, write_sweep
+    from mpc.analysis.journal import SweepJournal
+    from mpc.analysis.sweep import evenly_spaced_deg, run_sweep, write_sweep
+    from mpc.run.outdir import default_out_dir, point_latest
     from mpc.run.progress import ProgressBar
 
     # The sweep's own push replaces the scenario's pushes; the walk must not stop.
     args.overrides = ["pushes=[]", "gait.stop_s=null", *args.overrides]
     args.seed = None
-    args.timing_rule = args.timing
-    args.timing = None
+    timing_rule, args.timing = args.timing, None
     scenario = _load(args)
-    for ph in args.phases:
-        if not 0.0 <= ph <= 1.0:
-            raise ConfigError(f"swing phases must be in [0, 1], got {ph}", source="--phases")
-    timings = list(TIMING_MODES) if args.timing_rule == "both" else [args.timing_rule]
-    out = args.out or DEFAULT_RUNS_DIR / f"sweep-{scenario.name}"
+    _check_sweep_step(scenario, args.step)
+    if args.address and args.engine != "ray":
+        raise ConfigError("is for --engine ray only", source="--address")
+    if args.resume is not None and (args.force or args.out is not None):
+        raise ConfigError(
+            "continues the sweep in its own folder: drop --out and --force", source="--resume"
+        )
+    timings = list(TIMING_MODES) if timing_rule == "both" else [timing_rule]
+    angles = [float(a) for a in args.angles] if args.angles else evenly_spaced_deg(args.directions)
+    spec = _sweep_spec(args, scenario, angles, timings)
+    if args.resume is not None:
+        out = args.resume
+    else:
+        out = args.out if args.out is not None else default_out_dir(f"sweep-{scenario.name}")
+    journal = SweepJournal(out, spec, resume=args.resume is not None, force=args.force)
     bar = ProgressBar(1.0, label="sweep", unit="trials")
-    records = run_sweep(
-        scenario,
-        args.directions,
-        timings,
-        tuple(args.phases),
-        step=args.step,
-        jobs=args.jobs,
-        progress=lambda done, total: bar.update_count(done, total),
-        scan_step_mps=args.scan_step,
-    )
+    try:
+        records = run_sweep(
+            scenario,
+            angles,
+            timings,
+            tuple(args.phases),
+            step=args.step,
+            jobs=args.jobs,
+            progress=lambda done, total: bar.update_count(done, total),
+            scan_step_mps=args.scan_step,
+            journal=journal,
+            engine=args.engine,
+            address=args.address,
+        )
+    except KeyboardInterrupt:
+        saved = len(journal.done())
+        journal.close()
+        print(
+            f"\nmpc: interrupted; {saved} finished trials are saved in {out}/: continue with "
+            f"the same command and --resume {out}",
+            file=sys.stderr,
+        )
+        return EXIT_INTERRUPTED
+    journal.close()
     bar.close()
     write_sweep(records, out, f"{scenario.name}: 0.1 s pushes at step {args.step}")
+    if args.out is None and args.resume is None:
+        point_latest(out, LATEST_SWEEP_LINK)
     print(
         "phase direction_deg " + " ".join(f"{t}_dv_mps" for t in timings) + " ceiling_dv_mps ratios"
     )
@@ -185,55 +343,42 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
                 vs_clock = sel["mechanical"].max_dv_mps / sel["clock"].max_dv_mps
                 ratios += f", mechanical/clock {vs_clock:.2f}"
             print(f"{ph:5.2f} {d:13.1f} {dvs} {ceiling:8.2f}  {ratios}")
-    print(f"wrote {out}/ (sweep.json, sweep.csv, sweep.png)")
+    print(f"wrote {out}/ (sweep.json, sweep.csv, sweep.png; trials.jsonl, spec.json)")
     return EXIT_OK
 
 
-def _run_with_video(scenario: Scenario, bar):
-    """Run with a video recorder; the MP4 goes to a temporary file first."""
-    import tempfile
-
-    from mpc.run.runner import build_simulation, run_simulation
-    from mpc.viz.video import VideoRecorder
-
+def _check_video(scenario: Scenario) -> None:
     if scenario.simulator.backend != "mujoco":
         raise ConfigError(
-            "--video needs the MuJoCo simulator; add --sim mujoco",
+            "needs the MuJoCo simulator; add --sim mujoco",
             source="--video",
             field="simulator.backend",
         )
+
+
+def _run_with_video(scenario: Scenario, bar, path: Path):
+    """Run with a video recorder writing ``path`` (in the run's staging folder)."""
+    from mpc.run.runner import build_simulation, run_simulation
+    from mpc.viz.video import VideoRecorder
+
     sim = build_simulation(scenario)
-    tmp = Path(tempfile.mkdtemp(prefix="mpc-video-")) / VIDEO_FILE
-    recorder = VideoRecorder(tmp, sim)
+    recorder = VideoRecorder(path, sim)
     try:
         result = run_simulation(sim, progress=bar.update, observer=recorder)
-    finally:
-        recorder.close()
-    return result, tmp
+    except BaseException:
+        recorder.abort()
+        raise
+    recorder.close()
+    return result
 
 
 def _cmd_view(args: argparse.Namespace) -> int:
     from mpc.viz.viewer import view_scenario
 
     args.sim = "mujoco"
-    args.out = None
     args.seed = None
     view_scenario(_load(args))
     return EXIT_OK
-
-
-def _positive_int(text: str) -> int:
-    value = int(text)
-    if value < 1:
-        raise argparse.ArgumentTypeError(f"must be >= 1, got {value}")
-    return value
-
-
-def _positive_float(text: str) -> float:
-    value = float(text)
-    if not value > 0.0:
-        raise argparse.ArgumentTypeError(f"must be > 0, got {value}")
-    return value
 
 
 def _cmd_show(args: argparse.Namespace) -> int:
@@ -269,13 +414,28 @@ COMMANDS = {
 }
 
 
+def _terminate(signum, frame) -> None:
+    raise KeyboardInterrupt  # the same clean exit as Ctrl-C
+
+
 def main(argv: list[str] | None = None) -> int:
     args = _parser().parse_args(argv)
+    previous = signal.getsignal(signal.SIGTERM)
+    try:
+        signal.signal(signal.SIGTERM, _terminate)
+    except ValueError:  # not the main thread (a test runner's worker)
+        previous = None
     try:
         return COMMANDS[args.command](args)
     except MpcError as err:
         print(f"mpc: error: {err}", file=sys.stderr)
         return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("\nmpc: interrupted; nothing was written", file=sys.stderr)
+        return EXIT_INTERRUPTED
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":

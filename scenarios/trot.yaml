@@ -1,16 +1,18 @@
 # The quadruped trots at 0.5 m/s in MuJoCo: diagonal leg pairs are the planner's two feet
 # (front-left + rear-right, front-right + rear-left), each a virtual foot at the pair's
 # midpoint; a pair touches down when the CP reaches its threshold.
-# The robot's body (mass, CoM height, leg length) is read from models/quadruped.xml; the
-# values below are the LIPM simulator's (`--sim lipm`).
+# The robot's body (mass, CoM height, leg length, the pairs' feet) is that of
+# models/quadruped.xml (on MuJoCo it is read from the model, which these values must match);
+# with --sim lipm the point-mass robot has the same body.
 description: MuJoCo quadruped trotting at 0.5 m/s for 30+ steps, stop at 12 s
 duration_s: 14.0
 robot:
   mass_kg: 16.0
-  com_height_m: 0.30
-  leg_length_m: 0.42
+  com_height_m: 0.2787
+  leg_length_m: 0.3913
   foot_length_m: 0.02
   foot_width_m: 0.02
+  contact_points_m: [[0.19, 0.11], [-0.19, -0.11]]
   # Pair reach: the virtual feet of a trot sit under the body, so the next pair may land
   # either side of the last one (lateral_min_m < 0).
   reach: {forward_m: 0.22, backward_m: 0.15, lateral_min_m: -0.10, lateral_max_m: 0.10}

@@ -1,15 +1,10 @@
 # The default scenario: the MuJoCo biped starts from standing, walks at 0.5 m/s, takes an
 # inward push in mid-swing and later a forward one, adjusts its steps, recovers, and stops.
 # In MuJoCo the robot's body (mass, CoM height, leg length, soles) is read from
-# models/biped.xml; the values below are the LIPM simulator's (`--sim lipm`).
+# models/biped.xml; with --sim lipm it is the default point-mass robot (60 kg, CoM 0.85 m).
 description: MuJoCo biped at 0.5 m/s, an inward and a forward push in mid-swing, stop at 13 s
 duration_s: 16.0
 robot:
-  mass_kg: 60.0
-  com_height_m: 0.85
-  leg_length_m: 1.0
-  foot_length_m: 0.22
-  foot_width_m: 0.10
   reach: {forward_m: 0.45, backward_m: 0.30, lateral_min_m: 0.10, lateral_max_m: 0.45}
   min_swing_s: 0.25
   max_swing_s: 0.8

@@ -40,7 +40,8 @@ class PushTrial:
     duration_s: float = 0.1  # [s]
 
 
-def _trial_scenario(base: Scenario, trial: PushTrial, dv_mps: float, timing: str) -> Scenario:
+def trial_scenario(base: Scenario, trial: PushTrial, dv_mps: float, timing: str) -> Scenario:
+    """``base`` with the trial's push of ``dv_mps`` [m/s] and long enough to recover."""
     sc = copy.deepcopy(base)
     sc.controller.timing = timing  # type: ignore[assignment]
     magnitude = dv_mps * sc.robot.mass_kg / trial.duration_s
@@ -66,7 +67,7 @@ def survives_push(base: Scenario, trial: PushTrial, dv_mps: float, timing: str) 
     are within ``RECOVERED_PERIOD_FRACTION`` of their nominal period and not clipped to
     the reach limit.
     """
-    result = run_scenario(_trial_scenario(base, trial, dv_mps, timing))
+    result = run_scenario(trial_scenario(base, trial, dv_mps, timing))
     if result.fell:
         return False
     last = result.touchdowns[-RECOVERED_STEPS:]

@@ -1,24 +1,34 @@
 """Push-recovery sweep: the largest survivable push per direction, swing phase and
-timing rule, beside the capturability ceiling, in parallel over processes."""
+timing rule, beside the capturability ceiling.
+
+Each task (a ceiling, or one timing's push limit, for a direction and phase) runs on an
+engine (:mod:`mpc.analysis.engines`: local processes or Ray); with a journal
+(:mod:`mpc.analysis.journal`) every result is on disk as soon as it is known, and a
+resumed sweep runs only the tasks it lacks.
+"""
 
 from __future__ import annotations
 
 import csv
+import io
 import json
-import os
 from collections.abc import Callable
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 from mpc.analysis.ceiling import capturability_ceiling
+from mpc.analysis.engines import run_tasks
+from mpc.analysis.journal import SweepJournal, TaskKey
 from mpc.analysis.push_limit import PushTrial, max_survivable_push
 from mpc.config.schema import Scenario
+from mpc.run.outdir import atomic_write_text
 
 DEFAULT_PHASES = (0.25, 0.5, 0.75)
 SWEEP_JSON = "sweep.json"
 SWEEP_CSV = "sweep.csv"
 SWEEP_PNG = "sweep.png"
+CEILING = "ceiling"
+LIMIT = "limit"
 
 
 @dataclass
@@ -31,81 +41,97 @@ class SweepRecord:
     ratio: float  # max_dv / ceiling
 
 
-def _job(
+def evenly_spaced_deg(directions: int) -> list[float]:
+    """``directions`` push directions around the circle, from 0 (forward) [deg]."""
+    return [360.0 * i / directions for i in range(directions)]
+
+
+def _task(
     kind: str, scenario: Scenario, trial: PushTrial, timing: str, scan_step_mps: float | None
-) -> tuple[str, PushTrial, str, float]:
-    if kind == "ceiling":
-        return kind, trial, timing, capturability_ceiling(scenario, trial)
-    limit = max_survivable_push(scenario, trial, timing, scan_step_mps=scan_step_mps)
-    return kind, trial, timing, limit
+) -> float:
+    if kind == CEILING:
+        return capturability_ceiling(scenario, trial)
+    return max_survivable_push(scenario, trial, timing, scan_step_mps=scan_step_mps)
+
+
+def sweep_tasks(
+    angles_deg: list[float], timings: list[str], phases: tuple[float, ...], step: int
+) -> list[tuple[TaskKey, PushTrial]]:
+    """Every task of a sweep: a ceiling per trial, a limit per trial and timing."""
+    trials = [
+        PushTrial(direction_deg=float(a), step=step, phase=float(ph))
+        for ph in phases
+        for a in angles_deg
+    ]
+    out = [((CEILING, t.direction_deg, t.phase, ""), t) for t in trials]
+    out += [((LIMIT, t.direction_deg, t.phase, tm), t) for t in trials for tm in timings]
+    return out
 
 
 def run_sweep(
     scenario: Scenario,
-    directions: int,
+    angles_deg: list[float],
     timings: list[str],
     phases: tuple[float, ...] = DEFAULT_PHASES,
     step: int = 8,
     jobs: int | None = None,
     progress: Callable[[int, int], None] | None = None,
     scan_step_mps: float | None = None,
+    journal: SweepJournal | None = None,
+    engine: str = "local",
+    address: str | None = None,
 ) -> list[SweepRecord]:
-    """All trials of the sweep (``jobs`` processes; default: the machine's cores).
-
-    ``scan_step_mps``: grid of the upward push scan (see :func:`max_survivable_push`)."""
-    trials = [
-        PushTrial(direction_deg=360.0 * i / directions, step=step, phase=ph)
-        for ph in phases
-        for i in range(directions)
-    ]
-    tasks = [("ceiling", t, "") for t in trials] + [
-        ("limit", t, tm) for t in trials for tm in timings
-    ]
-    results: dict[tuple, float] = {}
-    workers = jobs or os.cpu_count() or 1
-    done = 0
-    if workers == 1:
-        for kind, t, tm in tasks:
-            results[(kind, t, tm)] = _job(kind, scenario, t, tm, scan_step_mps)[3]
-            done += 1
-            if progress:
-                progress(done, len(tasks))
-    else:
-        with ProcessPoolExecutor(max_workers=workers) as pool:
-            futures = [
-                pool.submit(_job, kind, scenario, t, tm, scan_step_mps) for kind, t, tm in tasks
-            ]
-            for fut in as_completed(futures):
-                kind, t, tm, value = fut.result()
-                results[(kind, t, tm)] = value
-                done += 1
-                if progress:
-                    progress(done, len(tasks))
+    """All trials of the sweep, the tasks on ``engine`` (``jobs`` workers; default: the
+    machine's cores); results recorded in ``journal`` as they finish, and tasks it holds
+    already skipped. ``scan_step_mps``: grid of the upward push scan
+    (see :func:`max_survivable_push`)."""
+    tasks = sweep_tasks(angles_deg, timings, phases, step)
+    results: dict[TaskKey, float] = journal.done() if journal is not None else {}
+    todo = [(key, trial) for key, trial in tasks if key not in results]
+    done = len(tasks) - len(todo)
+    if progress:
+        progress(done, len(tasks))
+    args = [(key[0], scenario, trial, key[3], scan_step_mps) for key, trial in todo]
+    for i, value in run_tasks(_task, args, engine=engine, jobs=jobs, address=address):
+        key = todo[i][0]
+        results[key] = value
+        if journal is not None:
+            journal.record(key, value)
+        done += 1
+        if progress:
+            progress(done, len(tasks))
     records = []
-    for t in trials:
-        ceiling = results[("ceiling", t, "")]
-        for tm in timings:
-            dv = results[("limit", t, tm)]
-            records.append(
-                SweepRecord(
-                    t.direction_deg, t.phase, tm, dv, ceiling, dv / ceiling if ceiling > 0 else 0.0
-                )
+    for key, trial in tasks:
+        if key[0] != LIMIT:
+            continue
+        ceiling = results[(CEILING, trial.direction_deg, trial.phase, "")]
+        dv = results[key]
+        records.append(
+            SweepRecord(
+                trial.direction_deg,
+                trial.phase,
+                key[3],
+                dv,
+                ceiling,
+                dv / ceiling if ceiling > 0 else 0.0,
             )
+        )
     return records
 
 
 def write_sweep(records: list[SweepRecord], out_dir: Path, title: str = "") -> list[Path]:
-    """``sweep.json``, ``sweep.csv`` and the polar plot ``sweep.png``."""
+    """``sweep.json``, ``sweep.csv`` and the polar plot ``sweep.png`` (each written whole)."""
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     rows = [asdict(r) for r in records]
-    (out_dir / SWEEP_JSON).write_text(json.dumps(rows, indent=2) + "\n")
-    with (out_dir / SWEEP_CSV).open("w", newline="") as f:
-        writer = csv.DictWriter(
-            f, fieldnames=list(rows[0]) if rows else list(SweepRecord.__annotations__)
-        )
-        writer.writeheader()
-        writer.writerows(rows)
+    atomic_write_text(out_dir / SWEEP_JSON, json.dumps(rows, indent=2) + "\n")
+    text = io.StringIO(newline="")
+    writer = csv.DictWriter(
+        text, fieldnames=list(rows[0]) if rows else list(SweepRecord.__annotations__)
+    )
+    writer.writeheader()
+    writer.writerows(rows)
+    atomic_write_text(out_dir / SWEEP_CSV, text.getvalue())
     from mpc.plots.sweep import plot_sweep
 
     plot_sweep(rows, out_dir / SWEEP_PNG, title)

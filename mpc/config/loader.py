@@ -1,16 +1,23 @@
-"""Scenario files (YAML) into typed dataclasses, with errors that name file and field.
+"""Scenario files (YAML) into typed dataclasses, with errors that name their true source.
 
 A scenario argument is a path to a ``.yaml`` file or the name of a shipped scenario in
 ``scenarios/``. A file may start from another with ``extends: NAME`` (a shipped name or a
 path relative to the file): its mappings are merged key by key over the base's, other
 values (lists included) replace the base's. ``--set FIELD=VALUE`` overrides are applied to
 the raw data before it is typed and validated, so they get the same checks as the file.
+
+Every value remembers where it came from (a file, a parent file, a ``--set``), so an
+error names the file or flag that gave the offending value. On the MuJoCo simulator the
+robot's body is read from its model (:mod:`mpc.multibody.body`): a scenario value for
+one of those fields that disagrees with the model is an error, not silently replaced.
 """
 
 from __future__ import annotations
 
 import dataclasses
+import math
 import os
+import re
 import types
 from pathlib import Path
 from typing import Any, Literal, Union, get_args, get_origin, get_type_hints
@@ -18,12 +25,25 @@ from typing import Any, Literal, Union, get_args, get_origin, get_type_hints
 import yaml
 
 from mpc.config.schema import Scenario
+from mpc.config.yaml_io import load_yaml
 from mpc.errors import ConfigError, ScenarioNotFoundError
 
 SCENARIO_SUFFIX = ".yaml"
 # Environment variable that points at another scenario folder.
 SCENARIO_DIR_ENV = "MPC_SCENARIO_DIR"
 DEFAULT_SCENARIO = "walk"
+SET_FLAG = "--set"
+
+# A dotted field path as parts: ("pushes", 0, "magnitude_n").
+FieldPath = tuple[Any, ...]
+
+
+@dataclasses.dataclass(frozen=True)
+class Origin:
+    """Where a raw value came from; a higher ``rank`` was applied later (wins)."""
+
+    source: str
+    rank: int
 
 
 def scenario_dir() -> Path:
@@ -57,30 +77,42 @@ def resolve_scenario_path(name_or_path: str | os.PathLike[str] | None) -> Path:
     return shipped
 
 
+def default_name(path: Path) -> str:
+    """A scenario's default name: its file's stem, as a folder-safe name."""
+    name = re.sub(r"[^A-Za-z0-9_.+-]", "_", path.stem).lstrip(".")
+    return name[:100] or "scenario"
+
+
 def load_scenario(
     name_or_path: str | os.PathLike[str] | None = None, overrides: list[str] | None = None
 ) -> Scenario:
     """Load, override (``["gait.speed_mps=0.3", ...]``), type and validate a scenario."""
     path = resolve_scenario_path(name_or_path)
-    source = str(path)
-    raw = _read_with_bases(path, ())
-    raw.setdefault("name", path.stem)
+    raw, origins = _read_with_bases(path, ())
+    raw.setdefault("name", default_name(path))
+    rank = max((o.rank for o in origins.values()), default=0) + 1
     for item in overrides or []:
-        apply_override(raw, item)
-    return scenario_from_dict(raw, source=source)
+        rank += 1
+        apply_override(raw, item, origins, rank)
+    return scenario_from_dict(raw, source=str(path), origins=origins)
 
 
 def _read_raw(path: Path) -> dict[str, Any]:
     """One file's top-level mapping, unmerged."""
     source = str(path)
     try:
-        raw = yaml.safe_load(path.read_text())
+        raw = load_yaml(path.read_text())
     except (OSError, UnicodeDecodeError) as err:
         raise ConfigError(f"cannot read file: {err}", source=source) from None
     except yaml.YAMLError as err:
         raise ConfigError(f"not valid YAML: {err}".replace("\n", " "), source=source) from None
+    except ConfigError as err:
+        raise err.with_context(source=source) from None
     if raw is None:
-        raw = {}
+        raise ConfigError(
+            "the file is empty; a scenario is a YAML mapping (write {} for every default)",
+            source=source,
+        )
     if not isinstance(raw, dict):
         raise ConfigError(
             f"the top level must be a mapping, got {type(raw).__name__}", source=source
@@ -88,23 +120,58 @@ def _read_raw(path: Path) -> dict[str, Any]:
     return raw
 
 
-def _read_with_bases(path: Path, chain: tuple[Path, ...]) -> dict[str, Any]:
-    """A file's data merged over the scenario it ``extends`` (recursively)."""
+def _origins_of(data: Any, origin: Origin, prefix: FieldPath = ()) -> dict[FieldPath, Origin]:
+    out: dict[FieldPath, Origin] = {prefix: origin} if prefix else {}
+    if isinstance(data, dict):
+        for k, v in data.items():
+            out.update(_origins_of(v, origin, (*prefix, k)))
+    elif isinstance(data, list):
+        for i, v in enumerate(data):
+            out.update(_origins_of(v, origin, (*prefix, i)))
+    return out
+
+
+def _replaces(top: dict[str, Any], path: FieldPath) -> bool:
+    """Whether merging ``top`` over a base replaces the base's value at ``path``."""
+    node: Any = top
+    for part in path:
+        if not isinstance(node, dict) or part not in node:
+            return False
+        node = node[part]
+        if not isinstance(node, dict):
+            return True
+    return False
+
+
+def _read_with_bases(
+    path: Path, chain: tuple[Path, ...], depth: int = 0
+) -> tuple[dict[str, Any], dict[FieldPath, Origin]]:
+    """A file's data merged over the scenario it ``extends`` (recursively), and where each
+    value came from (a base ranks below the files that extend it)."""
     raw = _read_raw(path)
+    source = str(path)
     base = raw.pop("extends", None)
     if base is None:
-        return raw
+        return raw, _origins_of(raw, Origin(source, 0))
     if not isinstance(base, str):
         raise ConfigError(
-            f"must be a scenario name or a path, got {base!r}", source=str(path), field="extends"
+            f"must be a scenario name or a path, got {base!r}", source=source, field="extends"
         )
     local = path.parent / base
-    base_path = resolve_scenario_path(local if local.suffix in (".yaml", ".yml") else base)
+    try:
+        base_path = resolve_scenario_path(local if local.suffix in (".yaml", ".yml") else base)
+    except ScenarioNotFoundError as err:
+        raise ConfigError(err.reason, source=source, field="extends") from None
     if base_path.resolve() in (*chain, path.resolve()):
-        raise ConfigError(f"extends {base!r} in a loop", source=str(path), field="extends")
-    inherited = _read_with_bases(base_path, (*chain, path.resolve()))
+        raise ConfigError(f"extends {base!r} in a loop", source=source, field="extends")
+    inherited, origins = _read_with_bases(base_path, (*chain, path.resolve()), depth + 1)
     inherited.pop("name", None)  # a scenario is named after its own file
-    return _merged(inherited, raw)
+    origins.pop(("name",), None)
+    # Ranks: the deepest base 0, each file above it one more.
+    top_rank = max((o.rank for o in origins.values()), default=0) + 1
+    kept = {p: o for p, o in origins.items() if not _replaces(raw, p)}
+    kept.update(_origins_of(raw, Origin(source, top_rank)))
+    return _merged(inherited, raw), kept
 
 
 def _merged(base: dict[str, Any], top: dict[str, Any]) -> dict[str, Any]:
@@ -117,58 +184,119 @@ def _merged(base: dict[str, Any], top: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def scenario_from_dict(raw: dict[str, Any], source: str | None = None) -> Scenario:
-    """Type and validate a scenario given as plain data."""
+def parse_field_path(field: str) -> FieldPath:
+    """``pushes[0].force_n`` or ``pushes.0.force_n`` as ``("pushes", 0, "force_n")``."""
+    parts: list[Any] = []
+    for piece in field.replace("[", ".").replace("]", "").split("."):
+        if piece:
+            parts.append(int(piece) if piece.isdigit() else piece)
+    return tuple(parts)
+
+
+def _origin_of(path: FieldPath, origins: dict[FieldPath, Origin]) -> Origin | None:
+    """Where the value at ``path`` came from: the latest of its own origin, its sections'
+    above it and (for a section) the values inside it."""
+    found = [origins[path[:k]] for k in range(len(path), 0, -1) if path[:k] in origins]
+    found += [o for p, o in origins.items() if len(p) > len(path) and p[: len(path)] == path]
+    return max(found, key=lambda o: o.rank, default=None)
+
+
+def blame(
+    err: ConfigError, source: str | None, origins: dict[FieldPath, Origin] | None
+) -> ConfigError:
+    """``err`` attributed to the file or flag that gave the offending value: of the
+    fields the error involves, the one given last (a ``--set`` over a file, a file over
+    the one it extends); the scenario file when none was given explicitly."""
+    if not origins or err.field is None:
+        return err.with_context(source=source)
+    best: tuple[Origin, str] | None = None
+    for name in (err.field, *err.also):
+        origin = _origin_of(parse_field_path(name), origins)
+        if origin is not None and (best is None or origin.rank > best[0].rank):
+            best = (origin, name)
+    if best is None:
+        return err.with_context(source=source)
+    return err.blamed_on(best[0].source, best[1])
+
+
+def scenario_from_dict(
+    raw: dict[str, Any],
+    source: str | None = None,
+    origins: dict[FieldPath, Origin] | None = None,
+) -> Scenario:
+    """Type and validate a scenario given as plain data (on MuJoCo, with the robot's
+    body bound to its model)."""
     try:
         scenario = build(Scenario, raw, "")
         scenario.validate()
+        if scenario.simulator.backend == "mujoco":
+            from mpc.multibody.body import bind_model_body  # loads the model
+
+            given = set(raw.get("robot", {}) if isinstance(raw.get("robot"), dict) else ())
+            scenario = bind_model_body(scenario, given)
     except ConfigError as err:
-        raise err.with_context(source=source) from None
+        raise blame(err, source, origins) from None
     return scenario
 
 
-def apply_override(raw: dict[str, Any], item: str) -> None:
-    """Apply ``FIELD=VALUE`` (value parsed as YAML) to raw scenario data in place."""
+def apply_override(
+    raw: dict[str, Any],
+    item: str,
+    origins: dict[FieldPath, Origin] | None = None,
+    rank: int = 0,
+) -> None:
+    """Apply ``FIELD=VALUE`` (value parsed as YAML) to raw scenario data in place, and
+    record it in ``origins`` as the source of that field."""
+    source = f"{SET_FLAG} {item}"
     if "=" not in item:
-        raise ConfigError(f"expected FIELD=VALUE, got '{item}'", source="--set")
+        raise ConfigError(f"expected FIELD=VALUE, got '{item}'", source=SET_FLAG)
     key, _, text = item.partition("=")
-    parts = [p for p in key.strip().split(".") if p]
+    key = key.strip()
+    parts = [p for p in key.split(".") if p]
     if not parts:
-        raise ConfigError(f"empty field name in '{item}'", source="--set")
+        raise ConfigError(f"empty field name in '{item}'", source=SET_FLAG)
     try:
-        value = yaml.safe_load(text)
+        value = load_yaml(text)
     except yaml.YAMLError:
-        raise ConfigError(f"cannot parse value '{text}'", source="--set", field=key) from None
-    _check_path(parts)
+        raise ConfigError(f"cannot parse value '{text}'", source=source, field=key) from None
+    except ConfigError as err:
+        raise err.with_context(source=source).blamed_on(source, key) from None
+    _check_path(parts, source)
     node: Any = raw
     for depth, part in enumerate(parts[:-1]):
         here = ".".join(parts[: depth + 1])
         if isinstance(node, list):
-            node = node[_list_index(part, node, here)]
+            node = node[_list_index(part, node, here, source)]
         elif isinstance(node, dict):
             if not isinstance(node.get(part), (dict, list)):
                 node[part] = {}
             node = node[part]
         else:
-            raise ConfigError("is not a section that has fields", source="--set", field=here)
+            raise ConfigError("is not a section that has fields", source=source, field=here)
     last = parts[-1]
     if isinstance(node, list):
-        node[_list_index(last, node, key)] = value
+        node[_list_index(last, node, key, source)] = value
     elif isinstance(node, dict):
         node[last] = value
     else:
-        raise ConfigError("is not a section that has fields", source="--set", field=key)
+        raise ConfigError("is not a section that has fields", source=source, field=key)
+    if origins is not None:
+        path = parse_field_path(key)
+        for p in [p for p in origins if p[: len(path)] == path]:
+            del origins[p]
+        origins.update(_origins_of(value, Origin(source, rank), path))
+        origins[path] = Origin(source, rank)
 
 
-def _list_index(part: str, node: list[Any], field: str) -> int:
+def _list_index(part: str, node: list[Any], field: str, source: str) -> int:
     if not part.isdigit() or int(part) >= len(node):
         raise ConfigError(
-            f"list index must be 0..{len(node) - 1}, got '{part}'", source="--set", field=field
+            f"list index must be 0..{len(node) - 1}, got '{part}'", source=source, field=field
         )
     return int(part)
 
 
-def _check_path(parts: list[str]) -> None:
+def _check_path(parts: list[str], source: str) -> None:
     """Fail early, with the allowed names, on a ``--set`` path the schema does not have."""
     cls: Any = Scenario
     for depth, part in enumerate(parts):
@@ -176,11 +304,11 @@ def _check_path(parts: list[str]) -> None:
         if part.isdigit():
             continue  # list index, checked against the data
         if not dataclasses.is_dataclass(cls):
-            raise ConfigError("has no sub-fields", source="--set", field=".".join(parts[:depth]))
+            raise ConfigError("has no sub-fields", source=source, field=".".join(parts[:depth]))
         hints = get_type_hints(cls)
         if part not in hints:
             allowed = ", ".join(f.name for f in dataclasses.fields(cls))
-            raise ConfigError(f"unknown field; allowed: {allowed}", source="--set", field=here)
+            raise ConfigError(f"unknown field; allowed: {allowed}", source=source, field=here)
         cls = _inner_dataclass(hints[part])
 
 
@@ -211,10 +339,15 @@ def _type_name(tp: Any) -> str:
     )
 
 
+def _short(value: Any) -> str:
+    text = repr(value)
+    return text if len(text) <= 80 else text[:77] + "..."
+
+
 def build(tp: Any, value: Any, path: str) -> Any:
     """Convert plain data ``value`` to type ``tp``; raise ConfigError naming ``path``."""
     origin = get_origin(tp)
-    fail = ConfigError(f"must be {_type_name(tp)}, got {value!r}", field=path or None)
+    fail = ConfigError(f"must be {_type_name(tp)}, got {_short(value)}", field=path or None)
     if dataclasses.is_dataclass(tp):
         if not isinstance(value, dict):
             raise fail
@@ -225,10 +358,17 @@ def build(tp: Any, value: Any, path: str) -> Any:
             where = f"{path}.{unknown[0]}" if path else str(unknown[0])
             raise ConfigError(f"unknown field; allowed: {', '.join(names)}", field=where)
         kwargs = {k: build(hints[k], v, f"{path}.{k}" if path else k) for k, v in value.items()}
-        try:
-            return tp(**kwargs)
-        except TypeError as err:  # a required field is missing
-            raise ConfigError(f"missing a required field ({err})", field=path or None) from None
+        missing = [
+            f.name
+            for f in dataclasses.fields(tp)
+            if f.name not in kwargs
+            and f.default is dataclasses.MISSING
+            and f.default_factory is dataclasses.MISSING
+        ]
+        if missing:
+            where = f"{path}.{missing[0]}" if path else missing[0]
+            raise ConfigError("is required here", field=where)
+        return tp(**kwargs)
     if origin is Literal:
         if value not in get_args(tp):
             raise fail
@@ -255,6 +395,8 @@ def build(tp: Any, value: Any, path: str) -> Any:
             raise fail
         return float(value)
     if tp is int:
+        if isinstance(value, float) and math.isfinite(value) and value.is_integer():
+            return int(value)  # 1e3 or 8.0 for a count
         if isinstance(value, bool) or not isinstance(value, int):
             raise fail
         return value
@@ -281,8 +423,10 @@ def scenario_to_yaml(scenario: Scenario) -> str:
 __all__ = [
     "DEFAULT_SCENARIO",
     "apply_override",
+    "blame",
     "list_scenarios",
     "load_scenario",
+    "parse_field_path",
     "resolve_scenario_path",
     "scenario_dir",
     "scenario_from_dict",

@@ -1,16 +1,21 @@
 """Typed scenario configuration. Units are in the field names and comments.
 
 Each dataclass has ``validate()``, which raises :class:`~mpc.errors.ConfigError` naming the
-field and what is allowed. Frames: "world" is the ground frame (x forward at start, y left,
-z up); "stance frame" is the stance foot's frame (x along its heading, y to its left).
+field and what is allowed. Every numeric field has a plausible range (``bounded``, see
+:mod:`mpc.config.ranges`; listed in docs/scenarios.md), checked first; then the checks
+that involve several fields. Frames: "world" is the ground frame (x forward at start, y
+left, z up; the robot starts standing at the origin facing +x); "stance frame" is the
+stance foot's frame (x along its heading, y to its left).
 """
 
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Literal, get_args
 
+from mpc.config.ranges import REQUIRED, bounded, bounded_items, check_ranges
 from mpc.errors import ConfigError
 from mpc.geometry.swing_reach import DEFAULT_SWING_MAX_ACCEL_MPS2
 
@@ -32,154 +37,177 @@ ROBOT_MODELS: tuple[str, ...] = ("biped", "quadruped")
 # Control rates the patent allows: each tick the CP is measured (patent [0070]). [Hz]
 MIN_CONTROL_RATE_HZ = 100.0
 MAX_CONTROL_RATE_HZ = 1000.0
-# The physics must run at least this fast (the issue's requirement). [Hz]
+# The physics must run at least this fast (the issue's requirement), and at most this
+# fast (beyond it a run only gets slower). [Hz]
 MIN_PHYSICS_RATE_HZ = 1000.0
+MAX_PHYSICS_RATE_HZ = 20000.0
 # Largest lead time the patent describes ([0092]). [s]
 MAX_LEAD_S = 0.1
+# Longest run: an hour of simulated time (1.2 M log rows at 333 Hz). [s]
+MAX_DURATION_S = 3600.0
+# The robot starts standing here, facing +x. [m], [rad]
+START_POS_WORLD_M = (0.0, 0.0)
+START_HEADING_RAD = 0.0
+# Largest heading change a step may make (beyond it the feet cross or collide). [rad]
+MAX_TURN_PER_STEP_RAD = math.pi / 4.0
+# A scenario name becomes a folder name: letters, digits, '_', '-', '.', not leading '.'.
+NAME_PATTERN = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.+-]{0,99}")
+MAX_SEED = 2**32 - 1
 
 
-def _require(cond: bool, field_name: str, reason: str) -> None:
+def _require(cond: bool, field_name: str, reason: str, also: tuple[str, ...] = ()) -> None:
     if not cond:
-        raise ConfigError(reason, field=field_name)
-
-
-def _positive(value: float, field_name: str) -> None:
-    _require(math.isfinite(value) and value > 0.0, field_name, f"must be > 0, got {value}")
-
-
-def _non_negative(value: float, field_name: str) -> None:
-    _require(math.isfinite(value) and value >= 0.0, field_name, f"must be >= 0, got {value}")
-
-
-def _finite(value: float, field_name: str) -> None:
-    _require(math.isfinite(value), field_name, f"must be a finite number, got {value}")
+        raise ConfigError(reason, field=field_name, also=also)
 
 
 @dataclass
 class ReachConfig:
     """Where the swing foot can land, in the stance foot's frame (patent [0109], 810)."""
 
-    forward_m: float = 0.45  # furthest step ahead of the stance foot [m]
-    backward_m: float = 0.30  # furthest step behind it (a distance, >= 0) [m]
+    forward_m: float = bounded(0.45, 0.0, 3.0, lo_open=True)  # furthest step ahead [m]
+    backward_m: float = bounded(0.30, 0.0, 3.0)  # furthest step behind (a distance) [m]
     # Least sideways distance toward the swing side; negative lets the feet cross (the
     # virtual feet of a trot, both under the body). [m]
-    lateral_min_m: float = 0.10
-    lateral_max_m: float = 0.45  # largest sideways distance toward the swing side [m]
+    lateral_min_m: float = bounded(0.10, -3.0, 3.0)
+    lateral_max_m: float = bounded(0.45, -3.0, 3.0)  # largest sideways distance [m]
 
     def validate(self) -> None:
-        _positive(self.forward_m, "forward_m")
-        _non_negative(self.backward_m, "backward_m")
-        _require(
-            math.isfinite(self.lateral_min_m),
-            "lateral_min_m",
-            f"must be a finite distance, got {self.lateral_min_m}",
-        )
+        check_ranges(self)
         _require(
             self.lateral_max_m > self.lateral_min_m,
             "lateral_max_m",
-            f"must be > lateral_min_m ({self.lateral_min_m}), got {self.lateral_max_m}",
+            f"lateral_max_m ({self.lateral_max_m}) must be > lateral_min_m ({self.lateral_min_m})",
+            also=("lateral_min_m",),
         )
+
+    def farthest_m(self) -> float:
+        """Distance of the box's farthest corner from the stance foot [m]."""
+        ahead = max(self.forward_m, self.backward_m)
+        side = max(abs(self.lateral_min_m), abs(self.lateral_max_m))
+        return math.hypot(ahead, side)
 
 
 @dataclass
 class RobotConfig:
     """Point-mass robot with rectangular feet and reach limits."""
 
-    mass_kg: float = 60.0  # total mass [kg]
-    com_height_m: float = 0.85  # constant CoM height z0 [m]
-    leg_length_m: float = 1.0  # ankle-to-hip length at full extension [m]
-    foot_length_m: float = 0.22  # sole length along the foot heading [m]
-    foot_width_m: float = 0.10  # sole width [m]
+    mass_kg: float = bounded(60.0, 0.5, 1000.0)  # total mass [kg]
+    com_height_m: float = bounded(0.85, 0.05, 5.0)  # constant CoM height z0 [m]
+    leg_length_m: float = bounded(1.0, 0.05, 6.0)  # ankle-to-hip at full extension [m]
+    foot_length_m: float = bounded(0.22, 0.0, 1.0, lo_open=True)  # sole length [m]
+    foot_width_m: float = bounded(0.10, 0.0, 0.5, lo_open=True)  # sole width [m]
     reach: ReachConfig = field(default_factory=ReachConfig)
     # Point feet grouped into one planner foot (a trot's diagonal pair): the left foot's
     # feet as [x, y] offsets from its centre in its frame, the right's mirrored; each bears
     # a foot_length_m x foot_width_m CoP patch. [] : one sole. [m]
-    contact_points_m: list[list[float]] = field(default_factory=list)
-    min_swing_s: float = 0.25  # quickest executable swing [s]
-    max_swing_s: float = 0.8  # longest swing before the foot must come down [s]
-    touchdown_latency_s: float = 0.0  # from touchdown command to contact [s]
+    contact_points_m: list[list[float]] = bounded_items(-2.0, 2.0, default=list)
+    min_swing_s: float = bounded(0.25, 0.05, 2.0)  # quickest executable swing [s]
+    max_swing_s: float = bounded(0.8, 0.05, 5.0)  # longest swing before it must land [s]
+    touchdown_latency_s: float = bounded(0.0, 0.0, 0.5)  # touchdown command to contact [s]
     # Horizontal acceleration the swing foot may be asked for: bounds where it can still
     # land in the time left, on a simulator that measures the swing foot (MuJoCo). [m/s^2]
-    swing_max_accel_mps2: float = DEFAULT_SWING_MAX_ACCEL_MPS2
+    swing_max_accel_mps2: float = bounded(DEFAULT_SWING_MAX_ACCEL_MPS2, 1.0, 1000.0)
 
     def validate(self) -> None:
-        for name in ("mass_kg", "com_height_m", "leg_length_m", "foot_length_m", "foot_width_m"):
-            _positive(getattr(self, name), name)
+        check_ranges(self)
         _require(
             self.leg_length_m > self.com_height_m,
             "leg_length_m",
-            f"must exceed com_height_m ({self.com_height_m}), got {self.leg_length_m}",
+            f"leg_length_m ({self.leg_length_m}) must exceed com_height_m ({self.com_height_m})",
+            also=("com_height_m",),
         )
-        _positive(self.min_swing_s, "min_swing_s")
+        for name in ("foot_length_m", "foot_width_m"):
+            _require(
+                getattr(self, name) < self.leg_length_m,
+                name,
+                f"{name} ({getattr(self, name)}) must be shorter than the leg (leg_length_m "
+                f"{self.leg_length_m})",
+                also=("leg_length_m",),
+            )
         _require(
             self.max_swing_s > self.min_swing_s,
             "max_swing_s",
-            f"must be > min_swing_s ({self.min_swing_s}), got {self.max_swing_s}",
+            f"max_swing_s ({self.max_swing_s}) must be > min_swing_s ({self.min_swing_s})",
+            also=("min_swing_s",),
         )
-        _non_negative(self.touchdown_latency_s, "touchdown_latency_s")
-        _positive(self.swing_max_accel_mps2, "swing_max_accel_mps2")
         _require(
             self.touchdown_latency_s < self.min_swing_s,
             "touchdown_latency_s",
-            f"must be < min_swing_s ({self.min_swing_s}), got {self.touchdown_latency_s}",
+            f"touchdown_latency_s ({self.touchdown_latency_s}) must be < min_swing_s "
+            f"({self.min_swing_s})",
+            also=("min_swing_s",),
         )
         _require(
-            all(len(p) == 2 and all(math.isfinite(c) for c in p) for p in self.contact_points_m),
+            len(self.contact_points_m) <= 8 and all(len(p) == 2 for p in self.contact_points_m),
             "contact_points_m",
-            f"must be a list of [x, y] offsets in metres, got {self.contact_points_m}",
+            f"must be a list of up to 8 [x, y] offsets in metres, got {self.contact_points_m}",
         )
         _wrap(self.reach.validate, "reach")
+        # The leg holds the CoM within sqrt(l^2 - z0^2) of its foot; a step's far end may
+        # lie twice that from the stance foot (the CoM midway at contact), no farther.
+        support_m = self.max_lean_m()
+        _require(
+            self.reach.farthest_m() <= 2.0 * support_m,
+            "reach",
+            f"the reach box's farthest corner is {self.reach.farthest_m():.3f} m from the stance "
+            f"foot, beyond the {2.0 * support_m:.3f} m a leg of {self.leg_length_m} m at a CoM "
+            f"height of {self.com_height_m} m can step (twice sqrt(l^2 - z0^2)); shrink "
+            "forward_m/backward_m/lateral_*_m",
+            also=("leg_length_m", "com_height_m"),
+        )
+
+    def max_lean_m(self) -> float:
+        """How far the CoM may be from a stance foot the leg still holds: sqrt(l^2 - z0^2) [m]."""
+        return math.sqrt(max(self.leg_length_m**2 - self.com_height_m**2, 0.0))
 
 
 @dataclass
 class CommandChange:
     """A change of the velocity command at time ``t_s``; unset fields keep their value."""
 
-    t_s: float  # when the change takes effect [s]
-    speed_mps: float | None = None  # forward speed [m/s]
-    lateral_speed_mps: float | None = None  # leftward speed [m/s]
-    yaw_rate_radps: float | None = None  # turning rate, + left [rad/s]
-    swing_period_s: float | None = None  # nominal swing period (stride = speed * period) [s]
+    t_s: float = bounded(REQUIRED, 0.0, MAX_DURATION_S)  # when the change takes effect [s]
+    speed_mps: float | None = bounded(None, -5.0, 5.0)  # forward speed [m/s]
+    lateral_speed_mps: float | None = bounded(None, -5.0, 5.0)  # leftward speed [m/s]
+    yaw_rate_radps: float | None = bounded(None, -2 * math.pi, 2 * math.pi)  # + left [rad/s]
+    # nominal swing period (stride = speed * period) [s]
+    swing_period_s: float | None = bounded(None, 0.05, 5.0)
 
     def validate(self) -> None:
-        _non_negative(self.t_s, "t_s")
-        for name in ("speed_mps", "lateral_speed_mps", "yaw_rate_radps"):
-            v = getattr(self, name)
-            if v is not None:
-                _finite(v, name)
-        if self.swing_period_s is not None:
-            _positive(self.swing_period_s, "swing_period_s")
+        check_ranges(self)
 
 
 @dataclass
 class GaitConfig:
     """The footstep pattern: a velocity command (with changes) or a path of waypoints."""
 
-    speed_mps: float = 0.5  # forward speed; stride = speed * swing period (claim 12) [m/s]
-    lateral_speed_mps: float = 0.0  # leftward speed [m/s]
-    yaw_rate_radps: float = 0.0  # turning rate, + left [rad/s]
-    step_width_m: float = 0.20  # lateral distance between consecutive footsteps (0: a trot) [m]
-    swing_period_s: float = 0.5  # nominal swing period T [s]
-    start_s: float = 0.3  # standing still before the weight shift begins [s]
-    initiation_s: float = 0.4  # weight shift onto the first stance foot [s]
+    speed_mps: float = bounded(0.5, -5.0, 5.0)  # forward; stride = speed * period (claim 12) [m/s]
+    lateral_speed_mps: float = bounded(0.0, -5.0, 5.0)  # leftward speed [m/s]
+    yaw_rate_radps: float = bounded(0.0, -2 * math.pi, 2 * math.pi)  # turning rate, + left [rad/s]
+    # lateral distance between consecutive footsteps (0: a trot) [m]
+    step_width_m: float = bounded(0.20, 0.0, 2.0)
+    swing_period_s: float = bounded(0.5, 0.05, 5.0)  # nominal swing period T [s]
+    start_s: float = bounded(0.3, 0.0, MAX_DURATION_S)  # standing before the weight shift [s]
+    initiation_s: float = bounded(0.4, 0.0, 10.0, lo_open=True)  # weight shift [s]
     first_swing: FootSide = "left"  # foot that takes the first step
-    stop_s: float | None = None  # from this time the command is zero: the robot stops [s]
+    # from this time the command is zero: the robot stops [s]
+    stop_s: float | None = bounded(None, 0.0, MAX_DURATION_S)
     commands: list[CommandChange] = field(default_factory=list)
-    waypoints: list[list[float]] = field(default_factory=list)  # path [[x, y], ...] world [m]
-    waypoint_tolerance_m: float = 0.15  # a waypoint counts as reached this close [m]
-    max_yaw_rate_radps: float = 0.8  # turning-rate limit when following waypoints [rad/s]
-    cop_offset_forward_m: float = 0.0  # target CoP ahead of the foot centre [m]
-    cop_offset_inward_m: float = 0.0  # target CoP toward the other foot [m]
+    # path [[x, y], ...] world [m]
+    waypoints: list[list[float]] = bounded_items(-1e4, 1e4, default=list)
+    # a waypoint counts as reached this close [m]
+    waypoint_tolerance_m: float = bounded(0.15, 0.0, 10.0, lo_open=True)
+    # turning-rate limit when following waypoints [rad/s]
+    max_yaw_rate_radps: float = bounded(0.8, 0.0, 2 * math.pi, lo_open=True)
+    cop_offset_forward_m: float = bounded(0.0, -0.5, 0.5)  # target CoP ahead of the foot centre [m]
+    cop_offset_inward_m: float = bounded(0.0, -0.25, 0.25)  # target CoP toward the other foot [m]
 
     def validate(self) -> None:
-        for name in ("speed_mps", "lateral_speed_mps", "yaw_rate_radps"):
-            _finite(getattr(self, name), name)
-        _non_negative(self.step_width_m, "step_width_m")
-        _positive(self.swing_period_s, "swing_period_s")
-        _non_negative(self.start_s, "start_s")
-        _positive(self.initiation_s, "initiation_s")
-        if self.stop_s is not None:
-            _non_negative(self.stop_s, "stop_s")
+        check_ranges(self)
+        _require(
+            self.first_swing in ("left", "right"),
+            "first_swing",
+            f"must be 'left' or 'right', got {self.first_swing!r}",
+        )
         last_t = -math.inf
         for i, change in enumerate(self.commands):
             _wrap(change.validate, f"commands[{i}]")
@@ -189,16 +217,11 @@ class GaitConfig:
                 f"command changes must be in time order, got {change.t_s} after {last_t}",
             )
             last_t = change.t_s
-        for i, wp in enumerate(self.waypoints):
-            _require(
-                len(wp) == 2 and all(math.isfinite(v) for v in wp),
-                f"waypoints[{i}]",
-                f"must be [x, y] in metres, got {wp}",
-            )
-        _positive(self.waypoint_tolerance_m, "waypoint_tolerance_m")
-        _positive(self.max_yaw_rate_radps, "max_yaw_rate_radps")
-        _finite(self.cop_offset_forward_m, "cop_offset_forward_m")
-        _finite(self.cop_offset_inward_m, "cop_offset_inward_m")
+        _require(
+            len(self.waypoints) <= 1000 and all(len(wp) == 2 for wp in self.waypoints),
+            "waypoints",
+            f"must be up to 1000 points [x, y] in metres, got {self.waypoints}",
+        )
 
 
 @dataclass
@@ -212,44 +235,39 @@ class PushConfig:
     (0 forward, 90 left).
     """
 
-    t_s: float | None = None  # push start [s]
-    step: int | None = None  # step index the push lands in
-    phase: float | None = None  # fraction of the nominal swing period, [0, 1]
-    force_n: list[float] | None = None  # [fx, fy] world frame [N]
+    t_s: float | None = bounded(None, 0.0, MAX_DURATION_S)  # push start [s]
+    step: int | None = bounded(None, 0, 100000)  # step index the push lands in
+    phase: float | None = bounded(None, 0.0, 1.0)  # fraction of the nominal swing period
+    force_n: list[float] | None = bounded_items(-1e5, 1e5)  # [fx, fy] world frame [N]
     direction: PushDirection | None = None
-    direction_deg: float | None = None  # walking-frame angle, 0 forward, 90 left [deg]
-    magnitude_n: float | None = None  # force magnitude with a direction [N]
-    duration_s: float = 0.1  # how long the force is held [s]
+    direction_deg: float | None = bounded(None, -360.0, 360.0)  # walking frame, 0 forward [deg]
+    magnitude_n: float | None = bounded(None, 0.0, 1e5)  # force magnitude with a direction [N]
+    duration_s: float = bounded(0.1, 0.0, 10.0, lo_open=True)  # how long it is held [s]
 
     def validate(self) -> None:
+        check_ranges(self)
         by_time = self.t_s is not None
         by_step = self.step is not None or self.phase is not None
         _require(
             by_time != by_step,
             "t_s",
             "give either t_s, or step and phase (not both, not neither)",
+            also=("step", "phase"),
         )
-        if by_time:
-            _non_negative(self.t_s, "t_s")  # type: ignore[arg-type]
-        else:
-            _require(
-                self.step is not None and self.step >= 0, "step", f"must be >= 0, got {self.step}"
-            )
-            _require(
-                self.phase is not None and 0.0 <= self.phase <= 1.0,
-                "phase",
-                f"must be in [0, 1], got {self.phase}",
-            )
+        if by_step:
+            _require(self.step is not None, "step", "needed with phase")
+            _require(self.phase is not None, "phase", "needed with step")
         by_vector = self.force_n is not None
         by_dir = self.direction is not None or self.direction_deg is not None
         _require(
             by_vector != by_dir,
             "force_n",
             "give either force_n [fx, fy], or magnitude_n with direction or direction_deg",
+            also=("direction", "direction_deg", "magnitude_n"),
         )
         if by_vector:
             _require(
-                len(self.force_n) == 2 and all(math.isfinite(v) for v in self.force_n),  # type: ignore[arg-type]
+                len(self.force_n) == 2,  # type: ignore[arg-type]
                 "force_n",
                 f"must be [fx, fy] in newtons, got {self.force_n}",
             )
@@ -258,47 +276,96 @@ class PushConfig:
                 (self.direction is None) != (self.direction_deg is None),
                 "direction",
                 "give direction or direction_deg, not both",
+                also=("direction_deg",),
             )
             _require(self.magnitude_n is not None, "magnitude_n", "needed with a direction")
-            _non_negative(self.magnitude_n, "magnitude_n")  # type: ignore[arg-type]
-        _positive(self.duration_s, "duration_s")
+
+    def nominal_time_s(self, gait: GaitConfig) -> float | None:
+        """When the push should start on the nominal gait [s]; None if it never does (the
+        robot has stopped, or never walks, by that step)."""
+        if self.t_s is not None:
+            return self.t_s
+        lift = nominal_liftoffs_s(gait, (self.step or 0) + 1)
+        if len(lift) <= (self.step or 0):
+            return None
+        t, period = lift[self.step or 0]
+        return t + (self.phase or 0.0) * period
+
+
+def nominal_liftoffs_s(gait: GaitConfig, count: int) -> list[tuple[float, float]]:
+    """Lift-off time and swing period of the first ``count`` steps of the nominal gait
+    (``[(t, T), ...]``), fewer if the command stops the robot for good (a waypoint path:
+    as if it were never reached)."""
+    changes = [(0.0, gait.speed_mps, gait.lateral_speed_mps, gait.yaw_rate_radps,
+                gait.swing_period_s)]  # fmt: skip
+    for c in gait.commands:
+        last = changes[-1]
+        changes.append(
+            (
+                c.t_s,
+                last[1] if c.speed_mps is None else c.speed_mps,
+                last[2] if c.lateral_speed_mps is None else c.lateral_speed_mps,
+                last[3] if c.yaw_rate_radps is None else c.yaw_rate_radps,
+                last[4] if c.swing_period_s is None else c.swing_period_s,
+            )
+        )
+
+    def command(t: float) -> tuple[bool, float]:
+        cur = [c for c in changes if c[0] <= t][-1]
+        moving = any(abs(v) > 0.0 for v in cur[1:4]) or bool(gait.waypoints)
+        if gait.stop_s is not None and t >= gait.stop_s:
+            moving = False
+        return moving, cur[4]
+
+    def next_change(t: float) -> float | None:
+        later = [c[0] for c in changes if c[0] > t]
+        return later[0] if later else None
+
+    out: list[tuple[float, float]] = []
+    t = gait.start_s
+    standing = True
+    while len(out) < count:
+        moving, period = command(t)
+        if not moving:
+            if not standing:  # the stop step: the feet come alongside
+                out.append((t, period))
+                t, standing = t + period, True
+                continue
+            nxt = next_change(t)
+            if nxt is None:
+                return out
+            t = nxt
+            continue
+        if standing:
+            t += gait.initiation_s
+            standing = False
+        out.append((t, period))
+        t += period
+    return out
 
 
 @dataclass
 class MpcConfig:
     """The footstep MPC: horizon, QP solver and cost weights."""
 
-    horizon_steps: int = 3  # footsteps optimised each tick
+    horizon_steps: int = bounded(3, 1, 10)  # footsteps optimised each tick
     solver: QpSolverName = "osqp"
-    track_weight: float = 0.1  # pattern footstep tracking [1/m^2]
-    cp_weight: float = 100.0  # CP on its target trajectory at each touchdown [1/m^2]
-    cop_weight: float = 10.0  # CoP near its target in the foot [1/m^2]
-    smooth_weight: float = 0.1  # footstep change from the previous tick [1/m^2]
-    slack_weight: float = 1000.0  # violation of the terminal capturability box [1/m^2]
+    track_weight: float = bounded(0.1, 0.0, 1e6, lo_open=True)  # pattern tracking [1/m^2]
+    cp_weight: float = bounded(100.0, 0.0, 1e6, lo_open=True)  # CP at each touchdown [1/m^2]
+    cop_weight: float = bounded(10.0, 0.0, 1e6, lo_open=True)  # CoP near its target [1/m^2]
+    smooth_weight: float = bounded(0.1, 0.0, 1e6, lo_open=True)  # change per tick [1/m^2]
+    slack_weight: float = bounded(1000.0, 0.0, 1e9, lo_open=True)  # terminal box [1/m^2]
     # Touchdown times the MPC tries on a disturbed tick (the cheapest solve is kept);
     # 1: take the analytic chooser's time.
-    time_candidates: int = 9
-    timing_weight: float = 1e-3  # preference for the nominal touchdown time [1/s^2]
+    time_candidates: int = bounded(9, 1, 50)
+    timing_weight: float = bounded(1e-3, 0.0, 1e6)  # preference for the nominal time [1/s^2]
 
     def validate(self) -> None:
-        _require(
-            self.horizon_steps >= 1, "horizon_steps", f"must be >= 1, got {self.horizon_steps}"
-        )
+        check_ranges(self)
         _require(
             self.solver in QP_SOLVERS,
             "solver",
             f"must be one of {', '.join(QP_SOLVERS)}, got {self.solver!r}",
-        )
-        for name in ("track_weight", "cp_weight", "smooth_weight", "slack_weight"):
-            _positive(getattr(self, name), name)
-        _positive(self.cop_weight, "cop_weight")
-        _require(
-            self.time_candidates >= 1,
-            "time_candidates",
-            f"must be >= 1, got {self.time_candidates}",
-        )
-        _require(
-            self.timing_weight >= 0.0, "timing_weight", f"must be >= 0, got {self.timing_weight}"
         )
 
 
@@ -306,15 +373,15 @@ class MpcConfig:
 class ObstacleConfig:
     """A keep-out patch on the ground: no part of a foot may touch it."""
 
-    vertices: list[list[float]]  # convex polygon [[x, y], ...] world [m]
+    vertices: list[list[float]] = bounded_items(-1e4, 1e4, default=REQUIRED)  # convex, world [m]
     name: str = ""
 
     def validate(self) -> None:
+        check_ranges(self)
         _require(
-            len(self.vertices) >= 3
-            and all(len(v) == 2 and all(math.isfinite(c) for c in v) for v in self.vertices),
+            3 <= len(self.vertices) <= 64 and all(len(v) == 2 for v in self.vertices),
             "vertices",
-            f"must be at least 3 points [x, y] in metres, got {self.vertices}",
+            f"must be 3 to 64 points [x, y] in metres, got {self.vertices}",
         )
         from mpc.geometry.polygon import convex_hull
 
@@ -332,61 +399,30 @@ class ControllerConfig:
     """Capture-point controller: timing rule, rates and gains."""
 
     timing: TimingMode = "mechanical"  # touchdown rule: CP threshold, or the clock ([0021])
-    lead_s: float = 0.0  # contact this long before the CP reaches the threshold [s]
-    rate_hz: float = 333.0  # control rate (patent: 100-1000 Hz, 333 Hz) [Hz]
-    horizon_steps: int = 6  # footsteps planned ahead for the threshold recursion
-    cp_window_samples: int = 4  # effective window of the CP trajectory estimator
-    crossing_tolerance_m: float = (
-        0.03  # [0096]: keep the footstep if the crossing is this close [m]
-    )
-    cop_gain_1ps: float = 4.0  # decay rate of the CP's sideways error by CoP shift [1/s]
-    standing_gain_1ps: float = 3.0  # decay rate of the CP error while standing [1/s]
-    adjust_candidates: int = 31  # candidate touchdown times tried by the step adjuster
-    disturbance_gain: float = 0.3  # push observer gain in [0, 1]; 0 turns it off
-    disturbance_threshold_mps2: float = 5.0  # push acceleration (F / m) that counts [m/s^2]
-    push_lookahead_s: float = 0.05  # a detected push is assumed to go on this long [s]
+    lead_s: float = bounded(0.0, 0.0, MAX_LEAD_S)  # contact this long before the CP arrives [s]
+    # control rate (patent: 100-1000 Hz, 333 Hz) [Hz]
+    rate_hz: float = bounded(333.0, MIN_CONTROL_RATE_HZ, MAX_CONTROL_RATE_HZ)
+    horizon_steps: int = bounded(6, 1, 20)  # footsteps planned for the threshold recursion
+    cp_window_samples: int = bounded(4, 1, 100)  # effective window of the CP estimator
+    # [0096]: keep the footstep if the crossing is this close [m]
+    crossing_tolerance_m: float = bounded(0.03, 0.0, 1.0)
+    cop_gain_1ps: float = bounded(4.0, 0.0, 100.0)  # sideways CP error decay by CoP [1/s]
+    standing_gain_1ps: float = bounded(3.0, 0.0, 100.0, lo_open=True)  # standing [1/s]
+    adjust_candidates: int = bounded(31, 2, 200)  # touchdown times tried by the adjuster
+    disturbance_gain: float = bounded(0.3, 0.0, 1.0)  # push observer gain; 0 turns it off
+    # push acceleration (F / m) that counts [m/s^2]
+    disturbance_threshold_mps2: float = bounded(5.0, 0.0, 1000.0)
+    push_lookahead_s: float = bounded(0.05, 0.0, 1.0)  # a push is assumed to go on this long [s]
     step_chooser: StepChooserName = "mpc"  # footstep MPC, or the analytic chooser alone
     mpc: MpcConfig = field(default_factory=MpcConfig)
 
     def validate(self) -> None:
+        check_ranges(self)
         _require(
             self.timing in TIMING_MODES,
             "timing",
             f"must be one of {', '.join(TIMING_MODES)}, got {self.timing!r}",
         )
-        _require(
-            0.0 <= self.lead_s <= MAX_LEAD_S,
-            "lead_s",
-            f"must be in [0, {MAX_LEAD_S}] s, got {self.lead_s}",
-        )
-        _require(
-            MIN_CONTROL_RATE_HZ <= self.rate_hz <= MAX_CONTROL_RATE_HZ,
-            "rate_hz",
-            f"must be in [{MIN_CONTROL_RATE_HZ:g}, {MAX_CONTROL_RATE_HZ:g}] Hz, got {self.rate_hz}",
-        )
-        _require(
-            self.horizon_steps >= 1, "horizon_steps", f"must be >= 1, got {self.horizon_steps}"
-        )
-        _require(
-            self.cp_window_samples >= 1,
-            "cp_window_samples",
-            f"must be >= 1, got {self.cp_window_samples}",
-        )
-        _non_negative(self.crossing_tolerance_m, "crossing_tolerance_m")
-        _non_negative(self.cop_gain_1ps, "cop_gain_1ps")
-        _positive(self.standing_gain_1ps, "standing_gain_1ps")
-        _require(
-            self.adjust_candidates >= 2,
-            "adjust_candidates",
-            f"must be >= 2, got {self.adjust_candidates}",
-        )
-        _require(
-            0.0 <= self.disturbance_gain <= 1.0,
-            "disturbance_gain",
-            f"must be in [0, 1], got {self.disturbance_gain}",
-        )
-        _non_negative(self.disturbance_threshold_mps2, "disturbance_threshold_mps2")
-        _non_negative(self.push_lookahead_s, "push_lookahead_s")
         _require(
             self.step_chooser in STEP_CHOOSERS,
             "step_chooser",
@@ -396,8 +432,9 @@ class ControllerConfig:
         _require(
             self.mpc.horizon_steps <= self.horizon_steps,
             "mpc.horizon_steps",
-            f"must be <= controller.horizon_steps ({self.horizon_steps}), "
-            f"got {self.mpc.horizon_steps}",
+            f"mpc.horizon_steps ({self.mpc.horizon_steps}) must be <= horizon_steps "
+            f"({self.horizon_steps})",
+            also=("horizon_steps",),
         )
 
 
@@ -407,12 +444,14 @@ class SimulatorConfig:
 
     backend: SimBackendName = "lipm"
     model: str = "biped"  # robot model in models/ (MuJoCo backend)
-    physics_rate_hz: float = (
-        1000.0  # least physics rate; rounded up to a multiple of the control rate [Hz]
-    )
-    cp_noise_std_m: float = 0.0  # std of Gaussian noise on each measured CP coordinate [m]
+    # LIPM: least physics rate, rounded up to a multiple of the control rate; MuJoCo: the
+    # physics rate, the control period a whole number of its steps [Hz]
+    physics_rate_hz: float = bounded(1000.0, MIN_PHYSICS_RATE_HZ, MAX_PHYSICS_RATE_HZ)
+    # std of Gaussian noise on each measured CP coordinate [m]
+    cp_noise_std_m: float = bounded(0.0, 0.0, 0.1)
 
     def validate(self) -> None:
+        check_ranges(self)
         _require(
             self.backend in SIM_BACKENDS,
             "backend",
@@ -423,12 +462,89 @@ class SimulatorConfig:
             "model",
             f"must be one of {', '.join(ROBOT_MODELS)}, got {self.model!r}",
         )
+
+
+FaultKind = Literal[
+    "sensor_dropout",
+    "cp_bias",
+    "cp_noise",
+    "actuation_latency",
+    "plant_mismatch",
+    "friction",
+    "torque_derating",
+]
+FAULT_KINDS: tuple[str, ...] = get_args(FaultKind)
+DropoutMode = Literal["nan", "frozen"]
+# The fields each fault kind takes (besides kind, t_s, duration_s), and which it needs.
+FAULT_FIELDS: dict[str, tuple[str, ...]] = {
+    "sensor_dropout": ("mode",),
+    "cp_bias": ("bias_m",),
+    "cp_noise": ("std_m",),
+    "actuation_latency": ("latency_s",),
+    "plant_mismatch": ("mass_scale", "com_offset_m"),
+    "friction": ("friction",),
+    "torque_derating": ("torque_scale",),
+}
+# Faults that change the plant for the whole run (no t_s / duration_s).
+WHOLE_RUN_FAULTS: tuple[str, ...] = ("actuation_latency", "plant_mismatch")
+# Faults that only a multibody simulator can model.
+MULTIBODY_FAULTS: tuple[str, ...] = ("torque_derating",)
+
+
+@dataclass
+class FaultConfig:
+    """A fault injected into the loop (docs/faults.md): ``kind`` names it, and each kind
+    takes its own fields (``FAULT_FIELDS``). Timed faults act from ``t_s`` for
+    ``duration_s`` (null: to the end)."""
+
+    kind: FaultKind
+    t_s: float = bounded(0.0, 0.0, MAX_DURATION_S)  # when it starts [s]
+    duration_s: float | None = bounded(None, 0.0, MAX_DURATION_S, lo_open=True)  # [s]
+    mode: DropoutMode | None = None  # sensor_dropout: the CoM state reads NaN, or freezes
+    bias_m: list[float] | None = bounded_items(-1.0, 1.0)  # cp_bias: [x, y] world [m]
+    std_m: float | None = bounded(None, 0.0, 0.5)  # cp_noise: std per coordinate [m]
+    latency_s: float | None = bounded(None, 0.0, 0.2)  # actuation_latency [s]
+    mass_scale: float | None = bounded(None, 0.5, 2.0)  # plant_mismatch: plant / model mass
+    # plant_mismatch: plant CoM minus the model's, base frame [forward, left] [m]
+    com_offset_m: list[float] | None = bounded_items(-0.2, 0.2)
+    friction: float | None = bounded(None, 0.05, 2.0)  # friction: sliding coefficient [-]
+    torque_scale: float | None = bounded(None, 0.05, 1.0)  # torque_derating: of each limit
+
+    def validate(self) -> None:
         _require(
-            self.physics_rate_hz >= MIN_PHYSICS_RATE_HZ,
-            "physics_rate_hz",
-            f"must be >= {MIN_PHYSICS_RATE_HZ:g} Hz, got {self.physics_rate_hz}",
+            self.kind in FAULT_KINDS,
+            "kind",
+            f"must be one of {', '.join(FAULT_KINDS)}, got {self.kind!r}",
         )
-        _non_negative(self.cp_noise_std_m, "cp_noise_std_m")
+        check_ranges(self)
+        own = FAULT_FIELDS[self.kind]
+        for name in {f for fs in FAULT_FIELDS.values() for f in fs} - set(own):
+            _require(
+                getattr(self, name) is None,
+                name,
+                f"is not a field of a {self.kind} fault (its fields: {', '.join(own)})",
+            )
+        given = [n for n in own if getattr(self, n) is not None]
+        _require(
+            bool(given),
+            own[0],
+            f"a {self.kind} fault needs {' or '.join(own)}",
+        )
+        for name in ("bias_m", "com_offset_m"):
+            value = getattr(self, name)
+            _require(value is None or len(value) == 2, name, f"must be [x, y], got {value}")
+        if self.kind in WHOLE_RUN_FAULTS:
+            _require(
+                self.t_s == 0.0 and self.duration_s is None,
+                "t_s",
+                f"a {self.kind} fault lasts the whole run: drop t_s and duration_s",
+                also=("duration_s",),
+            )
+
+    def active(self, t_s: float) -> bool:
+        """Whether a timed fault acts at ``t_s``."""
+        end = math.inf if self.duration_s is None else self.t_s + self.duration_s
+        return self.t_s <= t_s < end
 
 
 @dataclass
@@ -437,62 +553,176 @@ class Scenario:
 
     name: str = "unnamed"
     description: str = ""
-    duration_s: float = 20.0  # simulated time [s]
-    seed: int = 0  # seeds the measurement noise
+    duration_s: float = bounded(20.0, 0.0, MAX_DURATION_S, lo_open=True)  # simulated time [s]
+    seed: int = bounded(0, 0, MAX_SEED)  # seeds the measurement noise
     robot: RobotConfig = field(default_factory=RobotConfig)
     gait: GaitConfig = field(default_factory=GaitConfig)
     pushes: list[PushConfig] = field(default_factory=list)
     obstacles: list[ObstacleConfig] = field(default_factory=list)
+    faults: list[FaultConfig] = field(default_factory=list)
     controller: ControllerConfig = field(default_factory=ControllerConfig)
     simulator: SimulatorConfig = field(default_factory=SimulatorConfig)
 
     def validate(self) -> None:
-        _positive(self.duration_s, "duration_s")
+        check_ranges(self)
+        _require(
+            isinstance(self.name, str) and NAME_PATTERN.fullmatch(self.name) is not None,
+            "name",
+            "must be 1-100 letters, digits, '_', '-', '+' or '.', not starting with '.' (it "
+            f"names the run's folder), got {self.name!r}",
+        )
         _wrap(self.robot.validate, "robot")
         _wrap(self.gait.validate, "gait")
         for i, push in enumerate(self.pushes):
             _wrap(push.validate, f"pushes[{i}]")
         for i, obstacle in enumerate(self.obstacles):
             _wrap(obstacle.validate, f"obstacles[{i}]")
+        for i, fault in enumerate(self.faults):
+            _wrap(fault.validate, f"faults[{i}]")
         _wrap(self.controller.validate, "controller")
         _wrap(self.simulator.validate, "simulator")
         self._validate_pattern_fits_robot()
+        self._validate_cop_offsets()
+        self._validate_pushes_happen()
+        self._validate_start_clear()
+        self._validate_faults_fit_simulator()
 
     def _validate_pattern_fits_robot(self) -> None:
         """Every commanded nominal step must lie inside the reach region and swing limits."""
         robot, gait = self.robot, self.gait
         reach = robot.reach
-        speeds = [(gait.speed_mps, gait.lateral_speed_mps, gait.swing_period_s, "gait")]
-        cur = speeds[0]
+        cur: tuple[float, float, float, float, str] = (
+            gait.speed_mps,
+            gait.lateral_speed_mps,
+            gait.yaw_rate_radps,
+            gait.swing_period_s,
+            "gait",
+        )
+        speeds = [cur]
         for i, c in enumerate(gait.commands):
             cur = (
                 cur[0] if c.speed_mps is None else c.speed_mps,
                 cur[1] if c.lateral_speed_mps is None else c.lateral_speed_mps,
-                cur[2] if c.swing_period_s is None else c.swing_period_s,
+                cur[2] if c.yaw_rate_radps is None else c.yaw_rate_radps,
+                cur[3] if c.swing_period_s is None else c.swing_period_s,
                 f"gait.commands[{i}]",
             )
             speeds.append(cur)
-        for speed, lateral, period, where in speeds:
+        for speed, lateral, yaw_rate, period, where in speeds:
             _require(
                 robot.min_swing_s <= period <= robot.max_swing_s,
-                f"{where}.swing_period_s" if where != "gait" else "gait.swing_period_s",
-                f"must be within the robot's swing limits [{robot.min_swing_s}, "
-                f"{robot.max_swing_s}] s, got {period}",
+                f"{where}.swing_period_s",
+                f"swing period {period} s is outside the robot's swing limits "
+                f"[robot.min_swing_s, robot.max_swing_s] = [{robot.min_swing_s}, "
+                f"{robot.max_swing_s}] s",
+                also=("robot.min_swing_s", "robot.max_swing_s"),
             )
             stride = speed * period
             _require(
                 -reach.backward_m <= stride <= reach.forward_m,
-                f"{where}.speed_mps" if where != "gait" else "gait.speed_mps",
+                f"{where}.speed_mps",
                 f"nominal stride {stride:.3f} m (speed x swing period) is outside the reach "
                 f"region [-{reach.backward_m}, {reach.forward_m}] m (robot.reach)",
+                also=("robot.reach", f"{where}.swing_period_s"),
             )
             side = abs(lateral) * period
             lo, hi = gait.step_width_m - side, gait.step_width_m + side
+            blamed = f"{where}.lateral_speed_mps" if side > 0.0 else "gait.step_width_m"
             _require(
                 reach.lateral_min_m <= lo and hi <= reach.lateral_max_m,
-                "gait.step_width_m",
-                f"nominal step width {lo:.3f}..{hi:.3f} m is outside the reach region's lateral "
-                f"range [{reach.lateral_min_m}, {reach.lateral_max_m}] m (robot.reach)",
+                blamed,
+                f"nominal step width {lo:.3f}..{hi:.3f} m (gait.step_width_m "
+                f"{gait.step_width_m} +- lateral speed x swing period) is outside the reach "
+                f"region's lateral range [{reach.lateral_min_m}, {reach.lateral_max_m}] m "
+                "(robot.reach)",
+                also=("gait.step_width_m", "robot.reach"),
+            )
+            turn = abs(yaw_rate) * period
+            _require(
+                turn <= MAX_TURN_PER_STEP_RAD,
+                f"{where}.yaw_rate_radps",
+                f"turns {turn:.3f} rad per step (yaw rate x swing period), more than the "
+                f"{MAX_TURN_PER_STEP_RAD:.3f} rad a step may turn",
+                also=(f"{where}.swing_period_s",),
+            )
+        if gait.waypoints:
+            turn = gait.max_yaw_rate_radps * gait.swing_period_s
+            _require(
+                turn <= MAX_TURN_PER_STEP_RAD,
+                "gait.max_yaw_rate_radps",
+                f"turns up to {turn:.3f} rad per step (x swing period), more than the "
+                f"{MAX_TURN_PER_STEP_RAD:.3f} rad a step may turn",
+            )
+
+    def _validate_cop_offsets(self) -> None:
+        gait, robot = self.gait, self.robot
+        for name, half in (
+            ("cop_offset_forward_m", 0.5 * robot.foot_length_m),
+            ("cop_offset_inward_m", 0.5 * robot.foot_width_m),
+        ):
+            value = getattr(gait, name)
+            _require(
+                abs(value) <= half,
+                f"gait.{name}",
+                f"{name} ({value}) must lie inside the foot: |offset| <= {half:g} m, half of "
+                "robot.foot_length_m / foot_width_m",
+                also=("robot.foot_length_m", "robot.foot_width_m"),
+            )
+
+    def _validate_pushes_happen(self) -> None:
+        """A push must start on the nominal gait before the run ends."""
+        for i, push in enumerate(self.pushes):
+            when = push.nominal_time_s(self.gait)
+            field_name = f"pushes[{i}].t_s" if push.t_s is not None else f"pushes[{i}].step"
+            _require(
+                when is not None,
+                field_name,
+                f"step {push.step} never comes: the robot stops (or never walks) before it",
+                also=("gait.stop_s", "gait.commands"),
+            )
+            _require(
+                when < self.duration_s,  # type: ignore[operator]
+                field_name,
+                f"the push would start at {when:.2f} s on the nominal gait, after the run ends "
+                f"(duration_s {self.duration_s:g} s)",
+                also=("duration_s",),
+            )
+
+    def _validate_start_clear(self) -> None:
+        """No keep-out patch may lie under the feet the robot starts on."""
+        if not self.obstacles:
+            return
+        from mpc.geometry.polygon import ConvexPolygon
+
+        robot = self.robot
+        hl, hw = 0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m
+        half_width = 0.5 * self.gait.step_width_m
+        soles = []
+        for sign in (1.0, -1.0):
+            points = [(p[0], sign * p[1]) for p in robot.contact_points_m] or [(0.0, 0.0)]
+            for px, py in points:
+                cx = START_POS_WORLD_M[0] + px
+                cy = START_POS_WORLD_M[1] + sign * half_width + py
+                soles.append(ConvexPolygon.rectangle(cx - hl, cx + hl, cy - hw, cy + hw))
+        for i, obstacle in enumerate(self.obstacles):
+            patch = ConvexPolygon.from_points((v[0], v[1]) for v in obstacle.vertices)
+            for sole in soles:
+                both = sole.intersection(patch)
+                _require(
+                    both is None or both.area() <= 0.0,
+                    f"obstacles[{i}].vertices",
+                    "covers a foot the robot starts on (it stands at the origin, feet "
+                    f"+-{half_width:g} m to the sides); move the patch",
+                )
+
+    def _validate_faults_fit_simulator(self) -> None:
+        for i, fault in enumerate(self.faults):
+            _require(
+                fault.kind not in MULTIBODY_FAULTS or self.simulator.backend == "mujoco",
+                f"faults[{i}].kind",
+                f"a {fault.kind} fault needs a multibody robot (simulator.backend: mujoco); "
+                "the LIPM simulator has no motors",
+                also=("simulator.backend",),
             )
 
 

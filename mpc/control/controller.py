@@ -79,6 +79,8 @@ class ControllerStatus:
     time_to_threshold_s: float = math.inf
     adjusted: bool = False
     fallbacks: int = 0  # optimiser failures replaced by the analytic choice
+    blind_ticks: int = 0  # ticks without a CoM state (predicted by the LIPM instead)
+    nan_guards: int = 0  # commands that held a non-finite value and were made safe
 
 
 @dataclass(frozen=True, slots=True)
@@ -136,6 +138,8 @@ class WalkingController:
         self._cp_unshifted: Vec2 = NAN2
         self._com_world: Vec2 = NAN2
         self._com_vel_world: Vec2 = NAN2
+        self._state_t: float | None = None  # time of the last CoM state [s]
+        self._last_state: tuple[float, ...] = ()  # the last measured CoM state
         robot = scenario.robot
         self._max_lean_m = (
             math.sqrt(robot.leg_length_m**2 - robot.com_height_m**2) - LEG_REACH_MARGIN_M
@@ -163,7 +167,8 @@ class WalkingController:
         self._cop_override: Vec2 | None = None
         self._plan_feet: tuple[Footstep, ...] = ()
         self._planned_blocked = False
-        self.region_snapshots: list = []  # RegionSnapshot, at the first adjusted tick of a step
+        # RegionSnapshot at the first tick of a step that was adjusted or pushed.
+        self.region_snapshots: list = []
         self._snapshot_step = -1
         self._b_all: tuple[Vec2, ...] = ()
         self._fired_target: Footstep | None = None
@@ -201,7 +206,72 @@ class WalkingController:
         return intent
 
     def step(self, meas: Measurement) -> Command:
-        """One control tick."""
+        """One control tick. Never raises on a bad measurement and never commands a
+        non-finite value: a lost CoM state is predicted with the LIPM from the last one
+        (at the start: at rest over the feet), and a command is checked before it leaves."""
+        meas = self._with_state(meas)
+        cmd = self._tick(meas)
+        cmd = self._finite_command(cmd)
+        self._cop_applied = cmd.cop_world
+        self.status.cop_cmd_world = cmd.cop_world
+        return cmd
+
+    def _with_state(self, meas: Measurement) -> Measurement:
+        """``meas`` with a lost CoM state replaced by the model's prediction. Lost: not
+        finite, or a moving CoM exactly where it was last tick (a frozen sensor: a real
+        state never repeats to the last bit while the CoM moves)."""
+        vals = (*meas.cp_world, *meas.com_world, *meas.com_vel_world)
+        moving = meas.com_vel_world != (0.0, 0.0)
+        stale = moving and vals == self._last_state
+        self._last_state = vals
+        if not stale and all(math.isfinite(v) for v in vals):
+            self._state_t = meas.t_s
+            return meas
+        self.status.blind_ticks += 1
+        com, vel = self._com_world, self._com_vel_world
+        if self._state_t is None or not all(math.isfinite(v) for v in (*com, *vel)):
+            com, vel = self._midpoint(), (0.0, 0.0)  # at rest over the feet
+        else:
+            c, v = propagate_com(
+                np.array(com),
+                np.array(vel),
+                np.array(self._cop_applied),
+                self._w,
+                meas.t_s - self._state_t,
+            )
+            com, vel = (float(c[0]), float(c[1])), (float(v[0]), float(v[1]))
+        self._state_t = meas.t_s
+        cp = (com[0] + vel[0] / self._w, com[1] + vel[1] / self._w)
+        if self._estimator.has_estimate:
+            cp = NAN2  # the estimator carries its own estimate forward
+        return replace(meas, cp_world=cp, com_world=com, com_vel_world=vel)
+
+    def _finite_command(self, cmd: Command) -> Command:
+        """The command with any non-finite value replaced by a safe one (the stance foot's
+        CoP; the planned footstep), counted in ``status.nan_guards``."""
+        cop_ok = all(math.isfinite(v) for v in cmd.cop_world)
+        target = cmd.swing_target
+        target_ok = target is None or all(math.isfinite(v) for v in target.pos_world)
+        delay_ok = math.isfinite(cmd.touchdown_in_s)
+        if cop_ok and target_ok and delay_ok:
+            return cmd
+        self.status.nan_guards += 1
+        cop = cmd.cop_world if cop_ok else self._safe_cop()
+        if not target_ok:
+            target = self._plan[0].footstep if self._plan else None
+        return replace(
+            cmd,
+            cop_world=cop,
+            swing_target=target,
+            touchdown_in_s=cmd.touchdown_in_s if delay_ok else 0.0,
+        )
+
+    def _safe_cop(self) -> Vec2:
+        if self.status.phase is Phase.WALKING:
+            return self._stance.cop_world
+        return self._hull.closest_point(self._midpoint())
+
+    def _tick(self, meas: Measurement) -> Command:
         cp = self._estimator.update(meas.t_s, meas.cp_world, self._cop_applied)
         ax, ay = self._estimator.accel_world
         pushed = ax * ax + ay * ay > self._push_threshold2
@@ -223,8 +293,6 @@ class WalkingController:
             cmd = self._initiate(meas.t_s, cp)
         else:
             cmd = self._stand(meas.t_s, cp)
-        self._cop_applied = cmd.cop_world
-        st.cop_cmd_world = cmd.cop_world
         return cmd
 
     def on_touchdown(self, event: TouchdownEvent) -> None:
@@ -349,7 +417,7 @@ class WalkingController:
                 )
                 choice = chooser.choose(request)
                 target, adjusted = choice.footstep, choice.adjusted
-                if adjusted:
+                if adjusted or self._pushed:
                     self._snapshot(t, request, choice, elapsed, nominal)
                 self._cop_override = choice.cop_world
                 if choice.fallback:
@@ -452,7 +520,7 @@ class WalkingController:
         return PushedCpRay(cop, cp, modelled, left)
 
     def _snapshot(self, t, request, choice, elapsed, nominal) -> None:
-        """Keep the regions of the first adjusted tick of a step (figure 8)."""
+        """Keep the regions of the first adjusted or pushed tick of a step (figure 8)."""
         st = self.status
         if (
             st.step_index == self._snapshot_step

@@ -32,12 +32,20 @@ from mpc.pattern.footstep import Footstep
 CP_ERROR_WEIGHT = 100.0  # [1/m^2]
 PATTERN_DEVIATION_WEIGHT = 1.0  # [1/m^2]
 TIMING_DEVIATION_WEIGHT = 1e-3  # [1/s^2]
-# A footstep moved more than this from the pattern counts as adjusted. [m]
-ADJUSTED_TOLERANCE_M = 1e-3
+# A footstep moved from the pattern by more than this fraction of the forward reach counts
+# as adjusted: a step adjustment, not the few centimetres an optimiser moves a step on a
+# multibody robot every step (measured: up to 3.4 cm on the biped, 1.4 cm on the
+# quadruped; pushed steps 5-12 cm). [-]
+ADJUSTED_REACH_FRACTION = 0.1
 # A candidate whose ideal footstep is this close to reachable lies in the region. [m]
 REGION_TOLERANCE_M = 1e-9
 # Added cost of a candidate that would still touch a keep-out patch. [-]
 BLOCKED_PENALTY = 1e6
+
+
+def adjusted_tolerance_m(reach: ReachConfig) -> float:
+    """How far from the pattern a footstep counts as adjusted [m]."""
+    return ADJUSTED_REACH_FRACTION * reach.forward_m
 
 
 @dataclass(frozen=True, slots=True)
@@ -48,7 +56,7 @@ class StepChoice:
     threshold_world: Vec2  # CP position at touchdown [m]
     remaining_s: float  # from now to contact [s]
     cp_error_m: float  # how far the CP misses its target trajectory after it [m]
-    adjusted: bool  # moved from the pattern
+    adjusted: bool  # moved from the pattern beyond adjusted_tolerance_m
     cop_world: Vec2 | None = None  # CoP for the stance foot until touchdown (None: caller's law)
     fallback: bool = False  # an optimising chooser failed and the analytic choice stands
 
@@ -206,7 +214,7 @@ class AnalyticStepChooser(StepChooser):
             threshold_world=best.threshold_world,
             remaining_s=best.remaining_s,
             cp_error_m=best.cp_error_m,
-            adjusted=best.deviation_m > ADJUSTED_TOLERANCE_M,
+            adjusted=best.deviation_m > adjusted_tolerance_m(self._reach),
         )
 
     def _refined(self, request: StepRequest, cands: list[StepCandidate]) -> StepCandidate:

@@ -11,17 +11,18 @@ analytic choice, is counted, and the loop goes on.
 from __future__ import annotations
 
 import math
+from array import array
 from dataclasses import replace
 
 from mpc.config.schema import MpcConfig, RobotConfig, Scenario
 from mpc.control.step_adjuster import (
-    ADJUSTED_TOLERANCE_M,
     NO_TERRAIN,
     AnalyticStepChooser,
     StepChoice,
     StepChooser,
     StepRequest,
     Terrain,
+    adjusted_tolerance_m,
 )
 from mpc.errors import SolverError
 from mpc.footstep_mpc.mpc import FootstepMpc
@@ -51,11 +52,13 @@ class MpcStepChooser(StepChooser):
         terrain: Terrain = NO_TERRAIN,
     ) -> None:
         self.mpc = FootstepMpc(robot, config, solver)
+        self._adjusted_tol_m = adjusted_tolerance_m(robot.reach)
         self.fallback = fallback
         self.terrain = terrain
         self.fallbacks = 0  # failed solves replaced by the analytic choice
-        self.solve_wall_s: list[float] = []  # whole MPC call per tick [s]
-        self.solver_time_s: list[float] = []  # the QP solver's own time per tick [s]
+        # Per-tick timing samples, 8 bytes each (a long run keeps them all). [s]
+        self.solve_wall_s = array("d")  # whole MPC call per tick
+        self.solver_time_s = array("d")  # the QP solver's own time per tick
         self.last_error: str | None = None
 
     def blocked(self, footstep) -> bool:
@@ -84,7 +87,7 @@ class MpcStepChooser(StepChooser):
             threshold_world=sol.threshold_world,
             remaining_s=remaining_s,
             cp_error_m=analytic.cp_error_m,
-            adjusted=moved > ADJUSTED_TOLERANCE_M,
+            adjusted=moved > self._adjusted_tol_m,
             cop_world=sol.cop_world,
         )
 

@@ -98,6 +98,11 @@ class CpTrajectoryEstimator:
         """Estimated external force / mass [m/s^2, world] (0 without the observer)."""
         return (self._ax, self._ay)
 
+    @property
+    def has_estimate(self) -> bool:
+        """Whether a sample has been folded in (the estimate can be carried forward)."""
+        return self._t is not None
+
     def reset(self) -> None:
         self._t = None
 

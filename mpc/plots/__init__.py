@@ -11,17 +11,34 @@ REGIONS_PNG = "regions.png"
 
 
 def plot_run_dir(run_dir) -> list:
-    """Draw every plot of a run directory into it; returns the files written."""
+    """Draw every plot of a run directory (one ``mpc`` wrote) into it; returns the files
+    written. A missing or damaged run file is an :class:`~mpc.errors.MpcError`."""
     from pathlib import Path
 
+    from mpc.errors import MpcError
+    from mpc.run.outdir import is_marked
+
     run_dir = Path(run_dir)
+    if not run_dir.is_dir():
+        raise MpcError(f"{run_dir}: no such run directory")
+    if not is_marked(run_dir):
+        raise MpcError(
+            f"{run_dir}: not a run directory written by mpc (no .mpc-output in it); mpc plot "
+            "only draws into its own run directories"
+        )
     data = load_run_dir(run_dir)
     out = [run_dir / FOOTSTEPS_PNG, run_dir / TIMESERIES_PNG]
-    plot_footsteps(data, out[0])
-    plot_timeseries(data, out[1])
-    title = f"{data.summary['scenario']}: step constraint regions at disturbances (patent fig. 8)"
-    if plot_regions(data.regions, run_dir / REGIONS_PNG, title):
-        out.append(run_dir / REGIONS_PNG)
+    try:
+        plot_footsteps(data, out[0])
+        plot_timeseries(data, out[1])
+        title = (
+            f"{data.summary['scenario']}: step constraint regions at disturbances (patent fig. 8)"
+        )
+        pushed = [p["step_index"] for p in data.summary.get("pushes", [])]
+        if plot_regions(data.regions, run_dir / REGIONS_PNG, title, pushed):
+            out.append(run_dir / REGIONS_PNG)
+    except (KeyError, ValueError, TypeError, IndexError) as err:
+        raise MpcError(f"{run_dir}: a run file is damaged ({type(err).__name__}: {err})") from None
     return out
 
 

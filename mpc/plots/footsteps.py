@@ -20,11 +20,14 @@ from mpc.plots.style import (
     PUSH_COLOR,
     THRESHOLD_COLOR,
     plt,
+    save_png,
 )
 
 # Figure width [in]; the height follows the walked area's aspect, within limits.
 FIG_WIDTH_IN = 14.0
 FIG_HEIGHT_LIMITS_IN = (3.5, 11.0)
+# Height of the legend row under the axes [in].
+LEGEND_ROW_IN = 0.35
 # Push arrows: this long per newton-second of impulse [m / (N s)].
 PUSH_ARROW_M_PER_NS = 0.01
 
@@ -150,7 +153,8 @@ def plot_footsteps(data: RunData, path: Path) -> None:
     ax.set_ylabel("y [m] (world)")
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(True, lw=0.3)
-    ax.legend(loc="upper left", fontsize=8, ncol=5)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    # A row below the axes, outside the data.
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower center", fontsize=8, ncol=8, frameon=False)
+    fig.tight_layout(rect=(0.0, LEGEND_ROW_IN / height, 1.0, 1.0))
+    save_png(fig, path)

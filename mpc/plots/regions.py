@@ -8,28 +8,62 @@ from pathlib import Path
 import numpy as np
 from matplotlib.patches import Polygon as PolygonPatch
 
-from mpc.plots.style import CP_COLOR, DPI, FOOT_COLORS, THRESHOLD_COLOR, plt
+from mpc.plots.style import CP_COLOR, DPI, FOOT_COLORS, THRESHOLD_COLOR, plt, save_png
 
-# Panels drawn at most (the first disturbed steps of the run).
+# Panels drawn at most: the pushed steps first, then the most adjusted ones.
 MAX_PANELS = 3
 REGION_COLOR = "tab:cyan"
 # Space around the reach range in each panel. [m]
 VIEW_MARGIN_M = 0.15
+# Room below the panels for the shared legend [fraction of the figure height].
+LEGEND_ROOM = 0.16
 
 
-def plot_regions(snapshots: list[dict], path: Path, title: str = "") -> bool:
-    """Draw up to MAX_PANELS snapshots side by side; False when there are none."""
+def _moved_m(snap: dict) -> float:
+    (cx, cy), (px, py) = snap["chosen_xy"], snap["planned_xy"]
+    return float(np.hypot(cx - px, cy - py))
+
+
+def select_panels(snapshots: list[dict], pushed_steps: list[int], count: int) -> list[dict]:
+    """The snapshots to draw: those of pushed steps (and the step after each push), then
+    the most adjusted others; in time order."""
+    disturbed = set(pushed_steps) | {k + 1 for k in pushed_steps}
+    first = [s for s in snapshots if s["step_index"] in disturbed]
+    rest = sorted((s for s in snapshots if s not in first), key=_moved_m, reverse=True)
+    chosen = (first + rest)[:count]
+    return sorted(chosen, key=lambda s: s["t_s"])
+
+
+def plot_regions(
+    snapshots: list[dict], path: Path, title: str = "", pushed_steps: list[int] | None = None
+) -> bool:
+    """Draw up to MAX_PANELS snapshots side by side, the disturbed steps first, with one
+    legend below them; False when there are none."""
     if not snapshots:
         return False
-    snaps = snapshots[:MAX_PANELS]
-    fig, axes = plt.subplots(1, len(snaps), figsize=(6.5 * len(snaps), 6.0), dpi=DPI, squeeze=False)
+    pushed = list(pushed_steps or [])
+    snaps = select_panels(snapshots, pushed, MAX_PANELS)
+    fig, axes = plt.subplots(
+        1, len(snaps), figsize=(6.0 * len(snaps) + 1.0, 6.6), dpi=DPI, squeeze=False
+    )
     for ax, snap in zip(axes[0], snaps, strict=True):
-        _panel(ax, snap)
+        _panel(ax, snap, snap["step_index"] in pushed)
+    handles: dict[str, object] = {}
+    for ax in axes[0]:
+        for h, label in zip(*ax.get_legend_handles_labels(), strict=True):
+            handles.setdefault(label, h)
+    fig.legend(
+        list(handles.values()),
+        list(handles),
+        loc="lower center",
+        ncol=min(4, len(handles)),
+        fontsize=8,
+        frameon=False,
+    )
     if title:
         fig.suptitle(title)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    fig.tight_layout(rect=(0.0, LEGEND_ROOM, 1.0, 1.0))
+    save_png(fig, path)
     return True
 
 
@@ -37,7 +71,7 @@ def _poly(ax, pts, **kw) -> None:
     ax.add_patch(PolygonPatch(np.asarray(pts), closed=True, **kw))
 
 
-def _panel(ax, snap: dict) -> None:
+def _panel(ax, snap: dict, pushed: bool) -> None:
     _poly(ax, snap["foot_polygon"], fc="0.8", ec="0.3", label="stance foot")
     _poly(
         ax, snap["reach_polygon"], fill=False, ec="0.2", ls="--", lw=1.2, label="reach range (810)"
@@ -95,7 +129,11 @@ def _panel(ax, snap: dict) -> None:
         mew=2,
         label="its threshold",
     )
-    ax.set_title(f"t = {snap['t_s']:.2f} s, step {snap['step_index']}")
+    what = "pushed" if pushed else "adjusted"
+    ax.set_title(
+        f"step {snap['step_index']} ({what}), t = {snap['t_s']:.2f} s: "
+        f"moved {100 * _moved_m(snap):.1f} cm"
+    )
     # Frame the reach range, the stance foot and the CP; far candidates may run off it.
     pts = np.array(
         [
@@ -113,4 +151,3 @@ def _panel(ax, snap: dict) -> None:
     ax.grid(True, lw=0.3)
     ax.set_xlabel("x [m] (world)")
     ax.set_ylabel("y [m] (world)")
-    ax.legend(fontsize=6, loc="best")

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -25,7 +26,8 @@ class RunData:
 
 
 def load_run_dir(run_dir: Path) -> RunData:
-    """Read ``summary.json``, ``timeseries.csv``, ``scenario.yaml`` and ``feet.json``."""
+    """Read ``summary.json``, ``timeseries.csv``, ``scenario.yaml`` and ``feet.json``;
+    :class:`MpcError` naming the file for a missing or damaged one."""
     run_dir = Path(run_dir)
     missing = [
         f
@@ -34,11 +36,30 @@ def load_run_dir(run_dir: Path) -> RunData:
     ]
     if missing:
         raise MpcError(f"{run_dir}: not a run directory (missing {', '.join(missing)})")
+
+    def read(name: str, parse: Callable[[Path], Any]) -> Any:
+        try:
+            return parse(run_dir / name)
+        except (OSError, ValueError, TypeError, KeyError, IndexError, yaml.YAMLError) as err:
+            detail = str(err).splitlines()[0] if str(err) else type(err).__name__
+            raise MpcError(f"{run_dir / name}: damaged or unreadable ({detail})") from None
+
     regions = run_dir / REGIONS_FILE
-    return RunData(
-        summary=json.loads((run_dir / SUMMARY_FILE).read_text()),
-        series=read_csv(run_dir / TIMESERIES_FILE),
-        scenario=yaml.safe_load((run_dir / SCENARIO_FILE).read_text()),
-        initial_feet=json.loads((run_dir / FEET_FILE).read_text())["initial"],
-        regions=json.loads(regions.read_text()) if regions.is_file() else [],
+    data = RunData(
+        summary=read(SUMMARY_FILE, lambda p: json.loads(p.read_text())),
+        series=read(TIMESERIES_FILE, read_csv),
+        scenario=read(SCENARIO_FILE, lambda p: yaml.safe_load(p.read_text())),
+        initial_feet=read(FEET_FILE, lambda p: json.loads(p.read_text())["initial"]),
+        regions=read(REGIONS_FILE, lambda p: json.loads(p.read_text()))
+        if regions.is_file()
+        else [],
     )
+    for name, value, kind in (
+        (SUMMARY_FILE, data.summary, dict),
+        (SCENARIO_FILE, data.scenario, dict),
+        (FEET_FILE, data.initial_feet, dict),
+        (REGIONS_FILE, data.regions, list),
+    ):
+        if not isinstance(value, kind):
+            raise MpcError(f"{run_dir / name}: damaged (not a {kind.__name__})")
+    return data

@@ -6,6 +6,11 @@ import matplotlib
 
 matplotlib.use("Agg")  # files only; no display needed
 
+import contextlib
+import os
+import tempfile
+from pathlib import Path
+
 import matplotlib.pyplot as plt
 
 FOOT_COLORS = {"left": "tab:blue", "right": "tab:red"}
@@ -16,6 +21,24 @@ THRESHOLD_COLOR = "tab:purple"
 PUSH_COLOR = "black"
 DPI = 120
 
+
+def save_png(fig, path: Path) -> None:
+    """Save and close ``fig`` as a PNG at ``path``, through a temporary file and a rename
+    (a reader never sees half a file; an error leaves the old one)."""
+    path = Path(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".png", dir=path.parent)
+    os.close(fd)
+    try:
+        fig.savefig(tmp, format="png")
+        os.replace(tmp, path)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
+    finally:
+        plt.close(fig)
+
+
 __all__ = [
     "COM_COLOR",
     "COP_COLOR",
@@ -25,4 +48,5 @@ __all__ = [
     "PUSH_COLOR",
     "THRESHOLD_COLOR",
     "plt",
+    "save_png",
 ]

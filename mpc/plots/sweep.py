@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from mpc.plots.style import DPI, plt
+from mpc.plots.style import DPI, plt, save_png
 
 TIMING_COLORS = {"mechanical": "tab:blue", "clock": "tab:red"}
 
@@ -50,5 +50,4 @@ def plot_sweep(rows: list[dict], path: Path, title: str = "") -> None:
     heading = "largest survivable push dv [m/s]; 0 deg forward, 90 deg left"
     fig.suptitle(f"{title}\n{heading}" if title else heading)
     fig.tight_layout(rect=(0.0, 0.07, 1.0, 0.9))
-    fig.savefig(path)
-    plt.close(fig)
+    save_png(fig, path)

@@ -7,7 +7,16 @@ from pathlib import Path
 import numpy as np
 
 from mpc.plots.rundata import RunData
-from mpc.plots.style import COM_COLOR, COP_COLOR, CP_COLOR, DPI, FOOT_COLORS, THRESHOLD_COLOR, plt
+from mpc.plots.style import (
+    COM_COLOR,
+    COP_COLOR,
+    CP_COLOR,
+    DPI,
+    FOOT_COLORS,
+    THRESHOLD_COLOR,
+    plt,
+    save_png,
+)
 
 
 def plot_timeseries(data: RunData, path: Path) -> None:
@@ -15,7 +24,7 @@ def plot_timeseries(data: RunData, path: Path) -> None:
     ts = data.series
     t = ts["t_s"]
     tds = data.summary["touchdowns"]
-    fig, axes = plt.subplots(3, 1, figsize=(12, 9), dpi=DPI, sharex=True)
+    fig, axes = plt.subplots(3, 1, figsize=(13.5, 9), dpi=DPI, sharex=True)
     for ax, axis in zip(axes[:2], ("x", "y"), strict=True):
         ax.plot(t, ts[f"cp_{axis}_m"], color=CP_COLOR, lw=1.2, label="capture point")
         ax.plot(t, ts[f"com_{axis}_m"], color=COM_COLOR, lw=1.0, label="CoM")
@@ -28,7 +37,8 @@ def plot_timeseries(data: RunData, path: Path) -> None:
         ax.set_ylabel(f"{axis} [m] (world)")
         ax.grid(True, lw=0.3)
         _shade_pushes(ax, data)
-    axes[0].legend(loc="upper left", fontsize=8, ncol=4)
+    # Legends beside the axes, outside the data.
+    axes[0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     axes[0].set_title(
         f"{data.summary['scenario']}: {data.summary['timing']} timing; vertical lines: touchdowns "
         "(blue left, red right); grey bands: pushes"
@@ -55,11 +65,10 @@ def plot_timeseries(data: RunData, path: Path) -> None:
     ax.set_xlabel("time [s]")
     ax.set_ylabel("swing duration [s]")
     ax.grid(True, lw=0.3)
-    ax.legend(loc="lower left", fontsize=8)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     _shade_pushes(ax, data)
     fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
+    save_png(fig, path)
 
 
 def _shade_pushes(ax, data: RunData) -> None:

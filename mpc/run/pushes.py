@@ -47,6 +47,13 @@ def push_label(push: PushConfig) -> str:
     return "vector"
 
 
+def push_when(push: PushConfig) -> str:
+    """When a push was scheduled, for messages."""
+    if push.t_s is not None:
+        return f"t = {push.t_s:g} s"
+    return f"step {push.step} at phase {push.phase:g}"
+
+
 def push_force_world(push: PushConfig, status: ControllerStatus) -> Vec2:
     """The push force in the world frame [N]."""
     if push.force_n is not None:
@@ -62,6 +69,11 @@ class PushSchedule:
     def __init__(self, pushes: list[PushConfig], half_tick_s: float) -> None:
         self._pending = list(pushes)
         self._half_tick = half_tick_s
+
+    @property
+    def pending(self) -> list[PushConfig]:
+        """Pushes that have not started yet."""
+        return list(self._pending)
 
     def due(self, t_s: float, status: ControllerStatus) -> list[PushConfig]:
         """Pushes that start at this tick (removed from the schedule)."""

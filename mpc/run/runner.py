@@ -9,26 +9,26 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
-from mpc.config.schema import Scenario
+from mpc.config.schema import START_HEADING_RAD, START_POS_WORLD_M, Scenario
 from mpc.control.controller import Phase, WalkingController, initial_feet
+from mpc.control.step_adjuster import adjusted_tolerance_m
 from mpc.footstep_mpc.chooser import MpcStepChooser
 from mpc.geometry.keepout import keepouts_of
 from mpc.pattern.commands import BodyPose, command_source
 from mpc.pattern.footstep import Footstep
 from mpc.pattern.planner import FootstepPlanner
 from mpc.run.log import TimeSeriesLog
-from mpc.run.pushes import AppliedPush, PushSchedule, push_force_world, push_label
+from mpc.run.pushes import AppliedPush, PushSchedule, push_force_world, push_label, push_when
 from mpc.sim.backend import SimulatorBackend, TouchdownEvent, percentiles_us
+from mpc.sim.faults import SensorFaults, plant_faults
 from mpc.sim.lipm_sim import LipmSimulator
 
 # The robot starts standing here, facing +x. [m], [rad]
-START_POSE = BodyPose((0.0, 0.0), 0.0)
+START_POSE = BodyPose(START_POS_WORLD_M, START_HEADING_RAD)
 # Progress callbacks every this many ticks (keeps the loop cheap).
 PROGRESS_EVERY_TICKS = 500
 PHASE_CODE = {Phase.STANDING: 0.0, Phase.INITIATING: 1.0, Phase.WALKING: 2.0}
 STANCE_CODE = {None: -1.0, "left": 0.0, "right": 1.0}
-# A touchdown this far from the pattern's footstep counts as adjusted. [m]
-ADJUSTED_TOLERANCE_M = 1e-3
 
 
 @dataclass
@@ -40,10 +40,13 @@ class Touchdown:
     swing_duration_s: float
     nominal_swing_s: float  # the pattern's swing period for this step [s]
     planned_xy: list[float]  # pattern footstep [m]
+    commanded_xy: list[float]  # footstep the controller commanded [m]
     actual_xy: list[float]  # where it landed [m]
     threshold_xy: list[float]  # threshold in force when touchdown was commanded [m]
     cp_xy: list[float]  # measured CP at contact [m]
-    adjusted: bool
+    adjusted: bool  # commanded beyond adjusted_tolerance_m from the pattern
+    adjustment_m: float  # |commanded - planned| [m]
+    landing_error_m: float  # |actual - commanded|: how well the foot went there [m]
     reach_clipped: bool
     early_clipped: bool
     heading_rad: float
@@ -63,6 +66,8 @@ class RunResult:
     wall_time_s: float
     initial_feet: tuple[Footstep, Footstep]
     extra: dict[str, Any] = field(default_factory=dict)
+    # Scheduled pushes that never started (the run ended or the robot fell first).
+    missed_pushes: list[str] = field(default_factory=list)
 
     @property
     def realtime_factor(self) -> float:
@@ -71,12 +76,13 @@ class RunResult:
 
 @dataclass
 class Simulation:
-    """A ready-to-run closed loop: controller, backend, push schedule."""
+    """A ready-to-run closed loop: controller, backend, the sensor faults between them."""
 
     scenario: Scenario
     controller: WalkingController
     backend: SimulatorBackend
     feet: tuple[Footstep, Footstep]
+    sensors: SensorFaults = field(default_factory=lambda: SensorFaults([]))
 
 
 def make_backend(
@@ -84,6 +90,7 @@ def make_backend(
 ) -> SimulatorBackend:
     """The simulator backend the scenario names."""
     sim = scenario.simulator
+    plant = plant_faults(scenario.faults)
     if sim.backend == "lipm":
         return LipmSimulator(
             scenario.robot,
@@ -94,12 +101,13 @@ def make_backend(
             com_world,
             scenario.seed,
             keepouts_of(scenario.obstacles),
+            plant,
         )
     if sim.backend == "mujoco":
         from mpc.sim.mujoco_sim import MujocoSimulator  # imports MuJoCo and pinocchio
 
         return MujocoSimulator(
-            scenario.robot, sim, scenario.controller.rate_hz, left, right, scenario.seed
+            scenario.robot, sim, scenario.controller.rate_hz, left, right, scenario.seed, plant
         )
     raise ValueError(f"unknown simulator backend {sim.backend!r}")  # validate() prevents this
 
@@ -107,20 +115,20 @@ def make_backend(
 def build_simulation(scenario: Scenario) -> Simulation:
     """Controller and backend for a validated scenario, the robot standing at the origin.
 
-    In MuJoCo the robot's body parameters (mass, CoM height, leg length, sole size, least
-    touchdown latency) are read from the model and replace the scenario's.
+    In MuJoCo the robot's body (mass, CoM height, leg length, feet, least touchdown
+    latency) is the model's (:func:`~mpc.multibody.body.bind_model_body`; a scenario value
+    that disagrees with the model is a ConfigError).
     """
     if scenario.simulator.backend == "mujoco":
-        from mpc.sim.mujoco_sim import model_robot
+        from mpc.multibody.body import bind_model_body
 
-        scenario = copy.deepcopy(scenario)
-        scenario.robot = model_robot(scenario.robot, scenario.simulator.model)
-        scenario.validate()
+        scenario = bind_model_body(copy.deepcopy(scenario))
     planner = FootstepPlanner(scenario.gait, command_source(scenario.gait, START_POSE.pos_world))
     left, right = initial_feet(planner, START_POSE, scenario.gait.swing_period_s)
     controller = WalkingController(scenario, planner, left, right)
     backend = make_backend(scenario, left, right, START_POSE.pos_world)
-    return Simulation(scenario, controller, backend, (left, right))
+    sensors = SensorFaults(scenario.faults, scenario.seed)
+    return Simulation(scenario, controller, backend, (left, right), sensors)
 
 
 def run_simulation(
@@ -143,10 +151,13 @@ def run_simulation(
     applied: list[AppliedPush] = []
     status = ctrl.status
     mass = scenario.robot.mass_kg
+    adjusted_tol = adjusted_tolerance_m(scenario.robot.reach)
     wall0 = time.perf_counter()
     t = 0.0
+    sensors = simulation.sensors
     for tick in range(n_ticks):
-        meas = sim.measure()
+        raw = sim.measure()
+        meas = sensors.apply(raw)
         t = meas.t_s
         command = ctrl.step(meas)
         for push in schedule.due(t, status):
@@ -162,9 +173,9 @@ def run_simulation(
                     push_label(push),
                 )
             )
-        _log_tick(log, meas, status, sim)
+        _log_tick(log, raw, meas.cp_world, status, sim)
         for event in sim.step(command):
-            touchdowns.append(_touchdown_record(event, ctrl))
+            touchdowns.append(_touchdown_record(event, ctrl, adjusted_tol))
             ctrl.on_touchdown(event)
         if observer is not None:
             observer(t)
@@ -184,7 +195,14 @@ def run_simulation(
         sim_time_s=sim_time,
         wall_time_s=wall,
         initial_feet=simulation.feet,
-        extra={**_chooser_stats(ctrl), **sim.stats()},
+        extra={
+            **_chooser_stats(ctrl),
+            **sim.stats(),
+            "sensor_dropout_ticks": sensors.dropout_ticks,
+            "blind_ticks": ctrl.status.blind_ticks,
+            "nan_guards": ctrl.status.nan_guards,
+        },
+        missed_pushes=[push_when(p) for p in schedule.pending],
     )
 
 
@@ -209,7 +227,9 @@ def run_scenario(scenario: Scenario, progress: Callable[[float], None] | None = 
     return run_simulation(build_simulation(scenario), progress)
 
 
-def _log_tick(log: TimeSeriesLog, meas, status, sim: SimulatorBackend) -> None:
+def _log_tick(log: TimeSeriesLog, meas, cp_measured, status, sim: SimulatorBackend) -> None:
+    """One row: the backend's state ``meas``, the CP the controller was given (after any
+    sensor fault), and the controller's status."""
     cp = sim.true_cp_world
     cop = sim.cop_world
     push = sim.push_force_world_n
@@ -224,8 +244,8 @@ def _log_tick(log: TimeSeriesLog, meas, status, sim: SimulatorBackend) -> None:
             meas.com_vel_world[1],
             cp[0],
             cp[1],
-            meas.cp_world[0],
-            meas.cp_world[1],
+            cp_measured[0],
+            cp_measured[1],
             status.cp_est_world[0],
             status.cp_est_world[1],
             cop[0],
@@ -247,25 +267,31 @@ def _log_tick(log: TimeSeriesLog, meas, status, sim: SimulatorBackend) -> None:
     )
 
 
-def _touchdown_record(event: TouchdownEvent, ctrl: WalkingController) -> Touchdown:
+def _touchdown_record(
+    event: TouchdownEvent, ctrl: WalkingController, tolerance_m: float
+) -> Touchdown:
     intent = ctrl.pop_intent()
     planned = ctrl.plan[0].footstep.pos_world if ctrl.plan else event.commanded_world
+    commanded = event.commanded_world
     if intent is not None:
-        planned = intent.planned_world
+        planned, commanded = intent.planned_world, intent.target_world
     actual = event.footstep.pos_world
     threshold = intent.threshold_world if intent else ctrl.status.threshold_world
     cp = event.cp_world
-    moved = math.hypot(actual[0] - planned[0], actual[1] - planned[1])
+    adjustment = math.hypot(commanded[0] - planned[0], commanded[1] - planned[1])
     return Touchdown(
         t=event.t_s,
         foot=event.side,
         swing_duration_s=event.swing_duration_s,
         nominal_swing_s=ctrl.status.nominal_swing_s,
         planned_xy=[planned[0], planned[1]],
+        commanded_xy=[commanded[0], commanded[1]],
         actual_xy=[actual[0], actual[1]],
         threshold_xy=[threshold[0], threshold[1]],
         cp_xy=[cp[0], cp[1]],
-        adjusted=moved > ADJUSTED_TOLERANCE_M,
+        adjusted=adjustment > tolerance_m,
+        adjustment_m=adjustment,
+        landing_error_m=math.hypot(actual[0] - commanded[0], actual[1] - commanded[1]),
         reach_clipped=event.reach_clipped,
         early_clipped=event.early_clipped,
         heading_rad=event.footstep.heading_rad,

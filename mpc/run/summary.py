@@ -80,8 +80,13 @@ def build_summary(result: RunResult) -> dict[str, Any]:
         "qp_solver": result.extra.get("qp_solver"),
         "qp_solver_time_us": result.extra.get("qp_solver_time_us"),
         "mpc_backup_solves": result.extra.get("mpc_backup_solves", 0),
+        "faults": [f.kind for f in sc.faults],
+        "sensor_dropout_ticks": result.extra.get("sensor_dropout_ticks", 0),
+        "blind_ticks": result.extra.get("blind_ticks", 0),
+        "nan_guards": result.extra.get("nan_guards", 0),
         **{k: result.extra[k] for k in BACKEND_STATS if k in result.extra},
         "pushes": [dataclasses.asdict(p) for p in result.pushes],
+        "pushes_not_applied": list(result.missed_pushes),
         "touchdowns": [dataclasses.asdict(td) for td in result.touchdowns],
     }
     return _clean(summary)

@@ -110,7 +110,7 @@ NO_PUSH = HeldPush((0.0, 0.0), 0.0, 0.0)
 
 def percentiles_us(samples_s: Sequence[float]) -> dict[str, float] | None:
     """``p50``, ``p99`` and ``max`` of timing samples, in microseconds (``None`` if empty)."""
-    if not samples_s:
+    if len(samples_s) == 0:
         return None
     us = np.asarray(samples_s) * 1e6
     return {

@@ -6,19 +6,26 @@ simulator enforces the robot's limits itself (math note section 7): the CoP stay
 the support polygon, a touchdown outside the reach range is clipped to it, a touchdown
 sooner than the minimum swing time waits for it, and a swing longer than the maximum
 comes down where it was headed. It judges falls by its own rule, not the controller's.
+
+Plant faults (:class:`~mpc.sim.faults.PlantFaults`): actuation latency delays each
+command (CoP, lift-off, touchdown) by whole control ticks; a mass mismatch changes how
+far a push moves the plant; a CoM offset shifts the measured CoM and CP (the controller's
+model puts the CoM elsewhere than it is); a ground friction coefficient makes the feet
+slip (a fall) when the ground force ``m w^2 |c - p|`` needs more than ``mu m g``.
 """
 
 from __future__ import annotations
 
 import math
 import random
+from collections import deque
 
 from mpc.config.schema import RobotConfig, SimulatorConfig
 from mpc.geometry.frames import Vec2
 from mpc.geometry.keepout import KeepOut
 from mpc.geometry.polygon import polygon_union_hull
 from mpc.geometry.regions import clip_to_foot, clip_to_reach, support_polygon_world
-from mpc.lipm.model import omega
+from mpc.lipm.model import GRAVITY_MPS2, omega
 from mpc.pattern.footstep import FootSide, Footstep, other_side
 from mpc.sim.backend import (
     NO_PUSH,
@@ -30,6 +37,7 @@ from mpc.sim.backend import (
     SimulatorBackend,
     TouchdownEvent,
 )
+from mpc.sim.faults import PlantFaults
 
 
 class LipmSimulator(SimulatorBackend):
@@ -43,6 +51,7 @@ class LipmSimulator(SimulatorBackend):
         com_world: initial CoM [m]; at rest.
         seed: seeds the measurement noise.
         keepouts: patches a foot must not land on (landing on one is a fall).
+        plant: plant faults (default: none).
     """
 
     def __init__(
@@ -55,8 +64,10 @@ class LipmSimulator(SimulatorBackend):
         com_world: Vec2,
         seed: int = 0,
         keepouts: list[KeepOut] | None = None,
+        plant: PlantFaults | None = None,
     ) -> None:
         self._robot = robot
+        self._plant = plant = plant or PlantFaults()
         self._keepouts = keepouts or []
         self._w = omega(robot.com_height_m)
         self._dt_ctrl = 1.0 / control_rate_hz
@@ -67,7 +78,9 @@ class LipmSimulator(SimulatorBackend):
         self._noise = sim.cp_noise_std_m
         self._rng = random.Random(seed)
         self._max_lean_m = math.sqrt(robot.leg_length_m**2 - robot.com_height_m**2)
-        self._inv_mw2 = 1.0 / (robot.mass_kg * self._w * self._w)
+        self._inv_mw2 = 1.0 / (robot.mass_kg * plant.mass_scale * self._w * self._w)
+        self._delay_ticks = round(plant.latency_s / self._dt_ctrl)
+        self._queue: deque[Command] = deque()
 
         self._t = 0.0
         self._cx, self._cy = float(com_world[0]), float(com_world[1])
@@ -123,12 +136,27 @@ class LipmSimulator(SimulatorBackend):
             cpy += self._rng.gauss(0.0, self._noise)
         return (cpx, cpy)
 
+    def _model_offset_world(self) -> Vec2:
+        """Where the controller's model puts the CoM, relative to the plant's [m]: minus
+        the plant's CoM offset, turned with the walking heading."""
+        ox, oy = self._plant.com_offset_base_m
+        if ox == 0.0 and oy == 0.0:
+            return (0.0, 0.0)
+        h = math.atan2(
+            sum(math.sin(f.heading_rad) for f in self._feet.values()),
+            sum(math.cos(f.heading_rad) for f in self._feet.values()),
+        )
+        c, s = math.cos(h), math.sin(h)
+        return (-(c * ox - s * oy), -(s * ox + c * oy))
+
     def measure(self) -> Measurement:
         left, right = self._feet["left"], self._feet["right"]
+        dx, dy = self._model_offset_world()
+        cpx, cpy = self._measured_cp()
         return Measurement(
             t_s=self._t,
-            cp_world=self._measured_cp(),
-            com_world=(self._cx, self._cy),
+            cp_world=(cpx + dx, cpy + dy),
+            com_world=(self._cx + dx, self._cy + dy),
             com_vel_world=(self._vx, self._vy),
             left=FootState(left.pos_world, left.heading_rad, self._contact["left"]),
             right=FootState(right.pos_world, right.heading_rad, self._contact["right"]),
@@ -138,11 +166,20 @@ class LipmSimulator(SimulatorBackend):
         f = (float(force_world_n[0]), float(force_world_n[1]))
         self._push = HeldPush(f, self._t, self._t + duration_s)
 
+    def _delayed(self, command: Command) -> Command:
+        """The command issued ``latency`` ago (the CoP held before the first arrives)."""
+        self._queue.append(command)
+        if len(self._queue) <= self._delay_ticks:
+            return Command(cop_world=self._cop)
+        return self._queue.popleft()
+
     def step(self, command: Command) -> list[TouchdownEvent]:
         events: list[TouchdownEvent] = []
         if self.fell:
             self._t += self._dt_ctrl
             return events
+        if self._delay_ticks:
+            command = self._delayed(command)
         self._handle_liftoff(command)
         swing = self._swing_side()
         if swing is not None:
@@ -156,7 +193,7 @@ class LipmSimulator(SimulatorBackend):
             if self._touchdown_at is not None and self._touchdown_at <= self._t + TIME_EPS_S:
                 events.append(self._land())
             self._integrate()
-            if self._check_fall():
+            if self._check_fall() or self._check_slip():
                 break
         return events
 
@@ -251,6 +288,19 @@ class LipmSimulator(SimulatorBackend):
         self._vx = rx * w * sh + self._vx * ch
         self._vy = ry * w * sh + self._vy * ch
         self._t += self._dt
+
+    def _check_slip(self) -> bool:
+        """Fallen when the ground force needs more friction than the ground has."""
+        mu = self._plant.friction_at(self._t) if self._plant.friction else None
+        if mu is None:
+            return False
+        need = self._w * self._w * math.hypot(self._cx - self._cop[0], self._cy - self._cop[1])
+        if need > mu * GRAVITY_MPS2:
+            self._record_fall(
+                f"the feet slipped at t={self._t:.3f} s: the ground force needed friction "
+                f"{need / GRAVITY_MPS2:.2f}, more than the ground's {mu:g}"
+            )
+        return self.fell
 
     def _check_fall(self) -> bool:
         """Fallen when the CoM is beyond what every stance leg can support at z0."""

@@ -8,24 +8,32 @@ its velocity, hence the CP), never from simulator internals. Touchdown is confir
 the feet's touch sensors, and only once the foot was commanded down (or has swung for the
 maximum swing time). A fall: the base below ``FALL_HEIGHT_FRACTION`` of its initial
 height, or any geom but a foot touching the floor.
+
+Plant faults (:class:`~mpc.sim.faults.PlantFaults`) change the MuJoCo model only: the
+controller (state estimate, whole-body QP) keeps the pinocchio model of the same file,
+so a mass or CoM mismatch, a slippery floor, derated motors or late torques are
+differences between what it believes and what the robot does.
 """
 
 from __future__ import annotations
 
 import math
 import random
+from array import array
+from collections import deque
 from dataclasses import replace
 
 import mujoco
 import numpy as np
 
-from mpc.config.schema import ReachConfig, RobotConfig, SimulatorConfig
-from mpc.errors import ConfigError, SolverError
+from mpc.config.schema import RobotConfig, SimulatorConfig
+from mpc.errors import SolverError
 from mpc.geometry.frames import Vec2, wrap_angle
 from mpc.geometry.polygon import polygon_union_hull
 from mpc.geometry.regions import clip_to_reach, foot_polygon_world
 from mpc.lipm.model import omega
-from mpc.multibody.legs import BIPED, LegLayout, leg_layout
+from mpc.multibody.body import standing_qpos
+from mpc.multibody.legs import LegLayout, leg_layout
 from mpc.multibody.model import MultibodyRobot, model_path
 from mpc.multibody.state import com_state
 from mpc.pattern.footstep import FootSide, Footstep, other_side
@@ -39,6 +47,7 @@ from mpc.sim.backend import (
     TouchdownEvent,
     percentiles_us,
 )
+from mpc.sim.faults import PlantFaults
 from mpc.wbc.swing import SwingSettings, SwingTrajectory
 from mpc.wbc.tsid import Tsid, TsidTargets, wbc_gains
 
@@ -52,127 +61,6 @@ COP_MARGIN_M = 0.015
 POINT_COP_HALF_M = 0.005
 # Whole-body control rate (a divisor of the physics rate). [Hz]
 WBC_RATE_HZ = 500.0
-
-
-# Least time from a touchdown command to contact: the foot's descent from its hover height
-# (the controller compensates it as touchdown latency). [s]
-DESCENT_S = 0.04
-
-
-def model_robot(robot: RobotConfig, model: str = "biped") -> RobotConfig:
-    """``robot`` with its body read from the model: mass, CoM height of the initial stance
-    (the height the WBC holds), effective leg length (ground to CoM with straight legs),
-    the planner's foot (a sole, or the small virtual foot of a pair of point feet and the
-    feet's offsets),
-    and the descent time as least touchdown latency. Reach and swing limits stay."""
-    layout = leg_layout(model)
-    mb = MultibodyRobot(model_path(model))
-    m = mb.mj_model
-    if layout.point_feet:
-        check_pair_reach(robot.reach, pair_reach_radius_m(m, layout), model)
-    d = mujoco.MjData(m)
-    mujoco.mj_forward(m, d)
-    straight = float(d.subtree_com[0][2] - _lowest_foot_z(m, d, layout))
-    d.qpos[:] = standing_qpos(m, None, None, layout)
-    mujoco.mj_forward(m, d)
-    if layout.sole_half_m is None:
-        foot_l = foot_w = layout.virtual_foot_m
-        points = [list(f.offset_foot) for f in layout.feet["left"]]
-    else:
-        foot_l, foot_w = (2.0 * h for h in layout.sole_half_m)
-        points = []
-    return replace(
-        robot,
-        mass_kg=mb.total_mass_kg,
-        com_height_m=float(d.subtree_com[0][2]),
-        leg_length_m=straight,
-        foot_length_m=foot_l,
-        foot_width_m=foot_w,
-        contact_points_m=points,
-        touchdown_latency_s=max(robot.touchdown_latency_s, DESCENT_S),
-    )
-
-
-def pair_reach_radius_m(m: mujoco.MjModel, layout: LegLayout) -> float:
-    """How far a pair of point feet can step from the other pair [m]: the legs' reach
-    mapped to the pair. At the stance height ``h`` a leg of length ``L`` (hip anchor to
-    foot, knee at its straightest allowed angle) reaches ``sqrt(L^2 - h^2)`` around its
-    hip. Over a stance the body moves one step and the foot, fixed on the ground, goes from
-    half a step ahead of its hip to half a step behind: a step up to twice the leg's
-    reach, the shortest leg's."""
-    d = mujoco.MjData(m)
-    d.qpos[:] = standing_qpos(m, None, None, layout)
-    mujoco.mj_forward(m, d)
-    heights = {
-        f.site: float(d.xanchor[m.joint(f.hip_joint).id][2] - d.site_xpos[m.site(f.site).id][2])
-        for f in layout.all_feet
-    }
-    for f in layout.all_feet:
-        d.qpos[m.joint(f.knee_joint).qposadr[0]] = _straightest(m, f.knee_joint)
-    mujoco.mj_forward(m, d)
-    reach = []
-    for f in layout.all_feet:
-        hip = d.xanchor[m.joint(f.hip_joint).id]
-        length = float(np.linalg.norm(hip - d.site_xpos[m.site(f.site).id]))
-        reach.append(math.sqrt(max(length**2 - heights[f.site] ** 2, 0.0)))
-    return 2.0 * min(reach)
-
-
-def _straightest(m: mujoco.MjModel, knee_joint: str) -> float:
-    """The knee angle of the range end nearest a straight leg (0) [rad]."""
-    lo, hi = m.jnt_range[m.joint(knee_joint).id]
-    return float(min((lo, hi), key=abs))
-
-
-def check_pair_reach(reach: ReachConfig, radius_m: float, model: str) -> None:
-    """Every corner of the pair's reach box must be a step its legs can make."""
-    ahead = max(reach.forward_m, reach.backward_m)
-    side = max(abs(reach.lateral_min_m), abs(reach.lateral_max_m))
-    corner = math.hypot(ahead, side)
-    if corner > radius_m:
-        raise ConfigError(
-            f"the reach box's farthest corner is {corner:.3f} m from the stance pair, beyond "
-            f"the {radius_m:.3f} m the {model}'s legs can step (twice each leg's reach at the "
-            "stance height); shrink forward_m/backward_m/lateral_*_m",
-            field="robot.reach",
-        )
-
-
-def _geom_bottom_z(m: mujoco.MjModel, d: mujoco.MjData, gid: int) -> float:
-    """Lowest point of a sphere or box geom [m, world]."""
-    size = m.geom_size[gid]
-    if m.geom_type[gid] == mujoco.mjtGeom.mjGEOM_SPHERE:
-        return float(d.geom_xpos[gid][2] - size[0])
-    rot = d.geom_xmat[gid].reshape(3, 3)
-    return float(d.geom_xpos[gid][2] - np.abs(rot[2]) @ size)
-
-
-def _lowest_foot_z(m: mujoco.MjModel, d: mujoco.MjData, layout: LegLayout) -> float:
-    return min(_geom_bottom_z(m, d, m.geom(f.geom).id) for f in layout.all_feet)
-
-
-def standing_qpos(
-    m: mujoco.MjModel,
-    left: Footstep | None,
-    right: Footstep | None,
-    layout: LegLayout = BIPED,
-) -> np.ndarray:
-    """The initial pose (the layout's joint angles), feet on the ground, the feet's
-    centre at the footsteps' centre if they are given."""
-    d = mujoco.MjData(m)
-    qpos = m.qpos0.copy()
-    for name, angle in layout.standing_joints_rad.items():
-        qpos[m.joint(name).qposadr[0]] = angle
-    d.qpos[:] = qpos
-    mujoco.mj_forward(m, d)
-    mid_feet_model = np.mean([d.site_xpos[m.site(f.site).id] for f in layout.all_feet], axis=0)
-    if left is not None and right is not None:
-        mid_feet = 0.5 * (np.array(left.pos_world) + np.array(right.pos_world))
-        heading = 0.5 * (left.heading_rad + right.heading_rad)
-        qpos[0:2] += mid_feet - mid_feet_model[:2]
-        qpos[3:7] = (math.cos(0.5 * heading), 0.0, 0.0, math.sin(0.5 * heading))
-    qpos[2] -= _lowest_foot_z(m, d, layout)
-    return qpos
 
 
 def yaw_of(rot: np.ndarray) -> float:
@@ -195,6 +83,7 @@ class MujocoSimulator(SimulatorBackend):
         control_rate_hz: how often :meth:`step` is called [Hz].
         left, right: initial planner footsteps (both in contact).
         seed: seeds the measurement noise.
+        plant: plant faults (default: none).
     """
 
     def __init__(
@@ -205,8 +94,10 @@ class MujocoSimulator(SimulatorBackend):
         left: Footstep,
         right: Footstep,
         seed: int = 0,
+        plant: PlantFaults | None = None,
     ) -> None:
         self._robot = robot
+        self._plant = plant = plant or PlantFaults()
         self._layout = layout = leg_layout(sim.model)
         if layout.sole_half_m is None:
             patch = 2.0 * POINT_COP_HALF_M
@@ -219,6 +110,9 @@ class MujocoSimulator(SimulatorBackend):
             )
         self._mb = MultibodyRobot(model_path(sim.model))
         m = self._mb.mj_model
+        m.opt.timestep = 1.0 / sim.physics_rate_hz
+        if plant.changes_model:
+            _mismatch_plant(m, plant, layout)
         self._m, self._d = m, mujoco.MjData(m)
         self._dt_phys = float(m.opt.timestep)
         self._dt_ctrl = 1.0 / control_rate_hz
@@ -263,8 +157,15 @@ class MujocoSimulator(SimulatorBackend):
         self._cop: Vec2 = self._support_centre()
         self._push = NO_PUSH
         self._tau = np.zeros(len(self._act))
+        self._tau_max = tau_max
+        # Torques computed but not yet applied (actuation latency, whole physics steps).
+        self._tau_delay = round(plant.latency_s / self._dt_phys)
+        self._tau_queue: deque[np.ndarray] = deque()
+        self._timed_plant = bool(self._tau_delay or plant.torque or plant.friction)
+        self._friction_geoms = np.array([self._floor, *sorted(self._foot_geoms)])
+        self._friction0 = m.geom_friction[self._friction_geoms, 0].copy()
         self._tick = 0
-        self.wbc_solve_s: list[float] = []
+        self.wbc_solve_s = array("d")  # per whole-body solve, 8 bytes each [s]
         self.pelvis_min_m = self.pelvis_max_m = self._base_z0
         self.wbc_failures = 0
 
@@ -404,6 +305,8 @@ class MujocoSimulator(SimulatorBackend):
                     self._commanded = True
             if self._tick % self._wbc_every == 0:
                 self._control()
+            if self._timed_plant:
+                self._apply_plant_faults()
             self._tick += 1
             self._apply_push_force()
             mujoco.mj_step(self._m, d)
@@ -513,6 +416,25 @@ class MujocoSimulator(SimulatorBackend):
             self.wbc_failures += 1  # keep the last torques for this tick
         d.ctrl[self._act] = self._tau
 
+    def _apply_plant_faults(self) -> None:
+        """Late torques, derated motors and the floor's friction, per physics step."""
+        t = float(self._d.time)
+        tau = self._tau
+        if self._tau_delay:
+            if not self._tau_queue:  # before the first torques arrive, they hold
+                self._tau_queue.extend(tau.copy() for _ in range(self._tau_delay))
+            self._tau_queue.append(tau.copy())
+            tau = self._tau_queue.popleft()
+        scale = self._plant.torque_scale_at(t)
+        if scale < 1.0:
+            limit = scale * self._tau_max
+            tau = np.clip(tau, -limit, limit)
+        self._d.ctrl[self._act] = tau
+        if self._plant.friction:
+            mu = self._plant.friction_at(t)
+            wanted = self._friction0 if mu is None else np.full(len(self._friction_geoms), mu)
+            self._m.geom_friction[self._friction_geoms, 0] = wanted
+
     def _apply_push_force(self) -> None:
         fx, fy = self.push_force_world_n
         self._d.xfrc_applied[self._torso, 0] = fx
@@ -579,6 +501,21 @@ class MujocoSimulator(SimulatorBackend):
 
     def _advance_fallen(self) -> None:
         self._d.time += self._dt_ctrl
+
+
+def _mismatch_plant(m: mujoco.MjModel, plant: PlantFaults, layout: LegLayout) -> None:
+    """Scale every body's mass and inertia, and move the base's mass centre so the robot's
+    CoM moves by the offset (base frame), in the MuJoCo model only."""
+    m.body_mass[1:] *= plant.mass_scale
+    m.body_inertia[1:] *= plant.mass_scale
+    ox, oy = plant.com_offset_base_m
+    if ox or oy:
+        base = m.body(layout.base_frame).id
+        total = float(m.body_mass[1:].sum())
+        m.body_ipos[base, 0] += ox * total / float(m.body_mass[base])
+        m.body_ipos[base, 1] += oy * total / float(m.body_mass[base])
+    d = mujoco.MjData(m)
+    mujoco.mj_setConst(m, d)
 
 
 def circular_mean(angles_rad: list[float]) -> float:

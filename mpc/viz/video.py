@@ -8,6 +8,7 @@ in (:mod:`mpc.viz.markers`).
 
 from __future__ import annotations
 
+import contextlib
 from pathlib import Path
 
 import numpy as np
@@ -24,6 +25,56 @@ CAMERA_AZIMUTH_DEG = 135.0
 CAMERA_ELEVATION_DEG = -20.0
 # Extra scene geoms for the markers.
 MAX_MARKER_GEOMS = 400
+# The colour legend drawn into each frame's top-left corner. [px], [-]
+LEGEND_MARGIN_PX = 6
+LEGEND_DPI = 100
+LEGEND_FONT_PT = 8
+LEGEND_BACKGROUND_ALPHA = 0.75
+
+
+def legend_overlay() -> np.ndarray:
+    """An RGBA image [0, 1] of the markers' colours and what they mean."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Patch
+
+    from mpc.viz import markers as mk
+
+    entries = [
+        (mk.RGBA_CP, "capture point (estimate)"),
+        (mk.RGBA_THRESHOLD, "touchdown threshold"),
+        (mk.RGBA_TARGET, "swing target"),
+        (mk.RGBA_PLAN, "planned footsteps"),
+        (mk.RGBA_REACH, "reach range"),
+        (mk.RGBA_REGION, "step constraint region"),
+    ]
+    fig = Figure(figsize=(2.1, 1.25), dpi=LEGEND_DPI)
+    canvas = FigureCanvasAgg(fig)
+    fig.patch.set_alpha(0.0)
+    handles = [Patch(facecolor=(*rgba[:3], 1.0), label=label) for rgba, label in entries]
+    leg = fig.legend(handles=handles, loc="center", fontsize=LEGEND_FONT_PT, frameon=True)
+    leg.get_frame().set_alpha(LEGEND_BACKGROUND_ALPHA)
+    canvas.draw()
+    image = np.asarray(canvas.buffer_rgba(), dtype=np.float32) / 255.0
+    bbox = leg.get_window_extent()
+    h = image.shape[0]
+    x0, x1 = int(bbox.x0), int(np.ceil(bbox.x1))
+    y0, y1 = h - int(np.ceil(bbox.y1)), h - int(bbox.y0)
+    return image[max(y0, 0) : y1, max(x0, 0) : x1]
+
+
+def blend_overlay(frame: np.ndarray, overlay: np.ndarray, margin_px: int) -> np.ndarray:
+    """``frame`` (RGB uint8) with the RGBA ``overlay`` alpha-blended at its top left."""
+    h = min(overlay.shape[0], frame.shape[0] - margin_px)
+    w = min(overlay.shape[1], frame.shape[1] - margin_px)
+    if h <= 0 or w <= 0:
+        return frame
+    out = frame.copy()
+    region = out[margin_px : margin_px + h, margin_px : margin_px + w].astype(np.float32)
+    rgb, alpha = overlay[:h, :w, :3] * 255.0, overlay[:h, :w, 3:4]
+    region = region * (1.0 - alpha) + rgb * alpha
+    out[margin_px : margin_px + h, margin_px : margin_px + w] = region.astype(np.uint8)
+    return out
 
 
 class VideoRecorder:
@@ -69,6 +120,7 @@ class VideoRecorder:
             str(self.path), fps=VIDEO_FPS, codec="libx264", quality=7, macro_block_size=8
         )
         self.frames = 0
+        self._legend = legend_overlay()
 
     def __call__(self, t_s: float) -> None:
         if t_s + 1e-9 < self._next_t:
@@ -82,10 +134,19 @@ class VideoRecorder:
         self._cam.lookat[:] = (com[0], com[1], self._lookat_z_m)
         self._renderer.update_scene(data, self._cam, self._opt)
         draw_plan(self._renderer.scene, self._sim.controller)
-        frame = self._renderer.render()
-        self._writer.append_data(np.asarray(frame))
+        frame = blend_overlay(np.asarray(self._renderer.render()), self._legend, LEGEND_MARGIN_PX)
+        self._writer.append_data(frame)
         self.frames += 1
 
     def close(self) -> None:
+        """Finish the MP4."""
         self._writer.close()
         self._renderer.close()
+
+    def abort(self) -> None:
+        """Stop after an error or Ctrl-C: close what is open, ignoring the errors of an
+        encoder that may already be gone (the caller discards the file)."""
+        with contextlib.suppress(Exception):
+            self._writer.close()
+        with contextlib.suppress(Exception):
+            self._renderer.close()

@@ -7,15 +7,15 @@ import time
 
 from mpc.config.schema import Scenario
 from mpc.errors import MpcError
-from mpc.viz.display import display_available
+from mpc.viz.display import window_error
 
 
 def view_scenario(scenario: Scenario) -> None:
-    """Run ``scenario`` in MuJoCo and show it; raises MpcError when there is no display."""
-    if not display_available():
+    """Run ``scenario`` in MuJoCo and show it; raises MpcError when no window can open."""
+    reason = window_error()
+    if reason is not None:
         raise MpcError(
-            "no display (neither DISPLAY nor WAYLAND_DISPLAY is set), so the interactive "
-            "viewer cannot open; record a video instead: "
+            f"{reason}, so the interactive viewer cannot open; record a video instead: "
             f"mpc run {scenario.name} --sim mujoco --video"
         )
     import mujoco.viewer

@@ -62,8 +62,11 @@ def test_sweep_cli_writes_records(tmp_path, capsys):
 
 
 def test_sweep_rejects_bad_phase(capsys):
-    assert main(["sweep", "--phases", "1.5", "--directions", "2"]) == 2
-    assert "--phases" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as info:
+        main(["sweep", "--phases", "1.5", "--directions", "2"])
+    assert info.value.code == 2
+    err = capsys.readouterr().err
+    assert "--phases" in err and "must be in [0, 1]" in err
 
 
 def _fake_survival(monkeypatch, survives):

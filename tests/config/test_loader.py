@@ -42,8 +42,8 @@ def write(tmp_path, text, name="bad.yaml"):
     [
         ("gait:\n  sped_mps: 0.3\n", "gait.sped_mps", "allowed: speed_mps"),
         ("gait:\n  speed_mps: fast\n", "gait.speed_mps", "must be a number"),
-        ("robot:\n  com_height_m: -0.8\n", "robot.com_height_m", "must be > 0"),
-        ("robot:\n  reach: {forward_m: 0.1}\n", "gait.speed_mps", "outside the reach region"),
+        ("robot:\n  com_height_m: -0.8\n", "robot.com_height_m", "must be in [0.05, 5] m"),
+        ("robot:\n  reach: {forward_m: 0.1}\n", "robot.reach", "outside the reach region"),
         ("controller:\n  timing: sometimes\n", "controller.timing", "'mechanical', 'clock'"),
         ("pushes:\n  - {t_s: 1.0}\n", "pushes[0].force_n", "give either force_n"),
         ("simulator:\n  backend: bullet\n", "simulator.backend", "'lipm'"),

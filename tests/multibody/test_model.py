@@ -6,8 +6,8 @@ import pytest
 
 from mpc.errors import MpcError
 from mpc.multibody import MultibodyRobot, com_state, model_path
+from mpc.multibody.body import standing_qpos
 from mpc.multibody.legs import LAYOUTS, leg_layout
-from mpc.sim.mujoco_sim import standing_qpos
 
 SEED = 7
 N_STATES = 20

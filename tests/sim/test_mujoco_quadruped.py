@@ -1,6 +1,7 @@
 """The MuJoCo backend on the quadruped: the same planner and controller trot it, the
 diagonal leg pairs acting as the planner's two feet."""
 
+import dataclasses
 import math
 
 import pytest
@@ -56,9 +57,9 @@ def test_pair_reach_comes_from_the_legs():
     that names the field. Independent check of the radius: the leg's geometry by hand
     (thigh and calf 0.20 m, knee at its straightest -0.4 rad, stance hip pitch 0.8 rad)."""
     from mpc.errors import ConfigError
+    from mpc.multibody.body import check_pair_reach, model_robot, pair_reach_radius_m
     from mpc.multibody.legs import QUADRUPED
     from mpc.multibody.model import MultibodyRobot, model_path
-    from mpc.sim.mujoco_sim import check_pair_reach, model_robot, pair_reach_radius_m
 
     m = MultibodyRobot(model_path("quadruped")).mj_model
     radius = pair_reach_radius_m(m, QUADRUPED)
@@ -68,6 +69,8 @@ def test_pair_reach_comes_from_the_legs():
     assert radius == pytest.approx(2 * math.sqrt(length**2 - height**2), abs=1e-6)
     sc = load_scenario("trot")
     model_robot(sc.robot, "quadruped")  # fits
-    too_far = load_scenario("trot", ["robot.reach.forward_m=0.6"]).robot.reach
+    too_far = dataclasses.replace(sc.robot.reach, forward_m=0.6)
     with pytest.raises(ConfigError, match=r"robot\.reach"):
         check_pair_reach(too_far, radius, "quadruped")
+    with pytest.raises(ConfigError, match=r"robot\.reach"):  # and at load time
+        load_scenario("trot", ["robot.reach.forward_m=0.6"])

@@ -7,8 +7,8 @@ import pinocchio as pin
 import pytest
 
 from mpc.multibody import MultibodyRobot, model_path
+from mpc.multibody.body import standing_qpos
 from mpc.multibody.legs import LAYOUTS
-from mpc.sim.mujoco_sim import standing_qpos
 from mpc.wbc.tsid import Tsid, TsidTargets, wbc_gains
 
 # OSQP is approximate (eps 1e-5 on a problem scaled by masses of ~60 kg).
