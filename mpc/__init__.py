@@ -18,7 +18,7 @@ from mpc.analysis.push_limit import PushTrial, max_survivable_push
 from mpc.config.loader import list_scenarios, load_scenario, scenario_from_dict
 from mpc.config.schema import Scenario
 from mpc.control.controller import WalkingController
-from mpc.errors import ConfigError, MpcError, SolverError
+from mpc.errors import ConfigError, MpcError, OutputError, SolverError
 from mpc.run.output import write_run
 from mpc.run.runner import RunResult, Simulation, build_simulation, run_scenario, run_simulation
 from mpc.run.summary import build_summary
@@ -31,6 +31,7 @@ __all__ = [
     "ConfigError",
     "LipmSimulator",
     "MpcError",
+    "OutputError",
     "PushTrial",
     "RunResult",
     "Scenario",

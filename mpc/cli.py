@@ -15,7 +15,7 @@ import signal
 import sys
 from pathlib import Path
 
-from mpc.analysis.engines import ENGINES
+from mpc.analysis.engines import ENGINES, check_engine
 from mpc.analysis.push_limit import (
     DV_MAX_MPS,
     DV_RESOLUTION_MPS,
@@ -122,13 +122,14 @@ def _parser() -> argparse.ArgumentParser:
         "sweep", help="largest survivable push per direction and phase, against the ceiling"
     )
     sweep.add_argument("scenario", nargs="?", default=DEFAULT_SCENARIO)
-    sweep.add_argument(
+    aim = sweep.add_mutually_exclusive_group()
+    aim.add_argument(
         "--directions",
         type=_int_in(1, MAX_DIRECTIONS),
         default=8,
         help="push directions evenly around the circle (default 8)",
     )
-    sweep.add_argument(
+    aim.add_argument(
         "--angles",
         type=_float_in(-360.0, 360.0, " deg"),
         nargs="+",
@@ -287,8 +288,7 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     timing_rule, args.timing = args.timing, None
     scenario = _load(args)
     _check_sweep_step(scenario, args.step)
-    if args.address and args.engine != "ray":
-        raise ConfigError("is for --engine ray only", source="--address")
+    check_engine(args.engine, args.address)
     if args.resume is not None and (args.force or args.out is not None):
         raise ConfigError(
             "continues the sweep in its own folder: drop --out and --force", source="--resume"

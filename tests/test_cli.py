@@ -6,7 +6,7 @@ import sys
 
 import pytest
 
-from mpc.cli import main
+from mpc.cli import format_realtime, main
 from mpc.run.summary import WALL_CLOCK_FIELDS
 
 SUMMARY_KEYS = {
@@ -14,7 +14,8 @@ SUMMARY_KEYS = {
     "steps", "distance_m", "pushes", "touchdowns",
 }  # fmt: skip
 TOUCHDOWN_KEYS = {
-    "t", "foot", "swing_duration_s", "planned_xy", "actual_xy", "threshold_xy", "cp_xy", "adjusted",
+    "t", "foot", "swing_duration_s", "planned_xy", "commanded_xy", "actual_xy", "threshold_xy",
+    "cp_xy", "adjusted", "adjustment_m", "landing_error_m",
 }  # fmt: skip
 
 
@@ -25,7 +26,13 @@ def test_run_writes_run_directory(tmp_path, capsys):
     assert set(summary) >= SUMMARY_KEYS
     assert summary["fell"] is False and summary["steps"] > 20
     assert set(summary["touchdowns"][0]) >= TOUCHDOWN_KEYS
-    assert any(td["adjusted"] for td in summary["touchdowns"])
+    # Adjusted means moved by the planner beyond the tolerance: the pushed steps (8, 16)
+    # and at most the step after each, not every step of the multibody walk.
+    adjusted = [i for i, td in enumerate(summary["touchdowns"]) if td["adjusted"]]
+    assert {8, 16} <= set(adjusted) <= {8, 9, 16, 17}, adjusted
+    assert all(td["landing_error_m"] < 0.03 for td in summary["touchdowns"])
+    regions = json.loads((out / "regions.json").read_text())
+    assert {8, 16} <= {r["step_index"] for r in regions}
     for name in ("timeseries.csv", "scenario.yaml", "footsteps.png", "timeseries.png"):
         assert (out / name).stat().st_size > 0
     header = (out / "timeseries.csv").read_text().splitlines()[0]
@@ -120,3 +127,28 @@ def test_list_and_plot(tmp_path, capsys):
     assert main(["plot", str(out)]) == 0
     assert (out / "footsteps.png").exists()
     assert main(["plot", str(tmp_path / "missing")]) == 2
+
+
+@pytest.mark.parametrize(
+    "factor, text", [(120.4, "120x"), (2.44, "2.4x"), (0.35, "0.35x"), (0.004, "0.00x")]
+)
+def test_realtime_factor_is_printed_right(factor, text):
+    assert format_realtime(factor) == text
+
+
+def test_view_with_a_display_that_cannot_open_is_exit_2(monkeypatch, capsys):
+    monkeypatch.setenv("DISPLAY", ":99")  # no X server there
+    assert main(["view", "walk"]) == 2
+    err = capsys.readouterr().err
+    assert "cannot open a window" in err and "--video" in err
+
+
+def test_plot_refuses_a_damaged_run_directory(tmp_path, capsys):
+    out = tmp_path / "r"
+    assert main(["run", "turn", "--out", str(out), "--no-plots", "--set", "duration_s=3"]) == 0
+    (out / "summary.json").write_text("{ not json")
+    assert main(["plot", str(out)]) == 2
+    assert "summary.json: damaged" in capsys.readouterr().err
+    (out / "summary.json").write_text('{"scenario": "x", "touchdowns": [{"t": 1.0}]}')
+    assert main(["plot", str(out)]) == 2
+    assert "damaged" in capsys.readouterr().err

@@ -60,10 +60,9 @@ def run_ray(
     """``fn(*task)`` for each task as Ray tasks: on a local Ray with ``jobs`` CPUs, or on
     the cluster at ``address`` (``ray://HOST:10001`` or ``HOST:6379``; ``auto`` for the one
     this machine belongs to), whose workers must have ``mpc`` installed."""
-    try:
-        import ray
-    except ImportError:
-        raise ConfigError(f"Ray is not installed; {RAY_HINT}", source="--engine ray") from None
+    check_engine("ray", address)
+    import ray
+
     started = not ray.is_initialized()
     if started:
         try:
@@ -99,6 +98,19 @@ def run_ray(
             ray.shutdown()
 
 
+def check_engine(engine: str, address: str | None = None) -> None:
+    """Raise :class:`ConfigError` now, before any work, if ``engine`` cannot run here."""
+    if engine not in ENGINES:
+        raise ConfigError(f"must be one of {', '.join(ENGINES)}, got {engine!r}", source="--engine")
+    if address and engine != "ray":
+        raise ConfigError("is for --engine ray only", source="--address")
+    if engine == "ray":
+        try:
+            import ray  # noqa: F401
+        except ImportError:
+            raise ConfigError(f"Ray is not installed; {RAY_HINT}", source="--engine ray") from None
+
+
 def run_tasks(
     fn: Callable[..., Any],
     tasks: Sequence[tuple],
@@ -107,10 +119,7 @@ def run_tasks(
     address: str | None = None,
 ) -> Iterator[tuple[int, Any]]:
     """Run ``fn(*task)`` for every task on ``engine``; ``(index, result)`` as they finish."""
-    if engine == "local":
-        if address:
-            raise ConfigError("is for --engine ray only", source="--address")
-        return run_local(fn, tasks, jobs)
+    check_engine(engine, address)
     if engine == "ray":
         return run_ray(fn, tasks, jobs, address)
-    raise ConfigError(f"must be one of {', '.join(ENGINES)}, got {engine!r}", source="--engine")
+    return run_local(fn, tasks, jobs)

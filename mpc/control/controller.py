@@ -18,6 +18,7 @@ import numpy as np
 
 from mpc.config.schema import RobotConfig, Scenario
 from mpc.control.cop import reaching_cop, regulation_cop, sideways_correction_cop
+from mpc.control.state_guard import StateGuard
 from mpc.control.step_adjuster import StepChooser, StepRequest
 from mpc.control.timing import TimingRule, make_timing
 from mpc.geometry.frames import Vec2, rotate
@@ -138,8 +139,7 @@ class WalkingController:
         self._cp_unshifted: Vec2 = NAN2
         self._com_world: Vec2 = NAN2
         self._com_vel_world: Vec2 = NAN2
-        self._state_t: float | None = None  # time of the last CoM state [s]
-        self._last_state: tuple[float, ...] = ()  # the last measured CoM state
+        self._guard = StateGuard(self._w)
         robot = scenario.robot
         self._max_lean_m = (
             math.sqrt(robot.leg_length_m**2 - robot.com_height_m**2) - LEG_REACH_MARGIN_M
@@ -207,44 +207,22 @@ class WalkingController:
 
     def step(self, meas: Measurement) -> Command:
         """One control tick. Never raises on a bad measurement and never commands a
-        non-finite value: a lost CoM state is predicted with the LIPM from the last one
-        (at the start: at rest over the feet), and a command is checked before it leaves."""
-        meas = self._with_state(meas)
+        non-finite value: a lost CoM state is predicted (:mod:`mpc.control.state_guard`),
+        and a command is checked before it leaves."""
+        meas, resumed = self._guard.check(
+            meas, self._cop_applied, self._midpoint(), self._estimator.has_estimate
+        )
+        if resumed:
+            # Back from a gap: the sample's distance from the prediction is what the gap
+            # hid (a push, say), not a force acting now; start the estimate afresh
+            # instead of feeding it to the push observer.
+            self._estimator.reset()
+        self.status.blind_ticks = self._guard.blind_ticks
         cmd = self._tick(meas)
         cmd = self._finite_command(cmd)
         self._cop_applied = cmd.cop_world
         self.status.cop_cmd_world = cmd.cop_world
         return cmd
-
-    def _with_state(self, meas: Measurement) -> Measurement:
-        """``meas`` with a lost CoM state replaced by the model's prediction. Lost: not
-        finite, or a moving CoM exactly where it was last tick (a frozen sensor: a real
-        state never repeats to the last bit while the CoM moves)."""
-        vals = (*meas.cp_world, *meas.com_world, *meas.com_vel_world)
-        moving = meas.com_vel_world != (0.0, 0.0)
-        stale = moving and vals == self._last_state
-        self._last_state = vals
-        if not stale and all(math.isfinite(v) for v in vals):
-            self._state_t = meas.t_s
-            return meas
-        self.status.blind_ticks += 1
-        com, vel = self._com_world, self._com_vel_world
-        if self._state_t is None or not all(math.isfinite(v) for v in (*com, *vel)):
-            com, vel = self._midpoint(), (0.0, 0.0)  # at rest over the feet
-        else:
-            c, v = propagate_com(
-                np.array(com),
-                np.array(vel),
-                np.array(self._cop_applied),
-                self._w,
-                meas.t_s - self._state_t,
-            )
-            com, vel = (float(c[0]), float(c[1])), (float(v[0]), float(v[1]))
-        self._state_t = meas.t_s
-        cp = (com[0] + vel[0] / self._w, com[1] + vel[1] / self._w)
-        if self._estimator.has_estimate:
-            cp = NAN2  # the estimator carries its own estimate forward
-        return replace(meas, cp_world=cp, com_world=com, com_vel_world=vel)
 
     def _finite_command(self, cmd: Command) -> Command:
         """The command with any non-finite value replaced by a safe one (the stance foot's

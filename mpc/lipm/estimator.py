@@ -104,7 +104,9 @@ class CpTrajectoryEstimator:
         return self._t is not None
 
     def reset(self) -> None:
+        """Forget the estimate and the disturbance: the next sample starts afresh."""
         self._t = None
+        self._ax = self._ay = 0.0
 
     def propagate(self, t_s: float, cop_applied: Vec2) -> None:
         """Carry the estimate to ``t_s`` without a sample (e.g. to a CoP switch)."""

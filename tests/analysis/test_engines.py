@@ -53,9 +53,11 @@ def test_without_ray_the_error_says_how_to_install_it(monkeypatch):
 
     monkeypatch.setattr(builtins, "__import__", no_ray)
     with pytest.raises(ConfigError, match=r'pip install -e "\.\[ray\]"'):
-        list(run_tasks(square, [(1,)], engine="ray"))
+        run_tasks(square, [(1,)], engine="ray")
 
 
-def test_address_needs_the_ray_engine(capsys):
-    assert main([*SWEEP, "--address", "127.0.0.1:6379"]) == 2
+def test_address_needs_the_ray_engine(tmp_path, capsys):
+    out = tmp_path / "sw"
+    assert main([*SWEEP, "--address", "127.0.0.1:6379", "--out", str(out)]) == 2
     assert "--address" in capsys.readouterr().err
+    assert not out.exists()  # refused before the sweep folder was made
