@@ -6,9 +6,6 @@ import matplotlib
 
 matplotlib.use("Agg")  # files only; no display needed
 
-import contextlib
-import os
-import tempfile
 from pathlib import Path
 
 import matplotlib.pyplot as plt
@@ -23,18 +20,12 @@ DPI = 120
 
 
 def save_png(fig, path: Path) -> None:
-    """Save and close ``fig`` as a PNG at ``path``, through a temporary file and a rename
-    (a reader never sees half a file; an error leaves the old one)."""
-    path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".png", dir=path.parent)
-    os.close(fd)
+    """Save and close ``fig`` as a PNG at ``path``, atomically (a reader never sees half a
+    file; an error leaves the old one)."""
+    from mpc.run.outdir import write_atomically
+
     try:
-        fig.savefig(tmp, format="png")
-        os.replace(tmp, path)
-    except BaseException:
-        with contextlib.suppress(OSError):
-            os.unlink(tmp)
-        raise
+        write_atomically(Path(path), lambda tmp: fig.savefig(tmp, format="png"), ".png")
     finally:
         plt.close(fig)
 

@@ -16,6 +16,7 @@ import json
 import os
 import shutil
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
 
 from mpc.errors import OutputError
@@ -224,15 +225,22 @@ def point_latest(target: Path, link_name: str = LATEST_LINK) -> Path | None:
     return link
 
 
-def atomic_write_text(path: Path, text: str) -> None:
-    """Write ``path`` through a temporary file beside it and a rename."""
+def write_atomically(path: Path, write: Callable[[str], None], suffix: str = "") -> None:
+    """Write ``path`` by ``write(tmp)`` into a temporary file beside it, then a rename: a
+    reader never sees half a file, and an error leaves the old one (or none)."""
     path = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=suffix, dir=path.parent)
+    os.close(fd)
     try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
+        write(tmp)
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes it private
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):
             os.unlink(tmp)
         raise
+
+
+def atomic_write_text(path: Path, text: str) -> None:
+    """Write ``text`` to ``path`` atomically."""
+    write_atomically(path, lambda tmp: Path(tmp).write_text(text))
