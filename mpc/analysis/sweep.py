@@ -12,7 +12,7 @@ from __future__ import annotations
 import csv
 import io
 import json
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -70,7 +70,7 @@ def sweep_tasks(
 
 def run_sweep(
     scenario: Scenario,
-    angles_deg: list[float],
+    directions: int | Sequence[float],
     timings: list[str],
     phases: tuple[float, ...] = DEFAULT_PHASES,
     step: int = 8,
@@ -83,8 +83,13 @@ def run_sweep(
 ) -> list[SweepRecord]:
     """All trials of the sweep, the tasks on ``engine`` (``jobs`` workers; default: the
     machine's cores); results recorded in ``journal`` as they finish, and tasks it holds
-    already skipped. ``scan_step_mps``: grid of the upward push scan
+    already skipped. ``directions``: a count (evenly from 0 deg) or the push angles [deg,
+    walking frame]. ``scan_step_mps``: grid of the upward push scan
     (see :func:`max_survivable_push`)."""
+    if isinstance(directions, int):
+        angles_deg = evenly_spaced_deg(directions)
+    else:
+        angles_deg = [float(a) for a in directions]
     tasks = sweep_tasks(angles_deg, timings, phases, step)
     results: dict[TaskKey, float] = journal.done() if journal is not None else {}
     todo = [(key, trial) for key, trial in tasks if key not in results]
