@@ -105,3 +105,13 @@ def test_default_scan_grid_is_fine_on_the_multibody_robot():
     mujoco.simulator.backend = "mujoco"
     assert push_limit.default_scan_step_mps(mujoco) == push_limit.SCAN_STEP_MULTIBODY_MPS
     assert push_limit.default_scan_step_mps(BASE) == push_limit.SCAN_STEP_LIPM_MPS
+
+
+def test_run_sweep_takes_a_count_or_the_angles(monkeypatch):
+    import mpc.analysis.sweep as sweep_mod
+
+    monkeypatch.setattr(sweep_mod, "_task", lambda kind, *a: 2.0 if kind == "ceiling" else 1.0)
+    by_count = sweep_mod.run_sweep(BASE, 4, ["mechanical"], (0.5,), jobs=1)
+    assert [r.direction_deg for r in by_count] == [0.0, 90.0, 180.0, 270.0]
+    by_angles = sweep_mod.run_sweep(BASE, [10.0, -45.0], ["mechanical"], (0.5,), jobs=1)
+    assert [(r.direction_deg, r.ratio) for r in by_angles] == [(10.0, 0.5), (-45.0, 0.5)]
