@@ -176,6 +176,19 @@ class CommandChange:
         check_ranges(self)
 
 
+@dataclass(frozen=True)
+class CommandPoint:
+    """The velocity command in force from ``t_s`` on: the base command or a change
+    folded over it (unset fields keep their value); ``where`` names its fields."""
+
+    t_s: float  # [s]
+    speed_mps: float  # [m/s]
+    lateral_speed_mps: float  # [m/s]
+    yaw_rate_radps: float  # [rad/s]
+    swing_period_s: float  # [s]
+    where: str  # "gait" or "gait.commands[i]"
+
+
 @dataclass
 class GaitConfig:
     """The footstep pattern: a velocity command (with changes) or a path of waypoints."""
@@ -222,6 +235,29 @@ class GaitConfig:
             "waypoints",
             f"must be up to 1000 points [x, y] in metres, got {self.waypoints}",
         )
+
+    def command_timeline(self) -> list[CommandPoint]:
+        """The base command and each change folded over the one before, in time order."""
+        cur = CommandPoint(
+            0.0,
+            self.speed_mps,
+            self.lateral_speed_mps,
+            self.yaw_rate_radps,
+            self.swing_period_s,
+            "gait",
+        )
+        out = [cur]
+        for i, c in enumerate(self.commands):
+            cur = CommandPoint(
+                c.t_s,
+                cur.speed_mps if c.speed_mps is None else c.speed_mps,
+                cur.lateral_speed_mps if c.lateral_speed_mps is None else c.lateral_speed_mps,
+                cur.yaw_rate_radps if c.yaw_rate_radps is None else c.yaw_rate_radps,
+                cur.swing_period_s if c.swing_period_s is None else c.swing_period_s,
+                f"gait.commands[{i}]",
+            )
+            out.append(cur)
+        return out
 
 
 @dataclass
@@ -296,29 +332,18 @@ def nominal_liftoffs_s(gait: GaitConfig, count: int) -> list[tuple[float, float]
     """Lift-off time and swing period of the first ``count`` steps of the nominal gait
     (``[(t, T), ...]``), fewer if the command stops the robot for good (a waypoint path:
     as if it were never reached)."""
-    changes = [(0.0, gait.speed_mps, gait.lateral_speed_mps, gait.yaw_rate_radps,
-                gait.swing_period_s)]  # fmt: skip
-    for c in gait.commands:
-        last = changes[-1]
-        changes.append(
-            (
-                c.t_s,
-                last[1] if c.speed_mps is None else c.speed_mps,
-                last[2] if c.lateral_speed_mps is None else c.lateral_speed_mps,
-                last[3] if c.yaw_rate_radps is None else c.yaw_rate_radps,
-                last[4] if c.swing_period_s is None else c.swing_period_s,
-            )
-        )
+    changes = gait.command_timeline()
 
     def command(t: float) -> tuple[bool, float]:
-        cur = [c for c in changes if c[0] <= t][-1]
-        moving = any(abs(v) > 0.0 for v in cur[1:4]) or bool(gait.waypoints)
+        cur = [c for c in changes if c.t_s <= t][-1]
+        speeds = (cur.speed_mps, cur.lateral_speed_mps, cur.yaw_rate_radps)
+        moving = any(abs(v) > 0.0 for v in speeds) or bool(gait.waypoints)
         if gait.stop_s is not None and t >= gait.stop_s:
             moving = False
-        return moving, cur[4]
+        return moving, cur.swing_period_s
 
     def next_change(t: float) -> float | None:
-        later = [c[0] for c in changes if c[0] > t]
+        later = [c.t_s for c in changes if c.t_s > t]
         return later[0] if later else None
 
     out: list[tuple[float, float]] = []
@@ -591,24 +616,8 @@ class Scenario:
         """Every commanded nominal step must lie inside the reach region and swing limits."""
         robot, gait = self.robot, self.gait
         reach = robot.reach
-        cur: tuple[float, float, float, float, str] = (
-            gait.speed_mps,
-            gait.lateral_speed_mps,
-            gait.yaw_rate_radps,
-            gait.swing_period_s,
-            "gait",
-        )
-        speeds = [cur]
-        for i, c in enumerate(gait.commands):
-            cur = (
-                cur[0] if c.speed_mps is None else c.speed_mps,
-                cur[1] if c.lateral_speed_mps is None else c.lateral_speed_mps,
-                cur[2] if c.yaw_rate_radps is None else c.yaw_rate_radps,
-                cur[3] if c.swing_period_s is None else c.swing_period_s,
-                f"gait.commands[{i}]",
-            )
-            speeds.append(cur)
-        for speed, lateral, yaw_rate, period, where in speeds:
+        for point in gait.command_timeline():
+            period, where = point.swing_period_s, point.where
             _require(
                 robot.min_swing_s <= period <= robot.max_swing_s,
                 f"{where}.swing_period_s",
@@ -617,7 +626,7 @@ class Scenario:
                 f"{robot.max_swing_s}] s",
                 also=("robot.min_swing_s", "robot.max_swing_s"),
             )
-            stride = speed * period
+            stride = point.speed_mps * period
             _require(
                 -reach.backward_m <= stride <= reach.forward_m,
                 f"{where}.speed_mps",
@@ -625,7 +634,7 @@ class Scenario:
                 f"region [-{reach.backward_m}, {reach.forward_m}] m (robot.reach)",
                 also=("robot.reach", f"{where}.swing_period_s"),
             )
-            side = abs(lateral) * period
+            side = abs(point.lateral_speed_mps) * period
             lo, hi = gait.step_width_m - side, gait.step_width_m + side
             blamed = f"{where}.lateral_speed_mps" if side > 0.0 else "gait.step_width_m"
             _require(
@@ -637,7 +646,7 @@ class Scenario:
                 "(robot.reach)",
                 also=("gait.step_width_m", "robot.reach"),
             )
-            turn = abs(yaw_rate) * period
+            turn = abs(point.yaw_rate_radps) * period
             _require(
                 turn <= MAX_TURN_PER_STEP_RAD,
                 f"{where}.yaw_rate_radps",

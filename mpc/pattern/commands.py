@@ -55,23 +55,12 @@ class VelocitySchedule:
     """The gait's base velocity, its timed changes, and an optional stop time."""
 
     def __init__(self, gait: GaitConfig) -> None:
-        base = VelocityCommand(
-            gait.speed_mps, gait.lateral_speed_mps, gait.yaw_rate_radps, gait.swing_period_s
-        )
-        self._times = [0.0]
-        self._commands = [base]
-        cur = base
-        for change in gait.commands:
-            cur = VelocityCommand(
-                cur.speed_mps if change.speed_mps is None else change.speed_mps,
-                cur.lateral_speed_mps
-                if change.lateral_speed_mps is None
-                else change.lateral_speed_mps,
-                cur.yaw_rate_radps if change.yaw_rate_radps is None else change.yaw_rate_radps,
-                cur.swing_period_s if change.swing_period_s is None else change.swing_period_s,
-            )
-            self._times.append(change.t_s)
-            self._commands.append(cur)
+        timeline = gait.command_timeline()
+        self._times = [p.t_s for p in timeline]
+        self._commands = [
+            VelocityCommand(p.speed_mps, p.lateral_speed_mps, p.yaw_rate_radps, p.swing_period_s)
+            for p in timeline
+        ]
         self._stop_s = gait.stop_s
 
     def command(self, t_s: float, body: BodyPose) -> VelocityCommand:
