@@ -21,7 +21,7 @@ from mpc.control.cop import reaching_cop, regulation_cop, sideways_correction_co
 from mpc.control.state_guard import StateGuard
 from mpc.control.step_adjuster import StepChooser, StepRequest
 from mpc.control.timing import TimingRule, make_timing
-from mpc.geometry.frames import Vec2, rotate
+from mpc.geometry.frames import NAN2, Vec2, rotate
 from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
 from mpc.geometry.regions import clip_to_foot, clip_to_reach, support_polygon_world
 from mpc.geometry.swing_reach import SwingReach
@@ -34,7 +34,6 @@ from mpc.pattern.footstep import FootSide, Footstep, other_side, side_sign
 from mpc.pattern.planner import FootstepPlanner, PlannedStep
 from mpc.sim.backend import Command, Measurement, TouchdownEvent
 
-NAN2: Vec2 = (math.nan, math.nan)
 # Region snapshots kept per run (one per disturbed step, for logs and figure 8).
 MAX_REGION_SNAPSHOTS = 20
 # A detected push is assumed to last this long from when it was seen (for its part that

@@ -14,11 +14,9 @@ from dataclasses import replace
 
 import numpy as np
 
-from mpc.geometry.frames import Vec2
+from mpc.geometry.frames import NAN2, Vec2
 from mpc.lipm.model import propagate_com
 from mpc.sim.backend import Measurement
-
-NAN2: Vec2 = (math.nan, math.nan)
 
 
 def _finite(values) -> bool:

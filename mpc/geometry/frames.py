@@ -10,6 +10,8 @@ from __future__ import annotations
 import math
 
 Vec2 = tuple[float, float]
+# A quantity that does not exist (no threshold while standing) or was not measured.
+NAN2: Vec2 = (math.nan, math.nan)
 
 
 def rotate(v: Vec2, angle_rad: float) -> Vec2:
@@ -33,3 +35,8 @@ def to_frame(p_world: Vec2, origin_world: Vec2, heading_rad: float) -> Vec2:
 def wrap_angle(angle_rad: float) -> float:
     """Wrap an angle to [-pi, pi)."""
     return (angle_rad + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def circular_mean(angles_rad: list[float]) -> float:
+    """Mean direction of headings [rad] (no jump at +-pi)."""
+    return math.atan2(sum(math.sin(a) for a in angles_rad), sum(math.cos(a) for a in angles_rad))

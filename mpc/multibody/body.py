@@ -184,9 +184,7 @@ def _straightest(m: mujoco.MjModel, knee_joint: str) -> float:
 
 def check_pair_reach(reach: ReachConfig, radius_m: float, model: str) -> None:
     """Every corner of the pair's reach box must be a step its legs can make."""
-    ahead = max(reach.forward_m, reach.backward_m)
-    side = max(abs(reach.lateral_min_m), abs(reach.lateral_max_m))
-    corner = math.hypot(ahead, side)
+    corner = reach.farthest_m()
     if corner > radius_m:
         raise ConfigError(
             f"the reach box's farthest corner is {corner:.3f} m from the stance pair, beyond "

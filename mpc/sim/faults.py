@@ -9,15 +9,13 @@ derating); each backend applies those it can model (validation rejects the other
 
 from __future__ import annotations
 
-import math
 import random
 from dataclasses import dataclass, field, replace
 
 from mpc.config.schema import FaultConfig
-from mpc.geometry.frames import Vec2
+from mpc.geometry.frames import NAN2, Vec2
 from mpc.sim.backend import Measurement
 
-NAN2: Vec2 = (math.nan, math.nan)
 # Separates the fault noise's random stream from the simulator's own noise. [-]
 FAULT_SEED_SALT = 0x5F3759DF
 

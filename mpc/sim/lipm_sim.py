@@ -21,7 +21,7 @@ import random
 from collections import deque
 
 from mpc.config.schema import RobotConfig, SimulatorConfig
-from mpc.geometry.frames import Vec2
+from mpc.geometry.frames import Vec2, circular_mean
 from mpc.geometry.keepout import KeepOut
 from mpc.geometry.polygon import polygon_union_hull
 from mpc.geometry.regions import clip_to_foot, clip_to_reach, support_polygon_world
@@ -142,10 +142,7 @@ class LipmSimulator(SimulatorBackend):
         ox, oy = self._plant.com_offset_base_m
         if ox == 0.0 and oy == 0.0:
             return (0.0, 0.0)
-        h = math.atan2(
-            sum(math.sin(f.heading_rad) for f in self._feet.values()),
-            sum(math.cos(f.heading_rad) for f in self._feet.values()),
-        )
+        h = circular_mean([f.heading_rad for f in self._feet.values()])
         c, s = math.cos(h), math.sin(h)
         return (-(c * ox - s * oy), -(s * ox + c * oy))
 

@@ -28,7 +28,7 @@ import numpy as np
 
 from mpc.config.schema import RobotConfig, SimulatorConfig
 from mpc.errors import SolverError
-from mpc.geometry.frames import Vec2, wrap_angle
+from mpc.geometry.frames import Vec2, circular_mean, wrap_angle
 from mpc.geometry.polygon import polygon_union_hull
 from mpc.geometry.regions import clip_to_reach, foot_polygon_world
 from mpc.lipm.model import omega
@@ -516,8 +516,3 @@ def _mismatch_plant(m: mujoco.MjModel, plant: PlantFaults, layout: LegLayout) ->
         m.body_ipos[base, 1] += oy * total / float(m.body_mass[base])
     d = mujoco.MjData(m)
     mujoco.mj_setConst(m, d)
-
-
-def circular_mean(angles_rad: list[float]) -> float:
-    """Mean direction of headings [rad] (no jump at +-pi)."""
-    return math.atan2(sum(math.sin(a) for a in angles_rad), sum(math.cos(a) for a in angles_rad))
