@@ -36,3 +36,9 @@ def assert_walks_steadily(
     assert result.extra["simulator_warnings"] == {}
     assert result.extra["wbc_failures"] == 0
     return result
+
+
+def speed_between(result: RunResult, t0: float, t1: float) -> float:
+    """Forward speed over the touchdowns between ``t0`` and ``t1`` [m/s]."""
+    tds = [td for td in result.touchdowns if t0 <= td.t <= t1]
+    return (tds[-1].actual_xy[0] - tds[0].actual_xy[0]) / (tds[-1].t - tds[0].t)

@@ -25,7 +25,7 @@ from typing import Any, Literal, Union, get_args, get_origin, get_type_hints
 import yaml
 
 from mpc.config.schema import Scenario
-from mpc.config.yaml_io import load_yaml
+from mpc.config.yaml_io import load_yaml, read_yaml_file
 from mpc.errors import ConfigError, ScenarioNotFoundError
 
 SCENARIO_SUFFIX = ".yaml"
@@ -94,20 +94,29 @@ def load_scenario(
     for item in overrides or []:
         rank += 1
         apply_override(raw, item, origins, rank)
+    _resolve_model_path(raw, origins)
     return scenario_from_dict(raw, source=str(path), origins=origins)
+
+
+def _resolve_model_path(raw: dict[str, Any], origins: dict[FieldPath, Origin]) -> None:
+    """A relative robot description path in a scenario file is relative to that file
+    (given with ``--set``, to the working directory)."""
+    sim = raw.get("simulator")
+    model = sim.get("model") if isinstance(sim, dict) else None
+    if not isinstance(model, str) or Path(model).suffix not in (".yaml", ".yml"):
+        return
+    origin = _origin_of(("simulator", "model"), origins)
+    if origin is None or Path(model).is_absolute() or not Path(origin.source).is_file():
+        return
+    beside = Path(origin.source).parent / model
+    if beside.is_file():
+        sim["model"] = str(beside.resolve())
 
 
 def _read_raw(path: Path) -> dict[str, Any]:
     """One file's top-level mapping, unmerged."""
     source = str(path)
-    try:
-        raw = load_yaml(path.read_text())
-    except (OSError, UnicodeDecodeError) as err:
-        raise ConfigError(f"cannot read file: {err}", source=source) from None
-    except yaml.YAMLError as err:
-        raise ConfigError(f"not valid YAML: {err}".replace("\n", " "), source=source) from None
-    except ConfigError as err:
-        raise err.with_context(source=source) from None
+    raw = read_yaml_file(path)
     if raw is None:
         raise ConfigError(
             "the file is empty; a scenario is a YAML mapping (write {} for every default)",
@@ -330,6 +339,8 @@ def _type_name(tp: Any) -> str:
         return " or ".join(_type_name(a) for a in get_args(tp))
     if origin is list:
         return f"a list of {_type_name(get_args(tp)[0])}"
+    if origin is dict:
+        return f"a mapping from names to {_type_name(get_args(tp)[1])} each"
     if tp is type(None):
         return "null"
     if dataclasses.is_dataclass(tp):
@@ -385,6 +396,14 @@ def build(tp: Any, value: Any, path: str) -> Any:
             except ConfigError:
                 continue
         raise fail
+    if origin is dict:
+        if not isinstance(value, dict):
+            raise fail
+        key_tp, item_tp = get_args(tp)
+        return {
+            build(key_tp, k, f"{path}.{k}"): build(item_tp, v, f"{path}.{k}")
+            for k, v in value.items()
+        }
     if origin is list:
         if not isinstance(value, list):
             raise fail

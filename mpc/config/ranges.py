@@ -105,6 +105,8 @@ def field_range(cls: type, name: str) -> Range | None:
 
 
 def _numbers(value: Any) -> list[float]:
+    if isinstance(value, dict):
+        return [x for v in value.values() for x in _numbers(v)]
     if isinstance(value, (list, tuple)):
         return [x for v in value for x in _numbers(v)]
     return [value] if isinstance(value, (int, float)) and not isinstance(value, bool) else []

@@ -18,6 +18,7 @@ from typing import Literal, get_args
 from mpc.config.ranges import REQUIRED, bounded, bounded_items, check_ranges
 from mpc.errors import ConfigError
 from mpc.geometry.swing_reach import DEFAULT_SWING_MAX_ACCEL_MPS2
+from mpc.robots.registry import description_path
 
 TimingMode = Literal["mechanical", "clock"]
 SimBackendName = Literal["lipm", "mujoco"]
@@ -31,8 +32,6 @@ TIMING_MODES: tuple[str, ...] = ("mechanical", "clock")
 STEP_CHOOSERS: tuple[str, ...] = ("mpc", "analytic")
 QP_SOLVERS: tuple[str, ...] = ("osqp", "daqp")
 SIM_BACKENDS: tuple[str, ...] = ("lipm", "mujoco")
-# Multibody robots in models/ the MuJoCo backend can run (their leg layouts: mpc/multibody/legs.py).
-ROBOT_MODELS: tuple[str, ...] = ("biped", "quadruped")
 
 # Control rates the patent allows: each tick the CP is measured (patent [0070]). [Hz]
 MIN_CONTROL_RATE_HZ = 100.0
@@ -440,6 +439,12 @@ class ControllerConfig:
     push_lookahead_s: float = bounded(0.05, 0.0, 1.0)  # a push is assumed to go on this long [s]
     step_chooser: StepChooserName = "mpc"  # footstep MPC, or the analytic chooser alone
     mpc: MpcConfig = field(default_factory=MpcConfig)
+    # Posture adjustment (patent [0098], claim 7): the upper body's CoM is asked to shift
+    # this many metres per metre of sideways CP error, toward where the CP must return
+    # (robots whose description maps the shift to arm and waist joints, e.g. g1); 0: off.
+    posture_adjustment_gain: float = bounded(0.0, 0.0, 20.0)
+    # The largest shift asked for [m]
+    posture_adjustment_max_m: float = bounded(0.1, 0.0, 0.5)
 
     def validate(self) -> None:
         check_ranges(self)
@@ -468,7 +473,8 @@ class SimulatorConfig:
     """Which simulator closes the loop, and its settings."""
 
     backend: SimBackendName = "lipm"
-    model: str = "biped"  # robot model in models/ (MuJoCo backend)
+    # MuJoCo backend: a registered robot (mpc/robots/NAME.yaml) or a robot description file
+    model: str = "biped"
     # LIPM: least physics rate, rounded up to a multiple of the control rate; MuJoCo: the
     # physics rate, the control period a whole number of its steps [Hz]
     physics_rate_hz: float = bounded(1000.0, MIN_PHYSICS_RATE_HZ, MAX_PHYSICS_RATE_HZ)
@@ -482,11 +488,10 @@ class SimulatorConfig:
             "backend",
             f"must be one of {', '.join(SIM_BACKENDS)}, got {self.backend!r}",
         )
-        _require(
-            self.model in ROBOT_MODELS,
-            "model",
-            f"must be one of {', '.join(ROBOT_MODELS)}, got {self.model!r}",
-        )
+        try:
+            description_path(self.model)
+        except ConfigError as err:
+            raise ConfigError(err.reason, field="model") from None
 
 
 FaultKind = Literal[

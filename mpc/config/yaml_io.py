@@ -9,6 +9,7 @@ last silently).
 from __future__ import annotations
 
 import re
+from pathlib import Path
 from typing import Any
 
 import yaml
@@ -69,3 +70,17 @@ ScenarioYamlLoader.add_constructor("tag:yaml.org,2002:int", ScenarioYamlLoader.c
 def load_yaml(text: str) -> Any:
     """Parse YAML text (raises ``yaml.YAMLError`` or :class:`ConfigError`)."""
     return yaml.load(text, Loader=ScenarioYamlLoader)
+
+
+def read_yaml_file(path: Path) -> Any:
+    """A YAML file's data; an unreadable file or bad YAML is a :class:`ConfigError`
+    naming the file."""
+    source = str(path)
+    try:
+        return load_yaml(path.read_text())
+    except (OSError, UnicodeDecodeError) as err:
+        raise ConfigError(f"cannot read file: {err}", source=source) from None
+    except yaml.YAMLError as err:
+        raise ConfigError(f"not valid YAML: {err}".replace("\n", " "), source=source) from None
+    except ConfigError as err:
+        raise err.with_context(source=source) from None

@@ -17,7 +17,12 @@ from enum import Enum
 import numpy as np
 
 from mpc.config.schema import RobotConfig, Scenario
-from mpc.control.cop import reaching_cop, regulation_cop, sideways_correction_cop
+from mpc.control.cop import (
+    posture_shift,
+    reaching_cop,
+    regulation_cop,
+    sideways_correction_cop,
+)
 from mpc.control.state_guard import StateGuard
 from mpc.control.step_adjuster import StepChooser, StepRequest
 from mpc.control.timing import TimingRule, make_timing
@@ -437,11 +442,24 @@ class WalkingController:
                 self._stance.heading_rad,
                 sideways_correction_cop(cp, self._p0, self._theta0, w, self._ctrl.cop_gain_1ps),
             )
+        ctrl = self._ctrl
+        shift = (
+            posture_shift(
+                cp,
+                self._p0,
+                self._theta0,
+                ctrl.posture_adjustment_gain,
+                ctrl.posture_adjustment_max_m,
+            )
+            if ctrl.posture_adjustment_gain > 0.0
+            else (0.0, 0.0)
+        )
         return Command(
             cop_world=cop_cmd,
             swing_target=target,
             touchdown=delay is not None,
             touchdown_in_s=delay or 0.0,
+            posture_shift_world=shift,
         )
 
     # -- helpers ----------------------------------------------------------------------

@@ -19,14 +19,31 @@ def sideways_correction_cop(
     business. With ``p = p_nom + n (1 + k / omega) e`` the sideways error ``e`` decays as
     ``e' = -k e``. The caller clips the result into the support polygon.
     """
-    dx, dy = threshold[0] - cop_nominal[0], threshold[1] - cop_nominal[1]
-    norm = math.hypot(dx, dy)
-    if norm == 0.0 or gain_1ps == 0.0:
+    err, (nx, ny) = sideways_error(cp, cop_nominal, threshold)
+    if gain_1ps == 0.0:
         return cop_nominal
-    nx, ny = -dy / norm, dx / norm
-    err = nx * (cp[0] - cop_nominal[0]) + ny * (cp[1] - cop_nominal[1])
     g = (1.0 + gain_1ps / w) * err
     return (cop_nominal[0] + g * nx, cop_nominal[1] + g * ny)
+
+
+def sideways_error(cp: Vec2, cop_nominal: Vec2, threshold: Vec2) -> tuple[float, Vec2]:
+    """The CP's distance to the left of the nominal ray from ``cop_nominal`` to
+    ``threshold`` [m], and the ray's left normal (world); ``(0, (0, 0))`` for no ray."""
+    dx, dy = threshold[0] - cop_nominal[0], threshold[1] - cop_nominal[1]
+    norm = math.hypot(dx, dy)
+    if norm == 0.0:
+        return 0.0, (0.0, 0.0)
+    nx, ny = -dy / norm, dx / norm
+    return nx * (cp[0] - cop_nominal[0]) + ny * (cp[1] - cop_nominal[1]), (nx, ny)
+
+
+def posture_shift(cp: Vec2, cop_nominal: Vec2, threshold: Vec2, gain: float, max_m: float) -> Vec2:
+    """Where the upper body's mass is asked to move (posture adjustment, patent [0098])
+    [m, world]: across the nominal CP ray, toward the side the CP must return to,
+    ``gain`` times the CP's sideways error, at most ``max_m`` long."""
+    err, (nx, ny) = sideways_error(cp, cop_nominal, threshold)
+    size = max(-max_m, min(max_m, -gain * err))
+    return (size * nx, size * ny)
 
 
 def regulation_cop(cp: Vec2, cp_target: Vec2, w: float, gain_1ps: float) -> Vec2:

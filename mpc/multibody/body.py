@@ -18,9 +18,9 @@ import numpy as np
 
 from mpc.config.schema import ReachConfig, RobotConfig, Scenario
 from mpc.errors import ConfigError
-from mpc.multibody.legs import BIPED, LegLayout, leg_layout
-from mpc.multibody.model import MultibodyRobot, model_path
-from mpc.pattern.footstep import Footstep
+from mpc.multibody.legs import LegLayout
+from mpc.multibody.stance import lowest_foot_z, standing_qpos
+from mpc.robots.robot import load_robot
 
 # Least time from a touchdown command to contact: the foot's descent from its hover height
 # (the controller compensates it as touchdown latency). [s]
@@ -56,13 +56,15 @@ class ModelBody:
 
 @functools.cache
 def model_body(model: str) -> ModelBody:
-    """The body of a shipped robot model (read once per process)."""
-    layout = leg_layout(model)
-    mb = MultibodyRobot(model_path(model))
+    """The body of a robot (a registered name or a description file; read once per
+    process)."""
+    robot = load_robot(model)
+    layout = robot.layout
+    mb = robot.multibody()
     m = mb.mj_model
     d = mujoco.MjData(m)
     mujoco.mj_forward(m, d)
-    straight = float(d.subtree_com[0][2] - _lowest_foot_z(m, d, layout))
+    straight = float(d.subtree_com[0][2] - lowest_foot_z(m, d, layout))
     d.qpos[:] = standing_qpos(m, None, None, layout)
     mujoco.mj_forward(m, d)
     if layout.sole_half_m is None:
@@ -192,40 +194,3 @@ def check_pair_reach(reach: ReachConfig, radius_m: float, model: str) -> None:
             "stance height); shrink forward_m/backward_m/lateral_*_m",
             field="robot.reach",
         )
-
-
-def _geom_bottom_z(m: mujoco.MjModel, d: mujoco.MjData, gid: int) -> float:
-    """Lowest point of a sphere or box geom [m, world]."""
-    size = m.geom_size[gid]
-    if m.geom_type[gid] == mujoco.mjtGeom.mjGEOM_SPHERE:
-        return float(d.geom_xpos[gid][2] - size[0])
-    rot = d.geom_xmat[gid].reshape(3, 3)
-    return float(d.geom_xpos[gid][2] - np.abs(rot[2]) @ size)
-
-
-def _lowest_foot_z(m: mujoco.MjModel, d: mujoco.MjData, layout: LegLayout) -> float:
-    return min(_geom_bottom_z(m, d, m.geom(f.geom).id) for f in layout.all_feet)
-
-
-def standing_qpos(
-    m: mujoco.MjModel,
-    left: Footstep | None,
-    right: Footstep | None,
-    layout: LegLayout = BIPED,
-) -> np.ndarray:
-    """The initial pose (the layout's joint angles), feet on the ground, the feet's
-    centre at the footsteps' centre if they are given."""
-    d = mujoco.MjData(m)
-    qpos = m.qpos0.copy()
-    for name, angle in layout.standing_joints_rad.items():
-        qpos[m.joint(name).qposadr[0]] = angle
-    d.qpos[:] = qpos
-    mujoco.mj_forward(m, d)
-    mid_feet_model = np.mean([d.site_xpos[m.site(f.site).id] for f in layout.all_feet], axis=0)
-    if left is not None and right is not None:
-        mid_feet = 0.5 * (np.array(left.pos_world) + np.array(right.pos_world))
-        heading = 0.5 * (left.heading_rad + right.heading_rad)
-        qpos[0:2] += mid_feet - mid_feet_model[:2]
-        qpos[3:7] = (math.cos(0.5 * heading), 0.0, 0.0, math.sin(0.5 * heading))
-    qpos[2] -= _lowest_foot_z(m, d, layout)
-    return qpos

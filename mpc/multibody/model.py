@@ -11,46 +11,31 @@ Joints are matched by name, never by index. The free joint's conventions differ
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import mujoco
 import numpy as np
 import pinocchio as pin
 
-from mpc.config.schema import ROBOT_MODELS
 from mpc.errors import MpcError
-
-# The repository's models/ directory (next to the package).
-MODELS_DIR = Path(__file__).resolve().parents[2] / "models"
-MODEL_NAMES = ROBOT_MODELS
-
-
-def model_path(name: str) -> Path:
-    """Path of a shipped robot model (``models/NAME.xml``)."""
-    if name not in MODEL_NAMES:
-        raise MpcError(f"unknown robot model {name!r}; available: {', '.join(MODEL_NAMES)}")
-    path = MODELS_DIR / f"{name}.xml"
-    if not path.is_file():
-        raise MpcError(f"robot model file {path} is missing (install from the repository)")
-    return path
 
 
 class MultibodyRobot:
-    """The MuJoCo and pinocchio models of one MJCF file and the maps between their states.
+    """The MuJoCo and pinocchio models of one robot and the maps between their states.
 
     Args:
-        path: MJCF file with one free joint (the floating base) and hinge joints.
+        mj_model: the MuJoCo model, one free joint (the floating base) and hinge joints.
+        pin_model: the pinocchio model of the same MJCF file (free-flyer root).
+        name: the robot's name, for messages.
     """
 
-    def __init__(self, path: str | Path) -> None:
-        self.path = Path(path)
-        self.mj_model = mujoco.MjModel.from_xml_path(str(self.path))
-        self.pin_model = pin.buildModelFromMJCF(str(self.path))
+    def __init__(self, mj_model: mujoco.MjModel, pin_model: pin.Model, name: str) -> None:
+        self.name = name
+        self.mj_model = mj_model
+        self.pin_model = pin_model
         self.pin_data = self.pin_model.createData()
         mj, pm = self.mj_model, self.pin_model
         free = [j for j in range(mj.njnt) if mj.jnt_type[j] == mujoco.mjtJoint.mjJNT_FREE]
         if len(free) != 1:
-            raise MpcError(f"{self.path}: expected one free joint, found {len(free)}")
+            raise MpcError(f"{name}: expected one free joint, found {len(free)}")
         self._free_qadr = int(mj.jnt_qposadr[free[0]])
         self._free_vadr = int(mj.jnt_dofadr[free[0]])
         self.joint_names: list[str] = []
@@ -58,13 +43,13 @@ class MultibodyRobot:
         for j in range(mj.njnt):
             if j == free[0]:
                 continue
-            name = mujoco.mj_id2name(mj, mujoco.mjtObj.mjOBJ_JOINT, j)
-            if not pm.existJointName(name):
-                raise MpcError(f"{self.path}: joint {name!r} is not in the pinocchio model")
-            pj = pm.joints[pm.getJointId(name)]
+            jname = mujoco.mj_id2name(mj, mujoco.mjtObj.mjOBJ_JOINT, j)
+            if not pm.existJointName(jname):
+                raise MpcError(f"{name}: joint {jname!r} is not in the pinocchio model")
+            pj = pm.joints[pm.getJointId(jname)]
             if pj.nq != 1 or pj.nv != 1:
-                raise MpcError(f"{self.path}: joint {name!r} is not a single hinge in pinocchio")
-            self.joint_names.append(name)
+                raise MpcError(f"{name}: joint {jname!r} is not a single hinge in pinocchio")
+            self.joint_names.append(jname)
             q_mj.append(int(mj.jnt_qposadr[j]))
             q_pin.append(pj.idx_q)
             v_mj.append(int(mj.jnt_dofadr[j]))
@@ -100,7 +85,7 @@ class MultibodyRobot:
         """World pose of a pinocchio frame (a MuJoCo body or site name) at ``q_pin``."""
         pm = self.pin_model
         if not pm.existFrame(frame):
-            raise MpcError(f"{self.path}: no frame {frame!r}")
+            raise MpcError(f"{self.name}: no frame {frame!r}")
         fid = pm.getFrameId(frame)
         pin.framesForwardKinematics(pm, self.pin_data, q_pin)
         return self.pin_data.oMf[fid]

@@ -58,6 +58,8 @@ class Command:
         touchdown: put the swing foot down at ``swing_target``, making contact
             ``touchdown_in_s`` from now (the backend adds at least its latency).
         liftoff: lift this foot now (from double support).
+        posture_shift_world: where the upper body's mass should move (posture adjustment,
+            patent [0098]) [m, world]; a backend without arms ignores it.
     """
 
     cop_world: Vec2
@@ -65,6 +67,7 @@ class Command:
     touchdown: bool = False
     touchdown_in_s: float = 0.0  # [s]
     liftoff: FootSide | None = None
+    posture_shift_world: Vec2 = (0.0, 0.0)
 
 
 @dataclass(frozen=True, slots=True)

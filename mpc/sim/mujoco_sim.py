@@ -1,13 +1,14 @@
-"""MuJoCo backend: a multibody robot (the biped, or the quadruped trotting on diagonal
-pairs) under whole-body control, behind the same interface as the LIPM simulator.
+"""MuJoCo backend: a multibody robot (any robot description: a biped on its soles, or a
+quadruped trotting on diagonal pairs) under whole-body control, behind the same interface
+as the LIPM simulator.
 
 The controller's plan (CoP, swing target, touchdown command) goes to a task-space
 inverse-dynamics QP (:mod:`mpc.wbc.tsid`) at ``wbc_rate_hz``; physics runs at the model's
 time step. What the controller measures comes from pinocchio on the joint state (CoM,
 its velocity, hence the CP), never from simulator internals. Touchdown is confirmed by
-the feet's touch sensors, and only once the foot was commanded down (or has swung for the
-maximum swing time). A fall: the base below ``FALL_HEIGHT_FRACTION`` of its initial
-height, or any geom but a foot touching the floor.
+the normal force of each foot's contacts, and only once the foot was commanded down (or
+has swung for the maximum swing time). A fall: the base below ``FALL_HEIGHT_FRACTION``
+of its initial height, or any geom but a foot touching the floor.
 
 Plant faults (:class:`~mpc.sim.faults.PlantFaults`) change the MuJoCo model only: the
 controller (state estimate, whole-body QP) keeps the pinocchio model of the same file,
@@ -27,16 +28,17 @@ import mujoco
 import numpy as np
 
 from mpc.config.schema import RobotConfig, SimulatorConfig
-from mpc.errors import SolverError
+from mpc.errors import ConfigError, SolverError
 from mpc.geometry.frames import Vec2, circular_mean, wrap_angle
 from mpc.geometry.polygon import polygon_union_hull
 from mpc.geometry.regions import clip_to_reach, foot_polygon_world
 from mpc.lipm.model import omega
-from mpc.multibody.body import standing_qpos
-from mpc.multibody.legs import LegLayout, leg_layout
-from mpc.multibody.model import MultibodyRobot, model_path
+from mpc.multibody.legs import LegLayout
+from mpc.multibody.stance import standing_qpos
 from mpc.multibody.state import com_state
 from mpc.pattern.footstep import FootSide, Footstep, other_side
+from mpc.robots.mjcf import FLOOR_GEOM, geom_label
+from mpc.robots.robot import load_robot
 from mpc.sim.backend import (
     NO_PUSH,
     Command,
@@ -49,9 +51,9 @@ from mpc.sim.backend import (
 )
 from mpc.sim.faults import PlantFaults
 from mpc.wbc.swing import SwingSettings, SwingTrajectory
-from mpc.wbc.tsid import Tsid, TsidTargets, wbc_gains
+from mpc.wbc.tsid import Tsid, TsidTargets
 
-# A foot bears weight when its touch sensor reads more than this. [N]
+# A foot bears weight when the normal force of its contacts exceeds this. [N]
 CONTACT_FORCE_N = 5.0
 # Fallen: base lower than this fraction of its initial height. [-]
 FALL_HEIGHT_FRACTION = 0.6
@@ -98,7 +100,8 @@ class MujocoSimulator(SimulatorBackend):
     ) -> None:
         self._robot = robot
         self._plant = plant = plant or PlantFaults()
-        self._layout = layout = leg_layout(sim.model)
+        described = load_robot(sim.model)
+        self._layout = layout = described.layout
         if layout.sole_half_m is None:
             patch = 2.0 * POINT_COP_HALF_M
             self._cop_patch = replace(robot, foot_length_m=patch, foot_width_m=patch)
@@ -108,7 +111,7 @@ class MujocoSimulator(SimulatorBackend):
                 foot_length_m=2.0 * layout.sole_half_m[0] - 2.0 * COP_MARGIN_M,
                 foot_width_m=2.0 * layout.sole_half_m[1] - 2.0 * COP_MARGIN_M,
             )
-        self._mb = MultibodyRobot(model_path(sim.model))
+        self._mb = described.multibody()
         m = self._mb.mj_model
         m.opt.timestep = 1.0 / sim.physics_rate_hz
         if plant.changes_model:
@@ -123,14 +126,18 @@ class MujocoSimulator(SimulatorBackend):
         self._noise = sim.cp_noise_std_m
         self._rng = random.Random(seed)
         self._site = {f.site: m.site(f.site).id for f in layout.all_feet}
-        self._touch = {f.site: m.sensor(f.touch_sensor).adr[0] for f in layout.all_feet}
+        # Which foot each contact geom belongs to (touchdown: the foot's normal force).
+        self._geom_foot = {g: f.site for f in layout.all_feet for g in f.geoms}
         self._vel6 = np.zeros(6)
+        self._force6 = np.zeros(6)
         self._swing_settings = SwingSettings(max_accel_mps2=robot.swing_max_accel_mps2)
         self._torso = m.body(layout.pushed_body).id
+        self._base = m.body(layout.base_frame).id
         pm = self._mb.pin_model
-        self._act = np.array([m.actuator(pm.names[j]).id for j in range(2, pm.njoints)])
-        self._foot_geoms = {m.geom(f.geom).id for f in layout.all_feet}
-        self._floor = m.geom("floor").id
+        joints = [pm.names[j] for j in range(2, pm.njoints)]
+        self._act = _actuators(m, joints)
+        self._foot_geoms = layout.foot_geoms
+        self._floor = m.geom(FLOOR_GEOM).id
         self._kinematics_t = math.nan  # time of the state the kinematics were computed for
         self._place(left, right)
         tau_max = np.array([m.actuator_ctrlrange[a, 1] for a in self._act])
@@ -142,8 +149,17 @@ class MujocoSimulator(SimulatorBackend):
             layout.base_frame,
             q0,
             tau_max,
-            gains=wbc_gains(sim.model),
+            gains=described.gains,
+            posture_weights=described.posture_weights(joints),
+            joint_damping=(
+                np.array([m.dof_damping[m.joint(j).dofadr[0]] for j in joints])
+                if described.description.compensate_joint_damping
+                else None
+            ),
         )
+        # Posture adjustment: joint offsets per metre of upper-body shift to the left.
+        self._posture_rad_per_m = described.posture_adjustment(joints)
+        self._posture_shift: Vec2 = (0.0, 0.0)
         self._base_z0 = float(self._d.qpos[2])
         self._feet: dict[FootSide, Footstep] = {"left": left, "right": right}
         # Weight-bearing per model foot (a group's feet may land at different ticks).
@@ -296,6 +312,7 @@ class MujocoSimulator(SimulatorBackend):
                 swing.touch_down(t, delay)
             self._commanded = True
         self._cop = self._clip_cop(command.cop_world)
+        self._posture_shift = command.posture_shift_world
         for _ in range(self._n_sub):
             if self._swings:
                 elapsed = float(d.time) - self._liftoff_t
@@ -408,6 +425,10 @@ class MujocoSimulator(SimulatorBackend):
                 targets.swing_pos[name], targets.swing_vel[name] = p, vel
                 targets.swing_acc[name] = acc
                 targets.swing_yaw_rad[name] = heading
+        if self._posture_rad_per_m.any():
+            rot = self._d.xmat[self._base].reshape(3, 3)
+            left = rot[0, 1] * self._posture_shift[0] + rot[1, 1] * self._posture_shift[1]
+            self._wbc.posture.offset_rad[:] = self._posture_rad_per_m * left
         try:
             res = self._wbc.solve(q, v, targets)
             self._tau = res.tau
@@ -444,8 +465,8 @@ class MujocoSimulator(SimulatorBackend):
         side = self._swing_side
         if not self._swings or side is None or not self._commanded:
             return None
-        for name in self._swings:
-            if self._d.sensordata[self._touch[name]] >= CONTACT_FORCE_N:
+        for name, force in self._foot_forces_n().items():
+            if force >= CONTACT_FORCE_N:
                 self._in_contact[name] = True  # bears weight from now on
         if not self._stance(side):
             return None
@@ -475,6 +496,17 @@ class MujocoSimulator(SimulatorBackend):
             early_clipped=early,
         )
 
+    def _foot_forces_n(self) -> dict[str, float]:
+        """Normal force on each swinging model foot, summed over its contacts [N]."""
+        d = self._d
+        out = dict.fromkeys(self._swings, 0.0)
+        for i, (g1, g2) in enumerate(d.contact.geom[: d.ncon]):
+            foot = self._geom_foot.get(int(g1)) or self._geom_foot.get(int(g2))
+            if foot in out:
+                mujoco.mj_contactForce(self._m, d, i, self._force6)
+                out[foot] += float(self._force6[0])
+        return out
+
     def _check_fall(self) -> bool:
         d = self._d
         z = float(d.qpos[2])
@@ -491,8 +523,9 @@ class MujocoSimulator(SimulatorBackend):
             g1, g2 = int(con.geom1), int(con.geom2)
             other = g2 if g1 == self._floor else g1 if g2 == self._floor else None
             if other is not None and other not in self._foot_geoms:
-                name = mujoco.mj_id2name(self._m, mujoco.mjtObj.mjOBJ_GEOM, other)
-                self._record_fall(f"{name} touched the floor at t={d.time:.3f} s")
+                self._record_fall(
+                    f"{geom_label(self._m, other)} touched the floor at t={d.time:.3f} s"
+                )
                 return True
         if not np.all(np.isfinite(d.qpos)):
             self._record_fall(f"simulation diverged at t={d.time:.3f} s")
@@ -501,6 +534,23 @@ class MujocoSimulator(SimulatorBackend):
 
     def _advance_fallen(self) -> None:
         self._d.time += self._dt_ctrl
+
+
+def _actuators(m: mujoco.MjModel, joints: list[str]) -> np.ndarray:
+    """The actuator of each joint, in ``joints``' order (the robot loader made them
+    torque motors)."""
+    by_joint = {
+        int(m.actuator_trnid[a, 0]): a
+        for a in range(m.nu)
+        if m.actuator_trntype[a] == mujoco.mjtTrn.mjTRN_JOINT
+    }
+    out = []
+    for name in joints:
+        jid = m.joint(name).id
+        if jid not in by_joint:
+            raise ConfigError(f"joint {name!r} has no actuator in the model", field="model.file")
+        out.append(by_joint[jid])
+    return np.array(out)
 
 
 def _mismatch_plant(m: mujoco.MjModel, plant: PlantFaults, layout: LegLayout) -> None:

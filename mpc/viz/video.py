@@ -133,6 +133,11 @@ class VideoRecorder:
         com = data.subtree_com[0]
         self._cam.lookat[:] = (com[0], com[1], self._lookat_z_m)
         self._renderer.update_scene(data, self._cam, self._opt)
+        # Software rendering: shadows and reflections cost most of the frame time (about
+        # 16 fps with them, 100 fps without at 640x480; G1's meshes 4x slower still).
+        flags = self._renderer.scene.flags
+        flags[self._mj.mjtRndFlag.mjRND_SHADOW] = False
+        flags[self._mj.mjtRndFlag.mjRND_REFLECTION] = False
         draw_plan(self._renderer.scene, self._sim.controller)
         frame = blend_overlay(np.asarray(self._renderer.render()), self._legend, LEGEND_MARGIN_PX)
         self._writer.append_data(frame)

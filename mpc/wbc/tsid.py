@@ -22,7 +22,6 @@ every tick.
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -30,11 +29,18 @@ import pinocchio as pin
 from scipy import sparse
 
 from mpc.errors import SolverError
-from mpc.lipm.model import omega
 from mpc.multibody.model import MultibodyRobot
 from mpc.qp.solvers import OsqpSolver, QpSolver, make_solver
+from mpc.wbc.gains import TsidGains
+from mpc.wbc.tasks import (
+    LWA,
+    ComTask,
+    OrientationTask,
+    PostureTask,
+    SwingFootTask,
+    WbcTick,
+)
 
-LWA = pin.ReferenceFrame.LOCAL_WORLD_ALIGNED
 INF = 1e20
 # DAQP solves this dense ~40-variable QP several times faster than OSQP, which must
 # refactorise every tick (measured: benchmarks/realtime_factor.py --sim mujoco).
@@ -42,46 +48,6 @@ WBC_DEFAULT_SOLVER = "daqp"
 # OSQP takes over a solve DAQP fails (tolerance and iterations for that backup).
 BACKUP_EPS = 1e-4
 BACKUP_MAX_ITER = 2000
-
-
-@dataclass
-class TsidGains:
-    """Task gains [1/s^2 for kp, 1/s for kd] and weights [-]."""
-
-    com_kp: float = 100.0
-    com_kd: float = 20.0
-    torso_kp: float = 300.0
-    torso_kd: float = 35.0
-    swing_kp: float = 900.0
-    swing_kd: float = 60.0
-    posture_kp: float = 60.0
-    posture_kd: float = 12.0
-    contact_kd: float = 20.0  # stance sole velocity damping [1/s]
-    w_com: float = 10000.0
-    # Torso orientation: at 0.1 the torso swung after a push and the biped's mechanical
-    # timing fell backward from 0.75 m/s; at 1.0 every backward push to 0.95 m/s was
-    # survived (measured: docs/mujoco.md).
-    w_torso: float = 1.0
-    w_swing: float = 100.0
-    w_posture: float = 0.01
-    w_force: float = 1e-5
-    friction: float = 0.7  # pyramid coefficient (inside the model's 1.0) [-]
-    min_normal_n: float = 15.0  # least normal force per stance corner (keeps soles flat) [N]
-
-
-# Per robot model: the biped's gains are the defaults. A 16 kg quadruped on point feet
-# carries about 40-80 N per foot, so it asks less least normal force; its trunk is half
-# its mass and point feet give it no ankle torque, so its orientation weighs 100 (at 0.1
-# the trunk rolled and yawed up to 0.17 rad after a push and the trot never settled).
-MODEL_GAINS: dict[str, TsidGains] = {
-    "biped": TsidGains(),
-    "quadruped": TsidGains(min_normal_n=5.0, w_torso=100.0),
-}
-
-
-def wbc_gains(model: str) -> TsidGains:
-    """The whole-body gains tuned for a shipped robot model (defaults for others)."""
-    return MODEL_GAINS.get(model, TsidGains())
 
 
 @dataclass
@@ -106,11 +72,6 @@ class TsidResult:
     solve_time_s: float
 
 
-def _yaw_rotation(yaw: float) -> np.ndarray:
-    c, s = math.cos(yaw), math.sin(yaw)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-
-
 class Tsid:
     """The QP for one robot. ``feet``: foot frame names; ``sole_half``: half length and
     width of a flat sole [m], or None for point feet; ``torso``: frame whose orientation is
@@ -126,6 +87,8 @@ class Tsid:
         tau_max: np.ndarray,
         gains: TsidGains | None = None,
         solver: QpSolver | None = None,
+        posture_weights: np.ndarray | None = None,
+        joint_damping: np.ndarray | None = None,
     ) -> None:
         self.robot = robot
         self.g = gains or TsidGains()
@@ -160,9 +123,23 @@ class Tsid:
         self.relaxed_solves = 0  # solves without torque limits (torques clipped after)
         self._P_mask = np.triu(np.ones((self.n, self.n), dtype=bool))
         self.last_solve_s = 0.0
-        # Posture task: the joint accelerations, a constant selection of ``a``.
-        self._J_posture = np.zeros((self.na, self.nv))
-        self._J_posture[:, 6:] = np.eye(self.na)
+        weights = (
+            np.full(self.na, self.g.w_posture)
+            if posture_weights is None
+            else np.asarray(posture_weights, dtype=float)
+        )
+        # Passive joint damping the motors must overcome (pinocchio's model has none). [N m s]
+        self.joint_damping = None if joint_damping is None else np.asarray(joint_damping, float)
+        self.posture = PostureTask(self.q_posture, weights, self.nv, self.g)
+        self.tasks: list = [
+            ComTask(self.g),
+            OrientationTask(self.torso_id, self.g),
+            *(
+                SwingFootTask(name, fid, self.foot_dof, self.g)
+                for name, fid in zip(feet, self.foot_ids, strict=True)
+            ),
+            self.posture,
+        ]
 
     # -- layout ---------------------------------------------------------------------------
     def _build_constraint_layout(self) -> None:
@@ -205,37 +182,24 @@ class Tsid:
         pin.computeAllTerms(pm, data, q, v)
         M = np.triu(data.M) + np.triu(data.M, 1).T
         h = data.nle.copy()
+        if self.joint_damping is not None:
+            h[6:] += self.joint_damping * v[6:]
         Jcom = data.Jcom.copy()
         com, vcom = data.com[0].copy(), data.vcom[0].copy()
         pin.forwardKinematics(pm, data, q, v, np.zeros(nv))
         pin.updateFramePlacements(pm, data)
         pin.centerOfMass(pm, data, q, v, np.zeros(nv))
-        com_drift = data.acom[0].copy()
+        tick = WbcTick(pm, data, q, v, targets, com, vcom, data.acom[0].copy(), Jcom)
 
         H = np.zeros((self.n, self.n))
         c = np.zeros(self.n)
+        for task in self.tasks:
+            rows = task.rows(tick)
+            if rows is not None:
+                H[:nv, :nv] += rows.weight * rows.J.T @ rows.J
+                c[:nv] += rows.weight * rows.J.T @ (rows.drift - rows.acc_des)
 
-        def task(J, drift, acc_des, w):
-            # w |J a + drift - acc_des|^2 on the accelerations.
-            H[:nv, :nv] += w * J.T @ J
-            c[:nv] += w * J.T @ (drift - acc_des)
-
-        # CoM: horizontal from the LIPM with the commanded CoP, vertical to the height.
-        w0 = omega(targets.com_height_m)
-        acc_com = np.zeros(3)
-        acc_com[:2] = w0 * w0 * (com[:2] - targets.cop_world)
-        acc_com[2] = g.com_kp * (targets.com_height_m - com[2]) - g.com_kd * vcom[2]
-        task(Jcom, com_drift, acc_com, g.w_com)
-
-        # Torso upright at the wanted yaw.
-        J_t = pin.getFrameJacobian(pm, data, self.torso_id, LWA)
-        a_t = pin.getFrameClassicalAcceleration(pm, data, self.torso_id, LWA).angular
-        R = data.oMf[self.torso_id].rotation
-        err = pin.log3(_yaw_rotation(targets.torso_yaw_rad) @ R.T)
-        torso_rate = J_t[3:] @ v
-        task(J_t[3:], a_t, g.torso_kp * err - g.torso_kd * torso_rate, g.w_torso)
-
-        # Feet: contact rows for stance, tracking tasks for swing.
+        # Feet: contact rows for stance (swing feet are tasks, their forces zero).
         A = self._A_const.copy()
         lo = np.full(self.m, -INF)
         hi = np.full(self.m, INF)
@@ -243,8 +207,6 @@ class Tsid:
         nc, dof = self.nc, self.foot_dof
         for i, (name, fid) in enumerate(zip(self.feet, self.foot_ids, strict=True)):
             J = pin.getFrameJacobian(pm, data, fid, LWA)[:dof]
-            acc = pin.getFrameClassicalAcceleration(pm, data, fid, LWA)
-            drift = np.concatenate([acc.linear, acc.angular])[:dof]
             Rf = data.oMf[fid].rotation
             for k, corner in enumerate(self.corners_local):
                 rows_k = slice(3 * (nc * i + k), 3 * (nc * i + k) + 3)
@@ -253,31 +215,16 @@ class Tsid:
             fbox = slice(self.rows_fbox.start + 3 * nc * i, self.rows_fbox.start + 3 * nc * (i + 1))
             fric = slice(self.rows_fric.start + 4 * nc * i, self.rows_fric.start + 4 * nc * (i + 1))
             if targets.stance[name]:
+                acc = pin.getFrameClassicalAcceleration(pm, data, fid, LWA)
+                drift = np.concatenate([acc.linear, acc.angular])[:dof]
                 A[rows, :nv] = J
-                vel = J @ v
-                lo[rows] = hi[rows] = -g.contact_kd * vel - drift
+                lo[rows] = hi[rows] = -g.contact_kd * (J @ v) - drift
                 lo[fric], hi[fric] = -INF, 0.0
                 lo[fbox] = np.tile([-INF, -INF, g.min_normal_n], nc)
                 hi[fbox] = INF
             else:
                 lo[fbox] = hi[fbox] = 0.0
                 lo[fric], hi[fric] = -INF, INF
-                p_des = targets.swing_pos[name]
-                v_des = targets.swing_vel[name]
-                a_ff = targets.swing_acc[name]
-                pos = data.oMf[fid].translation
-                vel = J @ v
-                a_des = a_ff + g.swing_kp * (p_des - pos) + g.swing_kd * (v_des - vel[:3])
-                if dof == 6:  # a sole also holds its heading, flat
-                    e_rot = pin.log3(_yaw_rotation(targets.swing_yaw_rad[name]) @ Rf.T)
-                    a_ang = g.swing_kp * e_rot - g.swing_kd * vel[3:]
-                    a_des = np.concatenate([a_des, a_ang])
-                task(J, drift, a_des, g.w_swing)
-
-        # Posture of the joints.
-        dq = pin.difference(pm, q, self.q_posture)[6:]
-        acc_posture = g.posture_kp * dq - g.posture_kd * v[6:]
-        task(self._J_posture, np.zeros(self.na), acc_posture, g.w_posture)
         H[nv:, nv:] += g.w_force * np.eye(self.nf)
         H[:nv, :nv] += 1e-6 * np.eye(nv)
 

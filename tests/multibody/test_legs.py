@@ -2,32 +2,39 @@
 
 import math
 
+import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
 from mpc.errors import MpcError
-from mpc.multibody.legs import BIPED, QUADRUPED, ContactFoot, LegLayout, leg_layout
+from mpc.multibody.legs import ContactFoot, LegLayout
+from mpc.robots.robot import load_robot
+
+QUADRUPED = load_robot("quadruped").layout
 
 
-def test_shipped_layouts_validate():
-    for layout in (BIPED, QUADRUPED):
-        layout.validate()
-    assert not BIPED.point_feet and QUADRUPED.point_feet
+def test_registered_layouts_validate():
+    for name in ("biped", "quadruped", "g1", "spot"):
+        load_robot(name).layout.validate()
+    assert not load_robot("biped").layout.point_feet and QUADRUPED.point_feet
 
 
 def test_a_trot_pairs_diagonal_legs():
-    left = {f.site for f in QUADRUPED.feet["left"]}
-    right = {f.site for f in QUADRUPED.feet["right"]}
-    assert left == {"fl_foot", "rr_foot"} and right == {"fr_foot", "rl_foot"}
+    """Left: front-left and rear-right (offsets ahead-left and behind-right)."""
+    for name in ("quadruped", "spot"):
+        layout = load_robot(name).layout
+        (fl, rr), (fr, rl) = layout.feet["left"], layout.feet["right"]
+        signs = [tuple(np.sign(f.offset_foot)) for f in (fl, rr, fr, rl)]
+        assert signs == [(1, 1), (-1, -1), (1, -1), (-1, 1)]
 
 
 def test_offsets_must_average_to_zero():
     bad = LegLayout(
         model="x",
         feet={
-            "left": (ContactFoot("a", "a", "a", (0.1, 0.0)),),
-            "right": (ContactFoot("b", "b", "b"),),
+            "left": (ContactFoot("a", (1,), (0.1, 0.0)),),
+            "right": (ContactFoot("b", (2,)),),
         },
         sole_half_m=None,
         pushed_body="t",
@@ -36,11 +43,6 @@ def test_offsets_must_average_to_zero():
     )
     with pytest.raises(MpcError, match="average to zero"):
         bad.validate()
-
-
-def test_unknown_model_lists_the_layouts():
-    with pytest.raises(MpcError, match="available: biped, quadruped"):
-        leg_layout("hexapod")
 
 
 @given(

@@ -1,37 +1,35 @@
-"""The robot models: MuJoCo and pinocchio read the same file and agree."""
+"""The robot models: MuJoCo and pinocchio read the same file and agree, for every
+registered robot (our own two and the public G1 and Spot)."""
 
 import mujoco
 import numpy as np
 import pytest
 
-from mpc.errors import MpcError
-from mpc.multibody import MultibodyRobot, com_state, model_path
-from mpc.multibody.body import standing_qpos
-from mpc.multibody.legs import LAYOUTS, leg_layout
+from mpc.multibody import com_state
+from mpc.multibody.stance import standing_qpos
+from mpc.robots.registry import registered_robots
+from mpc.robots.robot import load_robot
 
 SEED = 7
 N_STATES = 20
-# Documented total masses (models/*.xml headers, docs/mujoco.md). [kg]
-TOTAL_MASS_KG = {"biped": 60.0, "quadruped": 16.0}
-JOINTS = {
-    "biped": [
-        f"{s}_{j}"
-        for s in ("l", "r")
-        for j in ("hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll")
-    ],
-    "quadruped": [
-        f"{leg}_{j}" for leg in ("fl", "fr", "rl", "rr") for j in ("hip_abd", "hip_pitch", "knee")
-    ],
-}
+# Documented total masses (models/*.xml headers, docs/robots.md; the public models' as
+# measured in ../shared/notes/public-robots.md). [kg]
+TOTAL_MASS_KG = {"biped": 60.0, "quadruped": 16.0, "g1": 33.34, "spot": 50.34}
+# Actuated joints (leg joints only for G1, which has 29 in all). [-]
+N_ACTUATED = {"biped": 12, "quadruped": 12, "g1": 29, "spot": 12}
 
 
-@pytest.fixture(scope="module", params=sorted(LAYOUTS))
+@pytest.fixture(scope="module", params=registered_robots())
 def robot(request):
-    return MultibodyRobot(model_path(request.param))
+    return load_robot(request.param).multibody()
 
 
 def model_name(robot) -> str:
-    return robot.path.stem
+    return robot.name
+
+
+def leg_layout(name: str):
+    return load_robot(name).layout
 
 
 def foot_sites(robot) -> list[str]:
@@ -52,21 +50,26 @@ def random_state(robot, rng):
     return qpos, qvel
 
 
-def test_model_has_the_required_structure(robot):
+def test_every_joint_is_driven_by_a_torque_motor(robot):
+    """The loader turned every actuator (a position servo in G1 and Spot) into a plain
+    torque motor with a symmetric limit: gain 1, no bias."""
     m = robot.mj_model
-    assert m.nu == 12 and len(robot.joint_names) == 12
-    for name in JOINTS[model_name(robot)]:
-        assert name in robot.joint_names
-        act = m.actuator(name)
-        assert act.ctrlrange[1] > 0  # torque-limited motor
-    touch = [f.touch_sensor for f in leg_layout(model_name(robot)).all_feet]
-    for sensor in ("imu_gyro", "imu_accel", "imu_quat", *touch):
-        assert m.sensor(sensor).id >= 0
+    assert m.nu == N_ACTUATED[model_name(robot)] == len(robot.joint_names)
+    for a in range(m.nu):
+        assert m.actuator_gaintype[a] == mujoco.mjtGain.mjGAIN_FIXED
+        assert m.actuator_gainprm[a, 0] == 1.0
+        assert m.actuator_biastype[a] == mujoco.mjtBias.mjBIAS_NONE
+        lo, hi = m.actuator_ctrlrange[a]
+        assert m.actuator_ctrllimited[a] and hi > 0 and lo == -hi
+    d = mujoco.MjData(m)
+    d.ctrl[:] = 0.5 * m.actuator_ctrlrange[:, 1]
+    mujoco.mj_forward(m, d)  # a torque motor's force is its control, whatever the pose
+    np.testing.assert_allclose(d.actuator_force, d.ctrl, atol=1e-12)
 
 
 def test_total_mass_agrees(robot):
     assert robot.total_mass_kg == pytest.approx(float(np.sum(robot.mj_model.body_mass)))
-    assert robot.total_mass_kg == pytest.approx(TOTAL_MASS_KG[model_name(robot)])
+    assert robot.total_mass_kg == pytest.approx(TOTAL_MASS_KG[model_name(robot)], abs=0.01)
 
 
 def forwarded_states(robot, seed):
@@ -88,7 +91,7 @@ def test_com_and_foot_frames_agree_at_random_states(robot):
         state = com_state(robot, qpos, qvel)
         np.testing.assert_allclose(state.pos_world, d.subtree_com[0], atol=1e-9)
         q = robot.pin_q(qpos)
-        for site in (*foot_sites(robot), "imu"):
+        for site in foot_sites(robot):
             pose = robot.frame_pose(q, site)
             sid = m.site(site).id
             np.testing.assert_allclose(pose.translation, d.site_xpos[sid], atol=1e-9)
@@ -135,9 +138,9 @@ def test_standing_pose_puts_every_foot_on_the_floor(robot):
     """The initial stance: each foot's lowest point on z = 0, none below it."""
     m, layout, d = standing(robot)
     for f in layout.all_feet:
-        gid = m.geom(f.geom).id
-        if m.geom_type[gid] == mujoco.mjtGeom.mjGEOM_SPHERE:
-            bottom = d.geom_xpos[gid][2] - m.geom_size[gid][0]
+        if layout.point_feet:  # the site is the sphere's centre
+            (gid,) = f.geoms
+            bottom = d.site_xpos[m.site(f.site).id][2] - m.geom_size[gid][0]
         else:
             bottom = d.site_xpos[m.site(f.site).id][2]  # the sole site is on its underside
         assert bottom == pytest.approx(0.0, abs=1e-9)
@@ -153,6 +156,12 @@ def test_leg_layout_offsets_match_the_standing_pose(robot):
             np.testing.assert_allclose(p - centre, f.offset_foot, atol=1e-9)
 
 
-def test_unknown_model_names_the_options():
-    with pytest.raises(MpcError, match="available: biped, quadruped"):
-        model_path("humanoid")
+def test_the_feet_are_where_the_contact_geoms_say():
+    """Independent of the loader's rule: G1's sole is the rectangle of its four corner
+    spheres (x -0.05..0.12, y +-0.025 inside, 5 mm radius, 3 cm below the ankle); our
+    biped's is its box's bottom face (0.22 x 0.10 m)."""
+    g1 = load_robot("g1")
+    assert g1.layout.sole_half_m == pytest.approx((0.085, 0.025))
+    assert g1.feet[0].pos_body_m == pytest.approx((0.035, 0.0, -0.035))
+    assert load_robot("biped").layout.sole_half_m == pytest.approx((0.11, 0.05))
+    assert load_robot("spot").layout.point_feet

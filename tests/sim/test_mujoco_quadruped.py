@@ -1,5 +1,5 @@
-"""The MuJoCo backend on the quadruped: the same planner and controller trot it, the
-diagonal leg pairs acting as the planner's two feet."""
+"""The MuJoCo backend on the quadrupeds (ours and Boston Dynamics Spot): the same planner
+and controller trot them, the diagonal leg pairs acting as the planner's two feet."""
 
 import dataclasses
 import math
@@ -8,35 +8,40 @@ import pytest
 
 from mpc.config.loader import load_scenario
 from mpc.run.runner import run_scenario
-from tests.helpers import assert_walks_steadily
+from tests.helpers import assert_walks_steadily, speed_between
 
-# The trunk stays within this band around its initial height while trotting. [m]
+# The trunk (Spot's body) stays within this band around its initial height. [m]
 TRUNK_BAND_M = 0.03
 
 
-def test_trots_30_steps_at_half_a_metre_per_second():
-    result = assert_walks_steadily(load_scenario("trot"), 30, 0.5, TRUNK_BAND_M)
+# Scenario prefix of each trotting robot: PREFIX (trot at 0.5 m/s), PREFIX_turn,
+# PREFIX_speed_change.
+TROTTERS = {"quadruped": "trot", "spot": "spot_trot"}
+TURN = {"quadruped": "trot_turn", "spot": "spot_turn"}
+SPEED_CHANGE = {"quadruped": "trot_speed_change", "spot": "spot_speed_change"}
+
+
+@pytest.mark.parametrize("robot", sorted(TROTTERS))
+def test_trots_30_steps_at_half_a_metre_per_second(robot):
+    result = assert_walks_steadily(load_scenario(TROTTERS[robot]), 30, 0.5, TRUNK_BAND_M)
     # Touchdown is CP-triggered: swing durations vary around the nominal period.
     swings = [td.swing_duration_s for td in result.touchdowns[2:-1]]
     assert max(swings) - min(swings) > 0.005
 
 
-def test_trot_turns_90_degrees():
-    result = run_scenario(load_scenario("trot_turn"))
+@pytest.mark.parametrize("robot", sorted(TURN))
+def test_trot_turns_90_degrees(robot):
+    result = run_scenario(load_scenario(TURN[robot]))
     assert not result.fell, result.fall_reason
     assert result.touchdowns[-1].heading_rad == pytest.approx(math.pi / 2, abs=0.1)
 
 
-def test_trot_changes_speed():
-    result = run_scenario(load_scenario("trot_speed_change"))
+@pytest.mark.parametrize("robot", sorted(SPEED_CHANGE))
+def test_trot_changes_speed(robot):
+    result = run_scenario(load_scenario(SPEED_CHANGE[robot]))
     assert not result.fell, result.fall_reason
-
-    def speed_between(t0: float, t1: float) -> float:
-        tds = [td for td in result.touchdowns if t0 <= td.t <= t1]
-        return (tds[-1].actual_xy[0] - tds[0].actual_xy[0]) / (tds[-1].t - tds[0].t)
-
-    assert speed_between(2.0, 4.0) == pytest.approx(0.3, rel=0.15)
-    assert speed_between(5.0, 7.0) == pytest.approx(0.6, rel=0.15)
+    assert speed_between(result, 2.0, 4.0) == pytest.approx(0.3, rel=0.15)
+    assert speed_between(result, 5.0, 7.0) == pytest.approx(0.6, rel=0.15)
 
 
 # 0.1 s pushes on the trunk in mid-swing, dv = F dt / m [m/s]: forward and both sides.
@@ -58,11 +63,10 @@ def test_pair_reach_comes_from_the_legs():
     (thigh and calf 0.20 m, knee at its straightest -0.4 rad, stance hip pitch 0.8 rad)."""
     from mpc.errors import ConfigError
     from mpc.multibody.body import check_pair_reach, model_robot, pair_reach_radius_m
-    from mpc.multibody.legs import QUADRUPED
-    from mpc.multibody.model import MultibodyRobot, model_path
+    from mpc.robots.robot import load_robot
 
-    m = MultibodyRobot(model_path("quadruped")).mj_model
-    radius = pair_reach_radius_m(m, QUADRUPED)
+    quadruped = load_robot("quadruped")
+    radius = pair_reach_radius_m(quadruped.mujoco_model(), quadruped.layout)
     thigh = calf = 0.20
     height = (thigh + calf) * math.cos(0.8)  # hip pitch a, knee -2a: both links at angle a
     length = math.sqrt(thigh**2 + calf**2 + 2 * thigh * calf * math.cos(0.4))

@@ -1,7 +1,8 @@
-"""Push sweeps on the multibody robots (marked slow: `pytest -m slow`, about 10 minutes
-for the biped and 9 for the quadruped on 2 cores): mechanical timing survives larger
-mid-swing pushes than clock timing. Asserted as the exact set of directions where it does
-not (none), so a new loss shows.
+"""Push sweeps on the multibody robots (marked slow: `pytest -m slow`; on 2 cores about 10
+minutes for the biped and 9 for the quadruped at mid-swing, about 20 each for G1 and Spot
+at three swing phases): mechanical timing survives larger pushes than clock timing.
+Asserted as the exact set of (direction, phase) cells where it does not, so a new loss
+shows (and a fixed one too).
 """
 
 import pytest
@@ -11,23 +12,29 @@ from mpc.config.loader import load_scenario
 
 pytestmark = pytest.mark.slow
 
-ROBOTS: dict[str, set[float]] = {
-    # scenario: directions [deg] where mechanical timing does not beat the clock
-    "walk": set(),
-    "trot": set(),
+MID_SWING = (0.5,)
+THREE_PHASES = (0.25, 0.5, 0.75)
+# scenario: (swing phases swept, the (direction [deg], phase) cells where mechanical
+# timing does not beat the clock)
+ROBOTS: dict[str, tuple[tuple[float, ...], set[tuple[float, float]]]] = {
+    "walk": (MID_SWING, set()),
+    "trot": (MID_SWING, set()),
+    "g1_walk": (THREE_PHASES, set()),
+    "spot_trot": (THREE_PHASES, set()),
 }
 
 
 @pytest.mark.parametrize("scenario", sorted(ROBOTS))
 def test_mechanical_beats_clock_in_every_direction(scenario, capsys):
+    phases, expected_losses = ROBOTS[scenario]
     base = load_scenario(scenario, ["simulator.backend=mujoco", "pushes=[]", "gait.stop_s=null"])
-    records = run_sweep(base, 8, ["mechanical", "clock"], phases=(0.5,), jobs=2)
-    limits: dict[float, dict[str, float]] = {}
+    records = run_sweep(base, 8, ["mechanical", "clock"], phases=phases, jobs=2)
+    limits: dict[tuple[float, float], dict[str, float]] = {}
     for r in records:
-        limits.setdefault(r.direction_deg, {})[r.timing] = r.max_dv_mps
+        limits.setdefault((r.direction_deg, r.phase), {})[r.timing] = r.max_dv_mps
     with capsys.disabled():
-        print(f"\n{scenario}, phase 0.5: direction_deg mechanical_dv_mps clock_dv_mps")
-        for d, by in sorted(limits.items()):
-            print(f"  {d:5.1f}  {by['mechanical']:5.2f}  {by['clock']:5.2f}")
-    losing = {d for d, by in limits.items() if not by["mechanical"] > by["clock"]}
-    assert losing == ROBOTS[scenario], limits
+        print(f"\n{scenario}: direction_deg phase mechanical_dv_mps clock_dv_mps")
+        for (d, ph), by in sorted(limits.items()):
+            print(f"  {d:5.1f}  {ph:4.2f}  {by['mechanical']:5.2f}  {by['clock']:5.2f}")
+    losing = {cell for cell, by in limits.items() if not by["mechanical"] > by["clock"]}
+    assert losing == expected_losses, limits

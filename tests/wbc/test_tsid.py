@@ -6,25 +6,28 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from mpc.multibody import MultibodyRobot, model_path
-from mpc.multibody.body import standing_qpos
-from mpc.multibody.legs import LAYOUTS
-from mpc.wbc.tsid import Tsid, TsidTargets, wbc_gains
+from mpc.multibody.stance import standing_qpos
+from mpc.robots.registry import registered_robots
+from mpc.robots.robot import load_robot
+from mpc.wbc.tsid import Tsid, TsidTargets
 
 # OSQP is approximate (eps 1e-5 on a problem scaled by masses of ~60 kg).
 DYNAMICS_TOL = 0.5  # [N or N m]
 FORCE_TOL_N = 0.05
 
 
-@pytest.fixture(scope="module", params=sorted(LAYOUTS))
+@pytest.fixture(scope="module", params=registered_robots())
 def setup(request):
-    layout = LAYOUTS[request.param]
-    robot = MultibodyRobot(model_path(layout.model))
+    described = load_robot(request.param)
+    layout = described.layout
+    robot = described.multibody()
     m = robot.mj_model
     qpos = standing_qpos(m, None, None, layout)
     q = robot.pin_q(qpos)
     pm = robot.pin_model
-    tau_max = np.array([m.actuator(pm.names[j]).ctrlrange[1] for j in range(2, pm.njoints)])
+    joints = [pm.names[j] for j in range(2, pm.njoints)]
+    by_joint = {int(m.actuator_trnid[a, 0]): a for a in range(m.nu)}
+    tau_max = np.array([m.actuator_ctrlrange[by_joint[m.joint(j).id], 1] for j in joints])
     feet = tuple(f.site for f in layout.all_feet)
     tsid = Tsid(
         robot,
@@ -33,7 +36,8 @@ def setup(request):
         layout.base_frame,
         q,
         tau_max,
-        gains=wbc_gains(layout.model),
+        gains=described.gains,
+        posture_weights=described.posture_weights(joints),
     )
     return robot, tsid, q, layout
 

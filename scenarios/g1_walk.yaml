@@ -1,0 +1,31 @@
+# Unitree G1 (MuJoCo Menagerie model from PyPI) starts from standing, walks at 0.4 m/s with
+# mechanically timed footsteps and stops. On MuJoCo its body (33.3 kg, CoM height, leg
+# length, soles) is read from the model, which the values below must match; with
+# --sim lipm the point-mass robot has the same body.
+description: Unitree G1 walks at 0.4 m/s from standing for 30+ steps, stops at 16 s
+duration_s: 18.0
+robot:
+  mass_kg: 33.34
+  com_height_m: 0.6552
+  leg_length_m: 0.7032
+  foot_length_m: 0.17
+  foot_width_m: 0.05
+  reach: {forward_m: 0.35, backward_m: 0.25, lateral_min_m: 0.14, lateral_max_m: 0.36}
+  min_swing_s: 0.25
+  max_swing_s: 0.7
+gait:
+  speed_mps: 0.4
+  step_width_m: 0.237
+  swing_period_s: 0.45
+  stop_s: 16.0
+  # The target CoP 3.5 cm ahead of the sole centre: with the CoP centred the G1 (heavy
+  # legs, CoM 2 cm behind its feet at the stance) lagged its pattern, 18 of 38 steps were
+  # moved > 3.5 cm back and it walked at 0.36 m/s; at 0.035 1 of 38, at 0.405 m/s
+  # (measured: mpc run g1_walk --set gait.cop_offset_forward_m=...).
+  cop_offset_forward_m: 0.035
+controller:
+  timing: mechanical
+  rate_hz: 333.0
+simulator:
+  backend: mujoco
+  model: g1

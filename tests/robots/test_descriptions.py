@@ -1,0 +1,131 @@
+"""Robot descriptions: the registered ones load and derive what they should from their
+models; a bad description is exit 2 naming its file and the field."""
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from mpc.cli import main
+from mpc.config.loader import load_scenario
+from mpc.errors import ConfigError
+from mpc.multibody.body import model_body
+from mpc.robots.registry import DESCRIPTION_DIR, registered_robots
+from mpc.robots.robot import load_robot
+
+
+def test_the_registered_robots():
+    assert set(registered_robots()) >= {"biped", "quadruped", "g1", "spot"}
+
+
+@pytest.mark.parametrize("name", ["biped", "quadruped", "g1", "spot"])
+def test_body_is_derived_from_the_model(name):
+    """Mass, CoM height and leg length come from the model; the leg is longer than the
+    stance's CoM height, and the planner's feet are the model's."""
+    body = model_body(name)
+    robot = load_robot(name)
+    assert body.mass_kg == pytest.approx(robot.multibody().total_mass_kg)
+    assert 0.0 < body.com_height_m < body.leg_length_m
+    if robot.layout.point_feet:
+        assert body.foot_length_m == body.foot_width_m == robot.description.virtual_foot_m
+        assert len(body.contact_points_m) == 2 and body.pair_reach_m > 0.0
+    else:
+        assert (body.foot_length_m, body.foot_width_m) == pytest.approx(
+            tuple(2 * h for h in robot.layout.sole_half_m)
+        )
+
+
+@pytest.mark.parametrize("scenario", ["walk", "trot", "g1_walk", "spot_trot"], ids=lambda s: s)
+def test_the_reach_region_holds_the_nominal_steps(scenario):
+    """Each robot's own scenario: the nominal step (stride, width) from the stance foot lies
+    inside its reach box, and the box inside what the legs can step (checked at load)."""
+    sc = load_scenario(scenario)
+    stride = sc.gait.speed_mps * sc.gait.swing_period_s
+    reach = sc.robot.reach
+    assert stride <= reach.forward_m
+    assert reach.lateral_min_m <= sc.gait.step_width_m <= reach.lateral_max_m
+    body = model_body(sc.simulator.model)
+    limit = body.pair_reach_m or 2 * math.sqrt(body.leg_length_m**2 - body.com_height_m**2)
+    assert reach.farthest_m() <= limit
+
+
+def write_description(tmp_path: Path, base: str, change) -> Path:
+    """A copy of a registered description with ``change`` applied to its data; its model
+    path made absolute so the copy still finds the file."""
+    data = yaml.safe_load((DESCRIPTION_DIR / f"{base}.yaml").read_text())
+    if not data["model"].get("package"):
+        data["model"]["file"] = str((DESCRIPTION_DIR / data["model"]["file"]).resolve())
+    change(data)
+    path = tmp_path / f"{base}_changed.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def wrong_foot_body(d):
+    d["feet"]["left"][0]["body"] = "left_foot_link"
+
+
+def missing_resource(d):
+    d["model"]["file"] = "mujoco/playground/assets/mujoco_menagerie/unitree_g1/g2.xml"
+
+
+def missing_package(d):
+    d["model"]["package"] = "no_such_robot_assets"
+
+
+def front_legs_only(d):
+    d["feet"]["left"] = d["feet"]["left"][:1]
+    d["feet"]["right"] = d["feet"]["right"][:1]
+
+
+def unknown_joint(d):
+    d["standing_pose_rad"]["left_knee"] = 0.5
+
+
+def unknown_field(d):
+    d["wbc"]["w_comm"] = 1.0
+
+
+CASES = [
+    ("g1", wrong_foot_body, "feet.left[0].body", "no body 'left_foot_link'"),
+    ("g1", missing_resource, "model.file", "no file"),
+    ("g1", missing_package, "model.package", "not installed"),
+    ("spot", front_legs_only, "feet", "belongs to no foot"),
+    ("g1", unknown_joint, "standing_pose_rad.left_knee", "no joint"),
+    ("biped", unknown_field, "wbc.w_comm", "unknown field"),
+]
+
+
+@pytest.mark.parametrize(
+    ("base", "change", "field", "reason"), CASES, ids=[c[1].__name__ for c in CASES]
+)
+def test_a_bad_description_names_its_file_and_field(tmp_path, base, change, field, reason):
+    path = write_description(tmp_path, base, change)
+    with pytest.raises(ConfigError) as err:
+        load_robot(str(path))
+    assert err.value.field == field and err.value.source == str(path)
+    assert reason in err.value.reason
+
+
+def test_the_command_line_exits_2_before_running(tmp_path, capsys):
+    path = write_description(tmp_path, "g1", wrong_foot_body)
+    args = ["run", "g1_walk", "--set", f"simulator.model={path}", "--out", str(tmp_path / "o")]
+    assert main(args) == 2
+    err = capsys.readouterr().err
+    assert str(path) in err and "feet.left[0].body" in err
+    assert not (tmp_path / "o").exists()
+
+
+def test_an_unknown_model_lists_the_robots():
+    with pytest.raises(ConfigError, match="biped, g1, quadruped, spot"):
+        load_scenario("walk", ["simulator.model=hexapod"])
+
+
+def test_a_copied_description_loads_the_same_robot(tmp_path):
+    """A description file of one's own (here a copy of G1's) is the same robot."""
+    path = write_description(tmp_path, "g1", lambda d: None)
+    mine, g1 = load_robot(str(path)), load_robot("g1")
+    assert mine.layout == g1.layout
+    np.testing.assert_array_equal(mine.mujoco_model().body_mass, g1.mujoco_model().body_mass)

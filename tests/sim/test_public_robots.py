@@ -1,0 +1,75 @@
+"""Public robots from PyPI model packages walk with the same planner, MPC, timing rule and
+whole-body controller: Unitree G1 (a humanoid; Spot trots in test_mujoco_quadruped.py)
+and Unitree Go1 from a description file of one's own."""
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from mpc.config.loader import load_scenario
+from mpc.run.runner import build_simulation, run_scenario, run_simulation
+from tests.helpers import assert_walks_steadily, speed_between
+
+# The base stays within this band around its initial height. [m]
+G1_PELVIS_BAND_M = 0.05
+GO1_TRUNK_BAND_M = 0.03
+DOCS_ROBOTS = Path(__file__).resolve().parents[2] / "docs" / "robots"
+
+
+def test_g1_walks_30_steps_at_0_4_metres_per_second():
+    sc = load_scenario("g1_walk", ["gait.stop_s=null", "duration_s=15.0"])
+    result = assert_walks_steadily(sc, 30, 0.4, G1_PELVIS_BAND_M)
+    swings = [td.swing_duration_s for td in result.touchdowns[2:-1]]
+    assert max(swings) - min(swings) > 0.005  # CP-triggered, not clock-timed
+
+
+def test_g1_turns_90_degrees():
+    result = run_scenario(load_scenario("g1_turn"))
+    assert not result.fell, result.fall_reason
+    assert result.touchdowns[-1].heading_rad == pytest.approx(math.pi / 2, abs=0.1)
+    assert result.extra["simulator_warnings"] == {} and result.extra["wbc_failures"] == 0
+
+
+def test_g1_changes_speed_stops_stands_and_walks_on():
+    result = run_scenario(load_scenario("g1_speed_change"))
+    assert not result.fell, result.fall_reason
+    assert speed_between(result, 5.0, 7.0) == pytest.approx(0.5, rel=0.15)
+    gaps = np.diff([td.t for td in result.touchdowns])
+    assert np.max(gaps) > 1.0  # stood still after the stop at 10 s
+    restart = int(np.argmax(gaps)) + 1
+    assert len(result.touchdowns) - restart >= 6  # and walked on
+
+
+def test_a_robot_of_ones_own_from_a_description_file():
+    """Unitree Go1 is no built-in: docs/robots/go1.yaml describes it and the scenario
+    beside it names the file (relative to the scenario)."""
+    sc = load_scenario(str(DOCS_ROBOTS / "go1_trot.yaml"), ["gait.stop_s=null"])
+    assert sc.simulator.model == str((DOCS_ROBOTS / "go1.yaml").resolve())
+    assert_walks_steadily(sc, 30, 0.4, GO1_TRUNK_BAND_M)
+
+
+def shoulder_roll_excursion(overrides: list[str]) -> float:
+    """Largest change of G1's left shoulder roll from its standing angle while the inward
+    push of g1_push is answered, up to 7 s [rad]."""
+    inward = (
+        "pushes=[{step: 10, phase: 0.5, direction: inward, magnitude_n: 80.0, duration_s: 0.1}]"
+    )
+    sim = build_simulation(load_scenario("g1_push", [inward, "duration_s=7.0", *overrides]))
+    m, d = sim.backend.model, sim.backend.data
+    adr = m.joint("left_shoulder_roll_joint").qposadr[0]
+    start = float(d.qpos[adr])
+    excursion = [0.0]
+    run_simulation(sim, observer=lambda t: excursion.append(abs(float(d.qpos[adr]) - start)))
+    assert not sim.backend.fell
+    return max(excursion)
+
+
+def test_posture_adjustment_moves_the_arms_on_a_lateral_push():
+    """Patent [0098], claim 7: with posture adjustment on, the arms swing toward where the
+    CP must return when the inward push comes; off, posture holds them."""
+    held = shoulder_roll_excursion([])
+    adjusted = shoulder_roll_excursion(["controller.posture_adjustment_gain=3"])
+    # Measured: 0.05 rad held (the arm swings a little with the body), 0.35 rad adjusted.
+    assert held < 0.1 < 0.25 < adjusted
