@@ -157,6 +157,10 @@ class RobotDescription:
     # only (as MuJoCo Playground's feet-only models; for legs whose collision meshes reach
     # the ground beside the foot sphere: a fall is then the base's height alone).
     floor_contact: FloorContact = "all"
+    # The commanded CoP stays this far inside a sole's edges: the CoP needs room to
+    # balance the swing leg's angular momentum, or the whole-body QP must give up the CoM
+    # (1.5 cm was tuned on the biped's 10 cm wide soles) [m]
+    cop_margin_m: float = bounded(0.015, 0.0, 0.1)
     # Point feet: side of the planner's small square foot (its CoP box) [m]
     virtual_foot_m: float = bounded(0.02, 0.001, 0.2)
 

@@ -57,8 +57,6 @@ from mpc.wbc.tsid import Tsid, TsidTargets
 CONTACT_FORCE_N = 5.0
 # Fallen: base lower than this fraction of its initial height. [-]
 FALL_HEIGHT_FRACTION = 0.6
-# The commanded CoP is kept this far inside a sole's edges. [m]
-COP_MARGIN_M = 0.015
 # Half size of the square a point foot's CoP may use around its centre. [m]
 POINT_COP_HALF_M = 0.005
 # Whole-body control rate (a divisor of the physics rate). [Hz]
@@ -108,8 +106,8 @@ class MujocoSimulator(SimulatorBackend):
         else:
             self._cop_patch = replace(
                 robot,
-                foot_length_m=2.0 * layout.sole_half_m[0] - 2.0 * COP_MARGIN_M,
-                foot_width_m=2.0 * layout.sole_half_m[1] - 2.0 * COP_MARGIN_M,
+                foot_length_m=2.0 * (layout.sole_half_m[0] - described.description.cop_margin_m),
+                foot_width_m=2.0 * (layout.sole_half_m[1] - described.description.cop_margin_m),
             )
         self._mb = described.multibody()
         m = self._mb.mj_model
@@ -385,9 +383,10 @@ class MujocoSimulator(SimulatorBackend):
         )
 
     def _clip_cop(self, cop: Vec2) -> Vec2:
-        """Into the hull of the weight-bearing feet: a sole kept ``COP_MARGIN_M`` inside its
-        edges (the CoP needs room to balance the angular momentum of the swing leg, or the
-        whole-body QP must give up the CoM), a point foot a small square around it."""
+        """Into the hull of the weight-bearing feet: a sole kept the description's
+        ``cop_margin_m`` inside its edges (the CoP needs room to balance the angular
+        momentum of the swing leg, or the whole-body QP must give up the CoM), a point
+        foot a small square around it."""
         d = self._d
         polys = []
         for f in self._layout.all_feet:

@@ -64,7 +64,7 @@ def write_description(tmp_path: Path, base: str, change) -> Path:
 
 
 def wrong_foot_body(d):
-    d["feet"]["left"][0]["body"] = "left_foot_link"
+    d["feet"]["left"][0]["body"] = "l_foot_link"
 
 
 def missing_resource(d):
@@ -81,7 +81,7 @@ def front_legs_only(d):
 
 
 def unknown_joint(d):
-    d["standing_pose_rad"]["left_knee"] = 0.5
+    d["standing_pose_rad"]["left_knee"] = 0.5  # the biped's is l_knee
 
 
 def unknown_field(d):
@@ -89,11 +89,11 @@ def unknown_field(d):
 
 
 CASES = [
-    ("g1", wrong_foot_body, "feet.left[0].body", "no body 'left_foot_link'"),
+    ("biped", wrong_foot_body, "feet.left[0].body", "no body 'l_foot_link'"),
     ("g1", missing_resource, "model.file", "no file"),
     ("g1", missing_package, "model.package", "not installed"),
     ("spot", front_legs_only, "feet", "belongs to no foot"),
-    ("g1", unknown_joint, "standing_pose_rad.left_knee", "no joint"),
+    ("biped", unknown_joint, "standing_pose_rad.left_knee", "no joint"),
     ("biped", unknown_field, "wbc.w_comm", "unknown field"),
 ]
 
@@ -110,8 +110,8 @@ def test_a_bad_description_names_its_file_and_field(tmp_path, base, change, fiel
 
 
 def test_the_command_line_exits_2_before_running(tmp_path, capsys):
-    path = write_description(tmp_path, "g1", wrong_foot_body)
-    args = ["run", "g1_walk", "--set", f"simulator.model={path}", "--out", str(tmp_path / "o")]
+    path = write_description(tmp_path, "biped", wrong_foot_body)
+    args = ["run", "walk", "--set", f"simulator.model={path}", "--out", str(tmp_path / "o")]
     assert main(args) == 2
     err = capsys.readouterr().err
     assert str(path) in err and "feet.left[0].body" in err

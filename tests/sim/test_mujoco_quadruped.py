@@ -31,14 +31,18 @@ def test_trots_30_steps_at_half_a_metre_per_second(robot):
 
 @pytest.mark.parametrize("robot", sorted(TURN))
 def test_trot_turns_90_degrees(robot):
-    result = run_scenario(load_scenario(TURN[robot]))
+    # The turn ends at 7 s; the run stops at 10 s, walking straight.
+    result = run_scenario(load_scenario(TURN[robot], ["duration_s=10.0", "gait.stop_s=null"]))
     assert not result.fell, result.fall_reason
     assert result.touchdowns[-1].heading_rad == pytest.approx(math.pi / 2, abs=0.1)
 
 
 @pytest.mark.parametrize("robot", sorted(SPEED_CHANGE))
 def test_trot_changes_speed(robot):
-    result = run_scenario(load_scenario(SPEED_CHANGE[robot]))
+    # Checked up to 7 s: the run stops at 8 s.
+    result = run_scenario(
+        load_scenario(SPEED_CHANGE[robot], ["duration_s=8.0", "gait.stop_s=null"])
+    )
     assert not result.fell, result.fall_reason
     assert speed_between(result, 2.0, 4.0) == pytest.approx(0.3, rel=0.15)
     assert speed_between(result, 5.0, 7.0) == pytest.approx(0.6, rel=0.15)

@@ -44,7 +44,15 @@ def test_stops_and_starts_again():
     assert len(times) - pause - 1 >= 6  # walked on after the stop
 
 
-@pytest.mark.parametrize("name", list_scenarios())
+# Scenarios run in full by their own tests (tests/sim/test_mujoco_quadruped.py,
+# test_public_robots.py), so not again here.
+RUN_ELSEWHERE = {
+    "trot", "trot_turn", "trot_speed_change", "g1_walk", "g1_turn", "g1_speed_change",
+    "spot_trot", "spot_turn", "spot_speed_change",
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("name", [n for n in list_scenarios() if n not in RUN_ELSEWHERE])
 def test_every_shipped_scenario_runs_without_nan_or_simulator_warnings(name):
     sc = load_scenario(name, MUJOCO)
     result = run_scenario(sc)

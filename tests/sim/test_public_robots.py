@@ -26,7 +26,8 @@ def test_g1_walks_30_steps_at_0_4_metres_per_second():
 
 
 def test_g1_turns_90_degrees():
-    result = run_scenario(load_scenario("g1_turn"))
+    # The turn ends at 7 s; the run stops at 10 s, walking straight.
+    result = run_scenario(load_scenario("g1_turn", ["duration_s=10.0", "gait.stop_s=null"]))
     assert not result.fell, result.fall_reason
     assert result.touchdowns[-1].heading_rad == pytest.approx(math.pi / 2, abs=0.1)
     assert result.extra["simulator_warnings"] == {} and result.extra["wbc_failures"] == 0
