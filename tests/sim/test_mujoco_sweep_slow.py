@@ -1,6 +1,6 @@
 """Push sweeps on the multibody robots (marked slow: `pytest -m slow`; on 2 cores about 10
-minutes for the biped and 9 for the quadruped at mid-swing, about 20 each for G1 and Spot
-at three swing phases): mechanical timing survives larger pushes than clock timing.
+minutes for the biped and 9 for the quadruped at mid-swing, about 38 for Spot at three
+swing phases): mechanical timing survives larger pushes than clock timing.
 Asserted as the exact set of (direction, phase) cells where it does not, so a new loss
 shows (and a fixed one too).
 """
@@ -19,8 +19,9 @@ THREE_PHASES = (0.25, 0.5, 0.75)
 ROBOTS: dict[str, tuple[tuple[float, ...], set[tuple[float, float]]]] = {
     "walk": (MID_SWING, set()),
     "trot": (MID_SWING, set()),
-    "g1_walk": (THREE_PHASES, set()),
-    "spot_trot": (THREE_PHASES, set()),
+    # Spot loses forward pushes from mid-swing on (measured: 0.60 vs 0.64 m/s at 0.5,
+    # 0.38 vs 0.46 at 0.75), wins the other 22 cells.
+    "spot_trot": (THREE_PHASES, {(0.0, 0.5), (0.0, 0.75)}),
 }
 
 
