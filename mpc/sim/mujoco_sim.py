@@ -133,7 +133,7 @@ class MujocoSimulator(SimulatorBackend):
         self._base = m.body(layout.base_frame).id
         pm = self._mb.pin_model
         joints = [pm.names[j] for j in range(2, pm.njoints)]
-        self._act = _actuators(m, joints)
+        self._act = joint_actuators(m, joints)
         self._foot_geoms = layout.foot_geoms
         self._floor = m.geom(FLOOR_GEOM).id
         self._kinematics_t = math.nan  # time of the state the kinematics were computed for
@@ -535,7 +535,7 @@ class MujocoSimulator(SimulatorBackend):
         self._d.time += self._dt_ctrl
 
 
-def _actuators(m: mujoco.MjModel, joints: list[str]) -> np.ndarray:
+def joint_actuators(m: mujoco.MjModel, joints: list[str]) -> np.ndarray:
     """The actuator of each joint, in ``joints``' order (the robot loader made them
     torque motors)."""
     by_joint = {

@@ -9,6 +9,7 @@ import pytest
 from mpc.multibody.stance import standing_qpos
 from mpc.robots.registry import registered_robots
 from mpc.robots.robot import load_robot
+from mpc.sim.mujoco_sim import joint_actuators
 from mpc.wbc.tsid import Tsid, TsidTargets
 
 # OSQP is approximate (eps 1e-5 on a problem scaled by masses of ~60 kg).
@@ -26,8 +27,7 @@ def setup(request):
     q = robot.pin_q(qpos)
     pm = robot.pin_model
     joints = [pm.names[j] for j in range(2, pm.njoints)]
-    by_joint = {int(m.actuator_trnid[a, 0]): a for a in range(m.nu)}
-    tau_max = np.array([m.actuator_ctrlrange[by_joint[m.joint(j).id], 1] for j in joints])
+    tau_max = m.actuator_ctrlrange[joint_actuators(m, joints), 1]
     feet = tuple(f.site for f in layout.all_feet)
     tsid = Tsid(
         robot,
