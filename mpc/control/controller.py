@@ -375,6 +375,8 @@ class WalkingController:
             swing_push = self._pushed and self._swing_side_push() != (0.0, 0.0)
             if self._mechanical and not self._planned_blocked and not swing_push:
                 keep = self._keep_planned(cp, cop)
+                if keep is not None and not self._swing_arrives(planned, elapsed, keep[1]):
+                    keep = None  # too soon for the foot: choose footstep and time instead
             if keep is not None and not chooser.every_tick:
                 threshold, target, adjusted, st.rule = keep[0], planned, False, Rule.CROSSING
             else:
@@ -491,6 +493,20 @@ class WalkingController:
         if foot.in_contact or foot.vel_world is None:
             return None
         return SwingReach(foot.pos_world, foot.vel_world, self._robot.swing_max_accel_mps2)
+
+    def _swing_arrives(self, planned: Footstep, elapsed_s: float, remaining_s: float) -> bool:
+        """Whether the swing foot can reach ``planned`` (within the crossing tolerance) by
+        contact after ``remaining_s`` [s]. A push along the walking direction keeps the CP
+        on its target trajectory but brings the crossing forward; a touchdown there before
+        the foot can arrive lands it short, the CP ahead again, and so on, step after
+        quicker step (measured on Spot pushed forward late in the swing)."""
+        reach = self._swing_reach
+        if reach is None:
+            return True
+        r = self._timing.clip_remaining(elapsed_s, remaining_s)
+        q = reach.clip(planned.pos_world, r)
+        p = planned.pos_world
+        return math.hypot(q[0] - p[0], q[1] - p[1]) <= self._ctrl.crossing_tolerance_m
 
     def _swing_side_push(self) -> Vec2:
         """The detected push's sideways part toward the swing side [m/s^2, world]; zero

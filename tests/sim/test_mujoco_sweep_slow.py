@@ -19,9 +19,7 @@ THREE_PHASES = (0.25, 0.5, 0.75)
 ROBOTS: dict[str, tuple[tuple[float, ...], set[tuple[float, float]]]] = {
     "walk": (MID_SWING, set()),
     "trot": (MID_SWING, set()),
-    # Spot loses forward pushes from mid-swing on (measured: 0.60 vs 0.64 m/s at 0.5,
-    # 0.38 vs 0.46 at 0.75), wins the other 22 cells.
-    "spot_trot": (THREE_PHASES, {(0.0, 0.5), (0.0, 0.75)}),
+    "spot_trot": (THREE_PHASES, set()),
 }
 
 
