@@ -19,5 +19,11 @@ pushes:
 controller:
   timing: mechanical
   rate_hz: 333.0
+  # A push counts from 3 m/s^2 (F / m; the default 5 is a 300 N push on 60 kg): a push
+  # toward the swing side late in the swing that stays below the threshold is met by the
+  # crossing rule, which steps early where the CP was heading before the push (the
+  # biped lost 45 and 90 deg at phase 0.75 to the clock with 5). Unpushed, the observer
+  # reads at most 1.4 m/s^2 on the MuJoCo biped (p99 0.75).
+  disturbance_threshold_mps2: 3.0
 simulator:
   backend: mujoco

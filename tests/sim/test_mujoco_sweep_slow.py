@@ -1,6 +1,6 @@
-"""Push sweeps on the multibody robots (marked slow: `pytest -m slow`; on 2 cores about 10
-minutes for the biped and 9 for the quadruped at mid-swing, about 38 for Spot at three
-swing phases): mechanical timing survives larger pushes than clock timing.
+"""Push sweeps on the multibody robots (marked slow: `pytest -m slow`; on 2 cores about 31
+minutes for the biped and 29 for Spot at three swing phases, 9 for the quadruped at
+mid-swing): mechanical timing survives larger pushes than clock timing.
 Asserted as the exact set of (direction, phase) cells where it does not, so a new loss
 shows (and a fixed one too).
 """
@@ -17,7 +17,7 @@ THREE_PHASES = (0.25, 0.5, 0.75)
 # scenario: (swing phases swept, the (direction [deg], phase) cells where mechanical
 # timing does not beat the clock)
 ROBOTS: dict[str, tuple[tuple[float, ...], set[tuple[float, float]]]] = {
-    "walk": (MID_SWING, set()),
+    "walk": (THREE_PHASES, set()),
     "trot": (MID_SWING, set()),
     "spot_trot": (THREE_PHASES, set()),
 }
