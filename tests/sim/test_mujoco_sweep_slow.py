@@ -1,6 +1,6 @@
 """Push sweeps on the multibody robots (marked slow: `pytest -m slow`; on 2 cores about 31
-minutes for the biped and 29 for Spot at three swing phases, 9 for the quadruped at
-mid-swing): mechanical timing survives larger pushes than clock timing.
+minutes for the biped, 29 for Spot and 29 for G1 at three swing phases, 9 for the
+quadruped at mid-swing): mechanical timing survives larger pushes than clock timing.
 Asserted as the exact set of (direction, phase) cells where it does not, so a new loss
 shows (and a fixed one too).
 """
@@ -20,6 +20,21 @@ ROBOTS: dict[str, tuple[tuple[float, ...], set[tuple[float, float]]]] = {
     "walk": (THREE_PHASES, set()),
     "trot": (MID_SWING, set()),
     "spot_trot": (THREE_PHASES, set()),
+    # G1 does not meet the goal yet (measured: README).
+    "g1_walk": (
+        THREE_PHASES,
+        {
+            (45.0, 0.75),
+            (90.0, 0.75),
+            (135.0, 0.5),
+            (180.0, 0.25),
+            (180.0, 0.5),
+            (180.0, 0.75),
+            (270.0, 0.25),
+            (270.0, 0.5),
+            (315.0, 0.5),
+        },
+    ),
 }
 
 
