@@ -8,6 +8,7 @@ import pytest
 from mpc.config.loader import load_scenario
 from mpc.control.controller import Phase, Rule
 from mpc.geometry.swing_reach import swing_reach_box
+from mpc.pattern.footstep import other_side
 from mpc.run.runner import build_simulation, run_simulation
 from mpc.sim.backend import FootState
 
@@ -41,7 +42,7 @@ def test_crossing_keeps_the_footstep_only_if_the_swing_foot_arrives(foot_at):
     sim = _walking_controller()
     ctrl, backend = sim.controller, sim.backend
     st = ctrl.status
-    swing_side = "left" if st.stance_side == "right" else "right"
+    swing_side = other_side(st.stance_side)
     p0, theta0 = ctrl.stance.cop_world, st.pattern_threshold_world
     planned = ctrl.plan[0].footstep
     cp = tuple(p + CP_FRACTION * (th - p) for p, th in zip(p0, theta0, strict=True))
