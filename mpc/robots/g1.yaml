@@ -40,6 +40,13 @@ posture_weights:
   "*_wrist_*": 1.0
 wbc:
   min_normal_n: 8.0
+  # A foot told to touch down weighs 100 times its swing weight, as much as the CoM task: at
+  # the default 1 the CoM task lifted a descending foot to catch the body, and a backward
+  # push of 0.40 m/s at a quarter of the swing fell G1 with its foot hovering above the floor.
+  landing_weight_factor: 100.0
+  # Joint limits in the QP: at lift-off after a long step the trailing knee sat at its stop
+  # and the QP, which did not know it, drove the swing leg into it until the foot flew up.
+  joint_limit_horizon_s: 0.05
 # Posture adjustment (patent [0098], controller.posture_adjustment_gain > 0): to move the
 # upper body's mass to the left both arms swing left about their shoulder rolls (the left
 # arm out, the right toward the body) and the waist rolls left; at the largest 0.1 m

@@ -424,6 +424,7 @@ class MujocoSimulator(SimulatorBackend):
                 targets.swing_pos[name], targets.swing_vel[name] = p, vel
                 targets.swing_acc[name] = acc
                 targets.swing_yaw_rad[name] = heading
+                targets.landing[name] = swing.descending
         if self._posture_rad_per_m.any():
             rot = self._d.xmat[self._base].reshape(3, 3)
             left = rot[0, 1] * self._posture_shift[0] + rot[1, 1] * self._posture_shift[1]

@@ -30,12 +30,23 @@ class TsidGains:
     # survived (measured: docs/mujoco.md).
     w_torso: float = bounded(1.0, 0.0, MAX_WEIGHT)
     w_swing: float = bounded(100.0, 0.0, MAX_WEIGHT)
+    # The swing weight is multiplied by this once touchdown is commanded: the landing then
+    # wins over the CoM task, which would otherwise lift a descending foot to catch the
+    # body (measured on G1: docs/mujoco.md). [-]
+    landing_weight_factor: float = bounded(1.0, 1.0, MAX_WEIGHT)
     # Every joint's posture weight unless the description's posture_weights says more.
     w_posture: float = bounded(0.01, 0.0, MAX_WEIGHT)
     w_force: float = bounded(1e-5, 0.0, MAX_WEIGHT)  # contact force regulariser
     friction: float = bounded(0.7, 0.05, 2.0)  # pyramid coefficient (inside the floor's) [-]
     # Least normal force per stance contact point (keeps soles flat) [N]
     min_normal_n: float = bounded(15.0, 0.0, 1000.0)
+
+    # Joint position limits as bounds on the joint accelerations: a joint at its current
+    # velocity and the bounded acceleration stops at its limit within this horizon (the
+    # model's limits pinocchio read from it). 0: no bounds. Without them G1's trailing knee
+    # reached its stop at lift-off, the QP kept pushing it (its model has no stop) and the
+    # swing leg flew up (measured: docs/mujoco.md). [s]
+    joint_limit_horizon_s: float = bounded(0.0, 0.0, 1.0)
 
     def validate(self) -> None:
         check_ranges(self)

@@ -108,7 +108,8 @@ class SwingFootTask:
         if self.dof == 6:
             e_rot = pin.log3(yaw_rotation(tg.swing_yaw_rad[self.name]) @ data.oMf[fid].rotation.T)
             a_des = np.concatenate([a_des, g.swing_kp * e_rot - g.swing_kd * vel[3:]])
-        return TaskRows(J, drift, a_des, g.w_swing)
+        weight = g.w_swing * (g.landing_weight_factor if tg.landing.get(self.name) else 1.0)
+        return TaskRows(J, drift, a_des, weight)
 
 
 class PostureTask:

@@ -62,6 +62,7 @@ class TsidTargets:
     swing_vel: dict[str, np.ndarray] = field(default_factory=dict)  # (3,) [m/s]
     swing_acc: dict[str, np.ndarray] = field(default_factory=dict)  # (3,) [m/s^2]
     swing_yaw_rad: dict[str, float] = field(default_factory=dict)
+    landing: dict[str, bool] = field(default_factory=dict)  # swing foot told to touch down
 
 
 @dataclass(frozen=True)
@@ -114,6 +115,10 @@ class Tsid:
         self.q_posture = np.asarray(q_posture, dtype=float)
         self.tau_max = np.asarray(tau_max, dtype=float)
         self._build_constraint_layout()
+        # Position limits of the actuated joints (each one coordinate: revolute or prismatic).
+        one_dof = pm.nq - 7 == self.na
+        self._q_lo = pm.lowerPositionLimit[7:].copy() if one_dof else None
+        self._q_hi = pm.upperPositionLimit[7:].copy() if one_dof else None
         self._solver = solver or make_solver(WBC_DEFAULT_SOLVER)
         self._backup: QpSolver | None = (
             OsqpSolver(BACKUP_EPS, BACKUP_EPS, BACKUP_MAX_ITER) if solver is None else None
@@ -154,6 +159,10 @@ class Tsid:
         r += 4 * n_corners
         self.rows_fbox = slice(r, r + nf)
         r += nf
+        # Joint accelerations within the position limits (rows only when the bounds are on).
+        n_lim = na if self.g.joint_limit_horizon_s > 0.0 else 0
+        self.rows_lim = slice(r, r + n_lim)
+        r += n_lim
         self.m = r
         # Constant part: friction pyramid rows and the force box (identity).
         A_const = np.zeros((self.m, self.n))
@@ -166,6 +175,8 @@ class Tsid:
             A_const[base + 2, [iy, iz]] = (1.0, -mu)
             A_const[base + 3, [iy, iz]] = (-1.0, -mu)
         A_const[self.rows_fbox, nv:] = np.eye(nf)
+        if n_lim:
+            A_const[self.rows_lim, 6:nv] = np.eye(na)
         self._A_const = A_const
         # Pattern: everything the varying blocks may fill, plus the constant entries.
         mask = A_const != 0.0
@@ -237,6 +248,14 @@ class Tsid:
         lo[self.rows_tau] = -self.tau_max - h[6:]
         hi[self.rows_tau] = self.tau_max - h[6:]
 
+        h_lim = g.joint_limit_horizon_s
+        if h_lim > 0.0 and self._q_lo is not None:
+            # Stop at the limit within h_lim: q + v h + a h^2 / 2 inside [q_lo, q_hi].
+            qa, va = q[7:], v[6:]
+            scale = 2.0 / h_lim**2
+            lo[self.rows_lim] = np.clip(scale * (self._q_lo - qa - va * h_lim), -INF, INF)
+            hi[self.rows_lim] = np.clip(scale * (self._q_hi - qa - va * h_lim), -INF, INF)
+
         x = self._qp(H, c, A, lo, hi)
         a, f = x[:nv], x[nv:]
         tau = M[6:] @ a + h[6:] - Jc_all.T[6:] @ f
@@ -253,6 +272,7 @@ class Tsid:
             # body): solve without them; the torques are clipped to the limits afterwards.
             lo, hi = lo.copy(), hi.copy()
             lo[self.rows_tau], hi[self.rows_tau] = -INF, INF
+            lo[self.rows_lim], hi[self.rows_lim] = -INF, INF
             sol = self._run(self._solver, Px, c, Ax, lo, hi)
             self.relaxed_solves += 1
         if not sol.ok and self._backup is not None:

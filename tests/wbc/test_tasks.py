@@ -100,6 +100,23 @@ def test_swing_foot_task_rows_are_the_foot_kinematics(g1):
     assert task.rows(tick_at(mb, q, v, targets_for(robot, "mpc_foot_right_0"))) is None
 
 
+def test_swing_foot_weight_rises_once_touchdown_is_commanded(g1):
+    """The landing weight factor applies only to a foot told to touch down; the rows are
+    the same."""
+    robot, mb, q, v = g1
+    name = "mpc_foot_left_0"
+    gains = TsidGains(w_swing=100.0, landing_weight_factor=50.0)
+    task = SwingFootTask(name, mb.pin_model.getFrameId(name), 6, gains)
+    targets = targets_for(robot, name)
+    swinging = task.rows(tick_at(mb, q, v, targets))
+    targets.landing[name] = True
+    landing = task.rows(tick_at(mb, q, v, targets))
+    assert swinging.weight == pytest.approx(100.0)
+    assert landing.weight == pytest.approx(5000.0)
+    np.testing.assert_allclose(landing.J, swinging.J)
+    np.testing.assert_allclose(landing.acc_des, swinging.acc_des)
+
+
 def test_posture_task_weights_each_joint_and_shifts_its_target(g1):
     """w_i |a_i - (kp (q*_i + offset_i - q_i) - kd v_i)|^2 per joint."""
     robot, mb, q, v = g1

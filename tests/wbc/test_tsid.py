@@ -111,3 +111,54 @@ def test_solution_obeys_dynamics_friction_and_contacts(setup, right_in_stance):
     np.testing.assert_allclose(
         forces.sum(axis=0), robot.total_mass_kg * (data.acom[0] + gravity), atol=DYNAMICS_TOL
     )
+
+
+@pytest.mark.parametrize("horizon_s", [0.05, 0.1])
+def test_joint_limits_bound_the_accelerations(horizon_s):
+    """G1's swinging knee close to its stop, moving toward it, and the foot asked to go
+    where the knee would be past the stop: with the bounds on, the knee's acceleration
+    stops it at the limit within the horizon; without them the QP, whose model has no stop,
+    drives it through."""
+    import dataclasses
+
+    described = load_robot("g1")
+    layout = described.layout
+    robot = described.multibody()
+    m, pm = robot.mj_model, robot.pin_model
+    q = robot.pin_q(standing_qpos(m, None, None, layout))
+    joints = [pm.names[j] for j in range(2, pm.njoints)]
+    tau_max = m.actuator_ctrlrange[joint_actuators(m, joints), 1]
+    feet = tuple(f.site for f in layout.all_feet)
+    knee = pm.getJointId("right_knee_joint")
+    iq, iv = pm.joints[knee].idx_q, pm.joints[knee].idx_v
+    q_lo = pm.lowerPositionLimit[iq]
+    q[iq] = q_lo + 0.01
+    v = np.zeros(pm.nv)
+    v[iv] = -1.0  # toward the stop [rad/s]
+    swing = {f.site for f in layout.feet["right"]}
+    data = pm.createData()
+    pin.centerOfMass(pm, data, q)
+    beyond = q.copy()
+    beyond[iq] = q_lo - 0.3  # [rad]
+    pin.framesForwardKinematics(pm, data, beyond)
+    foot_goal = {name: data.oMf[pm.getFrameId(name)].translation.copy() for name in swing}
+    targets = TsidTargets(
+        cop_world=data.com[0][:2].copy(),
+        com_height_m=float(data.com[0][2]),
+        torso_yaw_rad=0.0,
+        stance={name: name not in swing for name in feet},
+    )
+    for name in swing:
+        targets.swing_pos[name] = foot_goal[name]
+        targets.swing_vel[name] = np.zeros(3)
+        targets.swing_acc[name] = np.zeros(3)
+        targets.swing_yaw_rad[name] = 0.0
+
+    def knee_acc(h):
+        gains = dataclasses.replace(described.gains, joint_limit_horizon_s=h)
+        tsid = Tsid(robot, feet, layout.sole_half_m, layout.base_frame, q, tau_max, gains=gains)
+        return tsid.solve(q, v, targets).accelerations[iv]
+
+    least = 2.0 * (q_lo - q[iq] - v[iv] * horizon_s) / horizon_s**2  # [rad/s^2]
+    assert knee_acc(0.0) < least  # the case needs the bound
+    assert knee_acc(horizon_s) >= least - 1e-3 * abs(least)
