@@ -11,6 +11,8 @@ constraints. Every tick:
   must not tilt either, 3 for a point foot);
 - friction pyramids ``|f_x|, |f_y| <= mu f_z``, ``f_z >= f_min`` (so the CoP stays in the
   sole); a swing foot's forces are zero;
+- optionally (``joint_limit_horizon_s`` > 0) joint accelerations that stop each joint at
+  its position limit within that horizon;
 - weighted tasks: CoM acceleration (from the commanded CoP via the LIPM, plus height),
   torso orientation, swing feet (position, and a sole's orientation), posture; a small
   force regulariser.
