@@ -134,10 +134,7 @@ def test_ctrl_c_during_video_leaves_no_partial_mp4(tmp_path):
     folder, no temporary video anywhere."""
     out = tmp_path / "video_run"
     env = {**os.environ, "TMPDIR": str(tmp_path)}
-    # Long enough that the run is still going when the signal comes, however the machine's
-    # load delays the encoder's first write (the CI once saw the 16 s walk finish first).
-    long_run = ["--set", "duration_s=60"]
-    cmd = [sys.executable, "-m", "mpc", "run", "walk", "--video", *long_run, "--out", str(out)]
+    cmd = [sys.executable, "-m", "mpc", "run", "walk", "--video", "--out", str(out)]
     proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     deadline = time.monotonic() + 60.0
     staging = []
