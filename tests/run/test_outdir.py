@@ -135,7 +135,16 @@ def test_ctrl_c_during_video_leaves_no_partial_mp4(tmp_path):
     out = tmp_path / "video_run"
     env = {**os.environ, "TMPDIR": str(tmp_path)}
     cmd = [sys.executable, "-m", "mpc", "run", "walk", "--video", "--out", str(out)]
-    proc = subprocess.Popen(cmd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    proc = subprocess.Popen(
+        cmd,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        # A shell's background job ignores SIGINT and its children inherit that (Python then
+        # installs no KeyboardInterrupt handler): restore the default so the test holds
+        # however the suite was started.
+        preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL),
+    )
     deadline = time.monotonic() + 60.0
     staging = []
     while time.monotonic() < deadline and proc.poll() is None:
