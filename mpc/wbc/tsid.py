@@ -116,11 +116,15 @@ class Tsid:
         self.n = self.nv + self.nf
         self.q_posture = np.asarray(q_posture, dtype=float)
         self.tau_max = np.asarray(tau_max, dtype=float)
-        self._build_constraint_layout()
-        # Position limits of the actuated joints (each one coordinate: revolute or prismatic).
+        # Position limits of the actuated joints, when bounded (each joint one coordinate:
+        # revolute or prismatic); they decide whether the layout has rows for them.
         one_dof = pm.nq - 7 == self.na
-        self._q_lo = pm.lowerPositionLimit[7:].copy() if one_dof else None
-        self._q_hi = pm.upperPositionLimit[7:].copy() if one_dof else None
+        self._q_limits = (
+            (pm.lowerPositionLimit[7:].copy(), pm.upperPositionLimit[7:].copy())
+            if self.g.joint_limit_horizon_s > 0.0 and one_dof
+            else None
+        )
+        self._build_constraint_layout()
         self._solver = solver or make_solver(WBC_DEFAULT_SOLVER)
         self._backup: QpSolver | None = (
             OsqpSolver(BACKUP_EPS, BACKUP_EPS, BACKUP_MAX_ITER) if solver is None else None
@@ -162,7 +166,7 @@ class Tsid:
         self.rows_fbox = slice(r, r + nf)
         r += nf
         # Joint accelerations within the position limits (rows only when the bounds are on).
-        n_lim = na if self.g.joint_limit_horizon_s > 0.0 else 0
+        n_lim = na if self._q_limits is not None else 0
         self.rows_lim = slice(r, r + n_lim)
         r += n_lim
         self.m = r
@@ -250,13 +254,14 @@ class Tsid:
         lo[self.rows_tau] = -self.tau_max - h[6:]
         hi[self.rows_tau] = self.tau_max - h[6:]
 
-        h_lim = g.joint_limit_horizon_s
-        if h_lim > 0.0 and self._q_lo is not None:
-            # Stop at the limit within h_lim: q + v h + a h^2 / 2 inside [q_lo, q_hi].
+        if self._q_limits is not None:
+            # Stop at the limit within h: q + v h + a h^2 / 2 inside [q_lo, q_hi].
+            q_lo, q_hi = self._q_limits
+            h_lim = g.joint_limit_horizon_s
             qa, va = q[7:], v[6:]
             scale = 2.0 / h_lim**2
-            lo[self.rows_lim] = np.clip(scale * (self._q_lo - qa - va * h_lim), -INF, INF)
-            hi[self.rows_lim] = np.clip(scale * (self._q_hi - qa - va * h_lim), -INF, INF)
+            lo[self.rows_lim] = np.clip(scale * (q_lo - qa - va * h_lim), -INF, INF)
+            hi[self.rows_lim] = np.clip(scale * (q_hi - qa - va * h_lim), -INF, INF)
 
         x = self._qp(H, c, A, lo, hi)
         a, f = x[:nv], x[nv:]

@@ -2,6 +2,8 @@
 RNEA and finite-difference contact Jacobians, not the QP's own matrices), the friction
 pyramids and the contact constraints."""
 
+import dataclasses
+
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -17,29 +19,36 @@ DYNAMICS_TOL = 0.5  # [N or N m]
 FORCE_TOL_N = 0.05
 
 
+def make_tsid(described, robot, q_posture, gains=None) -> Tsid:
+    """The whole-body QP for a robot description, as the MuJoCo backend builds it."""
+    layout, m, pm = described.layout, robot.mj_model, robot.pin_model
+    joints = [pm.names[j] for j in range(2, pm.njoints)]
+    return Tsid(
+        robot,
+        tuple(f.site for f in layout.all_feet),
+        layout.sole_half_m,
+        layout.base_frame,
+        q_posture,
+        m.actuator_ctrlrange[joint_actuators(m, joints), 1],
+        gains=gains or described.gains,
+        posture_weights=described.posture_weights(joints),
+    )
+
+
+def set_swing_target(targets: TsidTargets, name: str, pos_world: np.ndarray) -> None:
+    """A swing foot held at ``pos_world`` [m], at rest, heading 0."""
+    targets.swing_pos[name] = pos_world
+    targets.swing_vel[name] = np.zeros(3)
+    targets.swing_acc[name] = np.zeros(3)
+    targets.swing_yaw_rad[name] = 0.0
+
+
 @pytest.fixture(scope="module", params=registered_robots())
 def setup(request):
     described = load_robot(request.param)
-    layout = described.layout
     robot = described.multibody()
-    m = robot.mj_model
-    qpos = standing_qpos(m, None, None, layout)
-    q = robot.pin_q(qpos)
-    pm = robot.pin_model
-    joints = [pm.names[j] for j in range(2, pm.njoints)]
-    tau_max = m.actuator_ctrlrange[joint_actuators(m, joints), 1]
-    feet = tuple(f.site for f in layout.all_feet)
-    tsid = Tsid(
-        robot,
-        feet,
-        layout.sole_half_m,
-        layout.base_frame,
-        q,
-        tau_max,
-        gains=described.gains,
-        posture_weights=described.posture_weights(joints),
-    )
-    return robot, tsid, q, layout
+    q = robot.pin_q(standing_qpos(robot.mj_model, None, None, described.layout))
+    return robot, make_tsid(described, robot, q), q, described.layout
 
 
 def corner_jacobian_fd(robot, q, frame, corner_local, h=1e-7):
@@ -78,10 +87,7 @@ def test_solution_obeys_dynamics_friction_and_contacts(setup, right_in_stance):
     pin.framesForwardKinematics(pm, data, q)
     for name in swing:
         p = data.oMf[pm.getFrameId(name)].translation + np.array([0.02, 0.0, 0.03])
-        targets.swing_pos[name] = p
-        targets.swing_vel[name] = np.zeros(3)
-        targets.swing_acc[name] = np.zeros(3)
-        targets.swing_yaw_rad[name] = 0.0
+        set_swing_target(targets, name, p)
     res = tsid.solve(q, v, targets)
     a = res.accelerations
     forces = res.forces
@@ -119,16 +125,11 @@ def test_joint_limits_bound_the_accelerations(horizon_s):
     where the knee would be past the stop: with the bounds on, the knee's acceleration
     stops it at the limit within the horizon; without them the QP, whose model has no stop,
     drives it through."""
-    import dataclasses
-
     described = load_robot("g1")
     layout = described.layout
     robot = described.multibody()
-    m, pm = robot.mj_model, robot.pin_model
-    q = robot.pin_q(standing_qpos(m, None, None, layout))
-    joints = [pm.names[j] for j in range(2, pm.njoints)]
-    tau_max = m.actuator_ctrlrange[joint_actuators(m, joints), 1]
-    feet = tuple(f.site for f in layout.all_feet)
+    pm = robot.pin_model
+    q = robot.pin_q(standing_qpos(robot.mj_model, None, None, layout))
     knee = pm.getJointId("right_knee_joint")
     iq, iv = pm.joints[knee].idx_q, pm.joints[knee].idx_v
     q_lo = pm.lowerPositionLimit[iq]
@@ -138,26 +139,21 @@ def test_joint_limits_bound_the_accelerations(horizon_s):
     swing = {f.site for f in layout.feet["right"]}
     data = pm.createData()
     pin.centerOfMass(pm, data, q)
-    beyond = q.copy()
-    beyond[iq] = q_lo - 0.3  # [rad]
-    pin.framesForwardKinematics(pm, data, beyond)
-    foot_goal = {name: data.oMf[pm.getFrameId(name)].translation.copy() for name in swing}
     targets = TsidTargets(
         cop_world=data.com[0][:2].copy(),
         com_height_m=float(data.com[0][2]),
         torso_yaw_rad=0.0,
-        stance={name: name not in swing for name in feet},
+        stance={f.site: f.site not in swing for f in layout.all_feet},
     )
+    beyond = q.copy()
+    beyond[iq] = q_lo - 0.3  # [rad]
+    pin.framesForwardKinematics(pm, data, beyond)
     for name in swing:
-        targets.swing_pos[name] = foot_goal[name]
-        targets.swing_vel[name] = np.zeros(3)
-        targets.swing_acc[name] = np.zeros(3)
-        targets.swing_yaw_rad[name] = 0.0
+        set_swing_target(targets, name, data.oMf[pm.getFrameId(name)].translation.copy())
 
     def knee_acc(h):
         gains = dataclasses.replace(described.gains, joint_limit_horizon_s=h)
-        tsid = Tsid(robot, feet, layout.sole_half_m, layout.base_frame, q, tau_max, gains=gains)
-        return tsid.solve(q, v, targets).accelerations[iv]
+        return make_tsid(described, robot, q, gains).solve(q, v, targets).accelerations[iv]
 
     least = 2.0 * (q_lo - q[iq] - v[iv] * horizon_s) / horizon_s**2  # [rad/s^2]
     assert knee_acc(0.0) < least  # the case needs the bound
