@@ -47,10 +47,12 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=20)
     parser.add_argument("--timing", choices=("mechanical", "clock"))
     parser.add_argument("--sim", choices=("lipm", "mujoco"))
+    parser.add_argument("--set", action="append", default=[])
     args = parser.parse_args()
     overrides = [f"controller.timing={args.timing}"] if args.timing else []
     if args.sim:
         overrides.append(f"simulator.backend={args.sim}")
+    overrides += args.set
     scenario = load_scenario(args.scenario, overrides)
     run_scenario(scenario)  # warm up imports and caches
     factors, tick_us = [], []

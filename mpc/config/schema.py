@@ -383,6 +383,11 @@ class MpcConfig:
     # 1: take the analytic chooser's time.
     time_candidates: int = bounded(9, 1, 50)
     timing_weight: float = bounded(1e-3, 0.0, 1e6)  # preference for the nominal time [1/s^2]
+    # Deadline of the controller's tick: once a tick has used it up (less the last solve's
+    # time) the MPC tries no more touchdown times or free regions and keeps its best answer
+    # so far (``deadline_hits`` in summary.json). 0: none, so that a run repeats exactly
+    # whatever the machine's load (the default until every tick fits: issue 13) [us]
+    budget_us: float = bounded(0.0, 0.0, 1e6)
 
     def validate(self) -> None:
         check_ranges(self)

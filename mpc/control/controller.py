@@ -213,6 +213,7 @@ class WalkingController:
         """One control tick. Never raises on a bad measurement and never commands a
         non-finite value: a lost CoM state is predicted (:mod:`mpc.control.state_guard`),
         and a command is checked before it leaves."""
+        self._chooser.start_tick()
         meas, resumed = self._guard.check(
             meas, self._cop_applied, self._midpoint(), self._estimator.has_estimate
         )

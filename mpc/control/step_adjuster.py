@@ -193,6 +193,14 @@ class StepChooser(ABC):
         """Whether the terrain forbids this footstep (then the pattern's cannot be kept)."""
         return False
 
+    def start_tick(self) -> None:  # noqa: B027  an optional hook: most choosers have no budget
+        """A control tick begins (a chooser with a time budget starts its clock)."""
+
+    @property
+    def deadline_hits(self) -> int:
+        """Ticks whose search the time budget cut short."""
+        return 0
+
 
 class AnalyticStepChooser(StepChooser):
     """Best of the touchdown times the timing rule allows, each footstep clipped to reach."""

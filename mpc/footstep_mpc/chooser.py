@@ -15,6 +15,7 @@ from array import array
 from dataclasses import replace
 
 from mpc.config.schema import MpcConfig, RobotConfig, Scenario
+from mpc.control.deadline import TickDeadline
 from mpc.control.step_adjuster import (
     NO_TERRAIN,
     AnalyticStepChooser,
@@ -60,6 +61,21 @@ class MpcStepChooser(StepChooser):
         self.solve_wall_s = array("d")  # whole MPC call per tick
         self.solver_time_s = array("d")  # the QP solver's own time per tick
         self.last_error: str | None = None
+        self.deadline = TickDeadline(config.budget_us)
+
+    def start_tick(self) -> None:
+        self.deadline.start()
+
+    @property
+    def deadline_hits(self) -> int:
+        return self.deadline.hits
+
+    def _in_time(self, expected_s: float) -> bool:
+        """Whether one more solve of ``expected_s`` [s] fits the tick (else counted)."""
+        if self.deadline.allows(expected_s):
+            return True
+        self.deadline.hit()
+        return False
 
     def blocked(self, footstep) -> bool:
         return self.terrain.blocks(footstep)
@@ -107,13 +123,17 @@ class MpcStepChooser(StepChooser):
             picks.add(times[round(i * (len(times) - 1) / max(k - 1, 1))])
         best, best_s, best_cost, total_s = None, analytic_s, math.inf, 0.0
         w_t = self.mpc.config.timing_weight
+        last_s = 0.0
         for r in sorted(picks):
+            if best is not None and not self._in_time(last_s):
+                break
             try:
                 sol = self._solve_over_free_regions(request, r)
             except SolverError:
                 continue
             if sol is None:
                 continue
+            last_s = sol.wall_time_s
             total_s += sol.wall_time_s
             cost = sol.objective + w_t * (r - request.nominal_remaining_s) ** 2
             if cost < best_cost:
@@ -148,13 +168,17 @@ class MpcStepChooser(StepChooser):
             first_options = first_options[:MAX_REGION_SOLVES]
         best = None
         total_s = 0.0
+        last_s = 0.0
         for option in first_options:
+            if best is not None and not self._in_time(last_s):
+                break
             regions = [_split(option)] + [_split(r) for r in later]
             self.mpc.set_free_regions(regions)
             try:
                 sol = self.mpc.solve(request, remaining_s)
             except SolverError:
                 continue
+            last_s = sol.wall_time_s
             total_s += sol.wall_time_s
             if best is None or sol.objective < best.objective:
                 best = sol

@@ -38,6 +38,7 @@ COLUMNS: tuple[tuple[str, str], ...] = (
     ("swing_elapsed_s", "time since lift-off [s]"),
     ("push_fx_n", "push force x [N]"),
     ("push_fy_n", "push force y [N]"),
+    ("controller_us", "controller's wall time this tick: timing, step chooser/MPC, CoP law [us]"),
 )
 COLUMN_NAMES = tuple(name for name, _ in COLUMNS)
 COLUMN_INDEX = {name: i for i, name in enumerate(COLUMN_NAMES)}

@@ -9,6 +9,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
+
 from mpc.config.schema import START_HEADING_RAD, START_POS_WORLD_M, Scenario
 from mpc.control.controller import Phase, WalkingController, initial_feet
 from mpc.control.step_adjuster import adjusted_tolerance_m
@@ -29,6 +31,8 @@ START_POSE = BodyPose(START_POS_WORLD_M, START_HEADING_RAD)
 PROGRESS_EVERY_TICKS = 500
 PHASE_CODE = {Phase.STANDING: 0.0, Phase.INITIATING: 1.0, Phase.WALKING: 2.0}
 STANCE_CODE = {None: -1.0, "left": 0.0, "right": 1.0}
+NS_TO_US = 1e-3
+US_TO_S = 1e-6
 
 
 @dataclass
@@ -159,7 +163,9 @@ def run_simulation(
         raw = sim.measure()
         meas = sensors.apply(raw)
         t = meas.t_s
+        tick_start_ns = time.perf_counter_ns()
         command = ctrl.step(meas)
+        controller_us = (time.perf_counter_ns() - tick_start_ns) * NS_TO_US
         for push in schedule.due(t, status):
             force = push_force_world(push, status)
             sim.apply_push(force, push.duration_s)
@@ -173,7 +179,7 @@ def run_simulation(
                     push_label(push),
                 )
             )
-        _log_tick(log, raw, meas.cp_world, status, sim)
+        _log_tick(log, raw, meas.cp_world, status, sim, controller_us)
         for event in sim.step(command):
             touchdowns.append(_touchdown_record(event, ctrl, adjusted_tol))
             ctrl.on_touchdown(event)
@@ -197,6 +203,7 @@ def run_simulation(
         initial_feet=simulation.feet,
         extra={
             **_chooser_stats(ctrl),
+            **tick_time_stats(log.column("controller_us"), _tick_budget_us(scenario)),
             **sim.stats(),
             "sensor_dropout_ticks": sensors.dropout_ticks,
             "blind_ticks": ctrl.status.blind_ticks,
@@ -212,6 +219,7 @@ def _chooser_stats(ctrl: WalkingController) -> dict[str, Any]:
     stats: dict[str, Any] = {
         "fallbacks": ctrl.status.fallbacks,
         "region_snapshots": ctrl.region_snapshots,
+        "deadline_hits": chooser.deadline_hits,
     }
     if isinstance(chooser, MpcStepChooser):
         stats["qp_solver"] = chooser.mpc.solver_name
@@ -227,9 +235,29 @@ def run_scenario(scenario: Scenario, progress: Callable[[float], None] | None = 
     return run_simulation(build_simulation(scenario), progress)
 
 
-def _log_tick(log: TimeSeriesLog, meas, cp_measured, status, sim: SimulatorBackend) -> None:
+def _tick_budget_us(scenario: Scenario) -> float:
+    """The time a controller tick may take: the MPC's deadline, else the control period
+    (a tick must end before the next begins) [us]."""
+    budget = scenario.controller.mpc.budget_us
+    return budget if budget > 0.0 else 1.0 / (scenario.controller.rate_hz * US_TO_S)
+
+
+def tick_time_stats(controller_us: np.ndarray, budget_us: float) -> dict[str, Any]:
+    """The controller's time per tick against its budget, for the summary: percentiles
+    [us] and how many ticks took longer than ``budget_us`` [us]."""
+    over = int(np.count_nonzero(controller_us > budget_us))
+    return {
+        "controller_tick_us": percentiles_us(controller_us * US_TO_S),
+        "tick_budget_us": budget_us,
+        "ticks_over_budget": over,
+    }
+
+
+def _log_tick(
+    log: TimeSeriesLog, meas, cp_measured, status, sim: SimulatorBackend, controller_us: float
+) -> None:
     """One row: the backend's state ``meas``, the CP the controller was given (after any
-    sensor fault), and the controller's status."""
+    sensor fault), the controller's status and its time this tick [us]."""
     cp = sim.true_cp_world
     cop = sim.cop_world
     push = sim.push_force_world_n
@@ -263,6 +291,7 @@ def _log_tick(log: TimeSeriesLog, meas, cp_measured, status, sim: SimulatorBacke
             status.swing_elapsed_s if walking else math.nan,
             push[0],
             push[1],
+            controller_us,
         )
     )
 

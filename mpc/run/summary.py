@@ -17,6 +17,9 @@ WALL_CLOCK_FIELDS = (
     "mpc_solve_us",
     "qp_solver_time_us",
     "wbc_qp_solve_us",
+    "controller_tick_us",
+    "ticks_over_budget",
+    "deadline_hits",
 )
 
 
@@ -80,6 +83,10 @@ def build_summary(result: RunResult) -> dict[str, Any]:
         "qp_solver": result.extra.get("qp_solver"),
         "qp_solver_time_us": result.extra.get("qp_solver_time_us"),
         "mpc_backup_solves": result.extra.get("mpc_backup_solves", 0),
+        "controller_tick_us": result.extra.get("controller_tick_us"),
+        "tick_budget_us": result.extra.get("tick_budget_us"),
+        "ticks_over_budget": result.extra.get("ticks_over_budget", 0),
+        "deadline_hits": result.extra.get("deadline_hits", 0),
         "faults": [f.kind for f in sc.faults],
         "sensor_dropout_ticks": result.extra.get("sensor_dropout_ticks", 0),
         "blind_ticks": result.extra.get("blind_ticks", 0),
