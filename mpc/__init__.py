@@ -19,7 +19,7 @@ from mpc.config.loader import list_scenarios, load_scenario, scenario_from_dict
 from mpc.config.schema import Scenario
 from mpc.control.controller import WalkingController
 from mpc.errors import ConfigError, MpcError, OutputError, SolverError
-from mpc.run.output import write_run
+from mpc.output import write_run
 from mpc.run.runner import RunResult, Simulation, build_simulation, run_scenario, run_simulation
 from mpc.run.summary import build_summary
 from mpc.sim.backend import SimulatorBackend

@@ -212,9 +212,10 @@ def format_realtime(factor: float) -> str:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
+    from mpc.output import write_run_files
     from mpc.run.outdir import StagedDir, default_out_dir, point_latest
-    from mpc.run.output import RUN_KIND, write_run_files
     from mpc.run.progress import ProgressBar
+    from mpc.run.rundir import RUN_KIND
     from mpc.run.runner import run_scenario
 
     scenario = _load(args)

@@ -92,7 +92,6 @@ class ControllerStatus:
 class TouchdownIntent:
     """What the controller meant when it commanded a touchdown."""
 
-    t_s: float
     planned_world: Vec2  # the pattern's footstep [m]
     target_world: Vec2  # the footstep commanded [m]
     threshold_world: Vec2  # threshold in force [m]
@@ -429,7 +428,6 @@ class WalkingController:
                 target = self._within_leg_reach(target, delay, ray_origin)
                 self._fired_target = target
                 self._intent = TouchdownIntent(
-                    t_s=t + delay,
                     planned_world=planned.pos_world,
                     target_world=target.pos_world,
                     threshold_world=threshold,

@@ -59,7 +59,6 @@ class QpStructure:
     A_pattern: sp.csc_matrix
     evaluate: ca.Function  # params -> [q, P values, A values, l, u]
     xi_of_x: ca.Function  # (x, params) -> CP at each touchdown, (2, N + 1)
-    cost_of_x: ca.Function  # (x, params) -> cost
 
 
 def _rot_t(cs: ca.SX, v: ca.SX) -> ca.SX:
@@ -180,7 +179,6 @@ def build_structure(horizon: int, free_halfspaces: int) -> QpStructure:
         ["q", "Px", "Ax", "l", "u"],
     )
     xi_of_x = ca.Function("footstep_qp_xi", [x, p], [ca.horzcat(*xis)])
-    cost_of_x = ca.Function("footstep_qp_cost", [x, p], [cost])
     return QpStructure(
         n=var.size,
         m=g.shape[0],
@@ -190,7 +188,6 @@ def build_structure(horizon: int, free_halfspaces: int) -> QpStructure:
         A_pattern=A_pattern,
         evaluate=evaluate,
         xi_of_x=xi_of_x,
-        cost_of_x=cost_of_x,
     )
 
 

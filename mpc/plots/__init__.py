@@ -2,8 +2,8 @@
 
 from mpc.plots.footsteps import plot_footsteps
 from mpc.plots.regions import plot_regions
-from mpc.plots.rundata import RunData, load_run_dir
 from mpc.plots.timeseries import plot_timeseries
+from mpc.run.rundir import RunData, load_run_dir
 
 FOOTSTEPS_PNG = "footsteps.png"
 TIMESERIES_PNG = "timeseries.png"

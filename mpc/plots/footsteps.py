@@ -10,7 +10,6 @@ import numpy as np
 from matplotlib.patches import Polygon as PolygonPatch
 
 from mpc.geometry.regions import contact_points_world
-from mpc.plots.rundata import RunData
 from mpc.plots.style import (
     COM_COLOR,
     COP_COLOR,
@@ -22,6 +21,7 @@ from mpc.plots.style import (
     plt,
     save_png,
 )
+from mpc.run.rundir import RunData
 
 # Figure width [in]; the height follows the walked area's aspect, within limits.
 FIG_WIDTH_IN = 14.0

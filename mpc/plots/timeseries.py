@@ -6,7 +6,6 @@ from pathlib import Path
 
 import numpy as np
 
-from mpc.plots.rundata import RunData
 from mpc.plots.style import (
     COM_COLOR,
     COP_COLOR,
@@ -17,6 +16,7 @@ from mpc.plots.style import (
     plt,
     save_png,
 )
+from mpc.run.rundir import RunData
 
 
 def plot_timeseries(data: RunData, path: Path) -> None:

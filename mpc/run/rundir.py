@@ -1,7 +1,10 @@
-"""A run directory read back for plotting."""
+"""The run directory's format, written and read in one place: ``summary.json``,
+``timeseries.csv``, ``scenario.yaml``, ``feet.json`` and ``regions.json`` (the plots
+beside them are :mod:`mpc.plots`'; :mod:`mpc.output` writes both)."""
 
 from __future__ import annotations
 
+import dataclasses
 import json
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -11,9 +14,35 @@ from typing import Any
 import numpy as np
 import yaml
 
+from mpc.config.loader import scenario_to_yaml
 from mpc.errors import MpcError
 from mpc.run.log import read_csv
-from mpc.run.output import FEET_FILE, REGIONS_FILE, SCENARIO_FILE, SUMMARY_FILE, TIMESERIES_FILE
+from mpc.run.runner import RunResult
+from mpc.run.summary import build_summary
+
+SUMMARY_FILE = "summary.json"
+TIMESERIES_FILE = "timeseries.csv"
+SCENARIO_FILE = "scenario.yaml"
+FEET_FILE = "feet.json"
+REGIONS_FILE = "regions.json"
+RUN_KIND = "run"
+
+
+def write_run_data(result: RunResult, folder: Path) -> None:
+    """Write a run's data files (not its plots) into ``folder`` (a staging folder)."""
+    folder = Path(folder)
+    summary = build_summary(result)
+    (folder / SUMMARY_FILE).write_text(json.dumps(summary, indent=2) + "\n")
+    result.log.write_csv(folder / TIMESERIES_FILE)
+    (folder / SCENARIO_FILE).write_text(scenario_to_yaml(result.scenario))
+    left, right = result.initial_feet
+    feet = {
+        f.side: {"pos_world": list(f.pos_world), "heading_rad": f.heading_rad}
+        for f in (left, right)
+    }
+    (folder / FEET_FILE).write_text(json.dumps({"initial": feet}, indent=2) + "\n")
+    regions = [dataclasses.asdict(r) for r in result.extra.get("region_snapshots", [])]
+    (folder / REGIONS_FILE).write_text(json.dumps(regions) + "\n")
 
 
 @dataclass
