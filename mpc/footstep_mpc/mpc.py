@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -162,8 +162,7 @@ class FootstepMpc:
             if not sol.usable:
                 raise SolverError(f"QP not solved: {first_status}; backup: {sol.status}")
             self.backup_solves += 1
-        out = self._extract(request, remaining_s, sol.x, sol.solve_time_s, t0)
-        return replace(out, objective=sol.objective)
+        return self._extract(request, remaining_s, sol, t0)
 
     def _backup_solve(self):
         """The current QP data solved by the backup solver (set up on first use)."""
@@ -248,7 +247,8 @@ class FootstepMpc:
             p["foot_half"][j + 1, :] = (half_l, half_w + extra)
             prev = foot
 
-    def _extract(self, request, remaining_s, x, solver_time_s, t0) -> MpcSolution:
+    def _extract(self, request, remaining_s, sol, t0) -> MpcSolution:
+        x = sol.x
         off, rows, cols = self._f_view
         feet = x[off : off + rows * cols].reshape(cols, rows).copy()
         stance = request.stance
@@ -276,8 +276,9 @@ class FootstepMpc:
             threshold_world=threshold,
             feet_world=feet,
             x=x,
-            solver_time_s=solver_time_s,
+            solver_time_s=sol.solve_time_s,
             wall_time_s=time.perf_counter() - t0,
+            objective=sol.objective,
         )
 
 

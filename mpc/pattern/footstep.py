@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 from typing import Literal
 
 from mpc.geometry.frames import Vec2, from_frame
@@ -47,4 +47,12 @@ class Footstep:
 
     def moved_to(self, pos_world: Vec2) -> Footstep:
         """The same footstep (heading, CoP offset, timing) at another position."""
-        return replace(self, pos_world=(float(pos_world[0]), float(pos_world[1])))
+        # Built directly: dataclasses.replace costs 4x as much, and this runs every tick.
+        return Footstep(
+            (float(pos_world[0]), float(pos_world[1])),
+            self.heading_rad,
+            self.side,
+            self.cop_offset_foot,
+            self.stance_s,
+            self.is_stop,
+        )
