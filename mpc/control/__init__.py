@@ -3,7 +3,6 @@
 from mpc.control.controller import (
     ControllerStatus,
     Phase,
-    Rule,
     TouchdownIntent,
     WalkingController,
     initial_feet,
@@ -16,7 +15,14 @@ from mpc.control.step_adjuster import (
     StepRequest,
     step_candidates,
 )
-from mpc.control.timing import ClockTiming, MechanicalTiming, SwingLimits, TimingRule, make_timing
+from mpc.control.timing import (
+    ClockTiming,
+    MechanicalTiming,
+    Rule,
+    SwingLimits,
+    TimingRule,
+    make_timing,
+)
 
 __all__ = [
     "AnalyticStepChooser",

@@ -25,7 +25,7 @@ from mpc.control.cop import (
 )
 from mpc.control.state_guard import StateGuard
 from mpc.control.step_adjuster import StepChooser, StepRequest
-from mpc.control.timing import TimingRule, make_timing
+from mpc.control.timing import Rule, TimingRule, make_timing
 from mpc.geometry.frames import NAN2, Vec2, rotate
 from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
 from mpc.geometry.regions import clip_to_foot, clip_to_reach, support_polygon_world
@@ -54,15 +54,6 @@ class Phase(Enum):
     STANDING = "standing"  # both feet down, CP held at a rest point
     INITIATING = "initiating"  # both feet down, weight shift onto the first stance foot
     WALKING = "walking"  # single support, a foot swinging
-
-
-class Rule(Enum):
-    """How this tick's threshold was found."""
-
-    NONE = "none"
-    CROSSING = "crossing"  # [0096]: current ray meets the target trajectory
-    ADJUST = "adjust"  # step constraint region: footstep moved, threshold chosen
-    CLOCK = "clock"  # clock timing: no threshold, footstep from the chooser
 
 
 @dataclass(slots=True)
@@ -148,7 +139,6 @@ class WalkingController:
             math.sqrt(robot.leg_length_m**2 - robot.com_height_m**2) - LEG_REACH_MARGIN_M
         )
         self._half_tick = 0.5 / scenario.controller.rate_hz
-        self._mechanical = self._timing.name == "mechanical"
 
         self._feet: dict[FootSide, Footstep] = {"left": left, "right": right}
         self._next_swing: FootSide = scenario.gait.first_swing
@@ -373,7 +363,8 @@ class WalkingController:
             # trajectory; under a push toward the swing side the CP keeps running sideways
             # after the crossing, so the MPC chooses footstep and time instead.
             swing_push = self._pushed and self._swing_side_push() != (0.0, 0.0)
-            if self._mechanical and not self._planned_blocked and not swing_push:
+            timing = self._timing
+            if timing.follows_crossing and not self._planned_blocked and not swing_push:
                 keep = self._keep_planned(cp, cop)
                 if keep is not None and not self._swing_arrives(planned, elapsed, keep[1]):
                     keep = None  # too soon for the foot: choose footstep and time instead
@@ -406,20 +397,14 @@ class WalkingController:
                 self._cop_override = choice.cop_world
                 if choice.fallback:
                     st.fallbacks += 1
-                if not self._mechanical:
-                    threshold, st.rule = self._theta0, Rule.CLOCK
-                else:
-                    threshold = choice.threshold_world
-                    st.rule = Rule.CROSSING if keep is not None else Rule.ADJUST
+                threshold = timing.threshold_in_force(choice.threshold_world, self._theta0)
+                st.rule = timing.rule_in_force(kept_crossing=keep is not None)
             # The CP ray from the CoP to be applied: an optimiser may move it.
             ray_origin = self._cop_override if self._cop_override is not None else cop
-            if not self._mechanical:
-                tau = math.inf
-            elif keep is None and self._pushed:
-                # The threshold lies on the pushed CP trajectory, reached after the time chosen.
-                tau = choice.remaining_s
-            else:
-                tau = time_to_threshold(cp, ray_origin, threshold, w)
+            # Under a push a chosen threshold lies on the pushed CP trajectory, reached after
+            # the time chosen.
+            chosen_s = choice.remaining_s if keep is None and self._pushed else None
+            tau = timing.time_to_threshold(cp, ray_origin, threshold, w, chosen_s)
             st.time_to_threshold_s = tau
             st.threshold_world = threshold
             st.adjusted = adjusted

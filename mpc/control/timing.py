@@ -9,8 +9,20 @@ from __future__ import annotations
 import math
 from abc import ABC, abstractmethod
 from dataclasses import dataclass
+from enum import Enum
 
 from mpc.config.schema import ControllerConfig, RobotConfig
+from mpc.geometry.frames import Vec2
+from mpc.lipm.threshold import time_to_threshold
+
+
+class Rule(Enum):
+    """How this tick's threshold was found."""
+
+    NONE = "none"
+    CROSSING = "crossing"  # [0096]: current ray meets the target trajectory
+    ADJUST = "adjust"  # step constraint region: footstep moved, threshold chosen
+    CLOCK = "clock"  # clock timing: no threshold, footstep from the chooser
 
 
 @dataclass(frozen=True, slots=True)
@@ -36,10 +48,30 @@ class TimingRule(ABC):
     """
 
     name: str
+    # Whether a crossing of the target trajectory ([0096]) may fix the touchdown time and
+    # keep the planned footstep (a rule that fires on the CP's threshold); the clock's
+    # time is its own.
+    follows_crossing: bool
 
     def __init__(self, limits: SwingLimits, control_period_s: float) -> None:
         self.limits = limits
         self.control_period_s = control_period_s
+
+    @abstractmethod
+    def threshold_in_force(self, chosen_world: Vec2, pattern_world: Vec2) -> Vec2:
+        """The threshold this rule fires on (the clock: the pattern's, for reference) [m]."""
+
+    @abstractmethod
+    def rule_in_force(self, kept_crossing: bool) -> Rule:
+        """How this tick's threshold was found (for the log)."""
+
+    @abstractmethod
+    def time_to_threshold(
+        self, cp: Vec2, ray_origin: Vec2, threshold: Vec2, w: float, chosen_s: float | None
+    ) -> float:
+        """When the CP reaches the threshold, from now [s]: along the CP ray from
+        ``ray_origin``, or ``chosen_s`` where the step chooser placed the threshold on a
+        pushed trajectory it reaches then; ``inf`` for a rule that ignores it."""
 
     @abstractmethod
     def landing_times(self, elapsed_s: float, nominal_s: float, count: int) -> list[float]:
@@ -87,10 +119,24 @@ class MechanicalTiming(TimingRule):
     """
 
     name = "mechanical"
+    follows_crossing = True
 
     def __init__(self, limits: SwingLimits, control_period_s: float, lead_s: float) -> None:
         super().__init__(limits, control_period_s)
         self.lead_s = lead_s
+
+    def threshold_in_force(self, chosen_world: Vec2, pattern_world: Vec2) -> Vec2:
+        return chosen_world
+
+    def rule_in_force(self, kept_crossing: bool) -> Rule:
+        return Rule.CROSSING if kept_crossing else Rule.ADJUST
+
+    def time_to_threshold(
+        self, cp: Vec2, ray_origin: Vec2, threshold: Vec2, w: float, chosen_s: float | None
+    ) -> float:
+        if chosen_s is not None:
+            return chosen_s
+        return time_to_threshold(cp, ray_origin, threshold, w)
 
     def landing_times(self, elapsed_s: float, nominal_s: float, count: int) -> list[float]:
         lo, hi = self.earliest_remaining(elapsed_s), self._latest_remaining(elapsed_s)
@@ -109,6 +155,18 @@ class ClockTiming(TimingRule):
     """Contact at the nominal swing period, whatever the CP does (patent [0021])."""
 
     name = "clock"
+    follows_crossing = False
+
+    def threshold_in_force(self, chosen_world: Vec2, pattern_world: Vec2) -> Vec2:
+        return pattern_world
+
+    def rule_in_force(self, kept_crossing: bool) -> Rule:
+        return Rule.CLOCK
+
+    def time_to_threshold(
+        self, cp: Vec2, ray_origin: Vec2, threshold: Vec2, w: float, chosen_s: float | None
+    ) -> float:
+        return math.inf
 
     def landing_times(self, elapsed_s: float, nominal_s: float, count: int) -> list[float]:
         wanted = self.wanted_contact_s(elapsed_s, nominal_s, math.inf)

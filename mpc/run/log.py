@@ -38,6 +38,7 @@ COLUMNS: tuple[tuple[str, str], ...] = (
     ("swing_elapsed_s", "time since lift-off [s]"),
     ("push_fx_n", "push force x [N]"),
     ("push_fy_n", "push force y [N]"),
+    ("rule", "how the threshold was found: 0 none, 1 crossing, 2 adjusted, 3 clock"),
     ("controller_us", "controller's wall time this tick: timing, step chooser/MPC, CoP law [us]"),
 )
 COLUMN_NAMES = tuple(name for name, _ in COLUMNS)

@@ -14,6 +14,7 @@ import numpy as np
 from mpc.config.schema import START_HEADING_RAD, START_POS_WORLD_M, Scenario
 from mpc.control.controller import Phase, WalkingController, initial_feet
 from mpc.control.step_adjuster import adjusted_tolerance_m
+from mpc.control.timing import Rule
 from mpc.footstep_mpc.chooser import MpcStepChooser
 from mpc.geometry.keepout import keepouts_of
 from mpc.pattern.commands import BodyPose, command_source
@@ -31,6 +32,7 @@ START_POSE = BodyPose(START_POS_WORLD_M, START_HEADING_RAD)
 PROGRESS_EVERY_TICKS = 500
 PHASE_CODE = {Phase.STANDING: 0.0, Phase.INITIATING: 1.0, Phase.WALKING: 2.0}
 STANCE_CODE = {None: -1.0, "left": 0.0, "right": 1.0}
+RULE_CODE = {Rule.NONE: 0.0, Rule.CROSSING: 1.0, Rule.ADJUST: 2.0, Rule.CLOCK: 3.0}
 NS_TO_US = 1e-3
 US_TO_S = 1e-6
 
@@ -291,6 +293,7 @@ def _log_tick(
             status.swing_elapsed_s if walking else math.nan,
             push[0],
             push[1],
+            RULE_CODE[status.rule],
             controller_us,
         )
     )

@@ -6,7 +6,8 @@ from dataclasses import replace
 import pytest
 
 from mpc.config.loader import load_scenario
-from mpc.control.controller import Phase, Rule
+from mpc.control.controller import Phase
+from mpc.control.timing import Rule
 from mpc.geometry.swing_reach import swing_reach_box
 from mpc.pattern.footstep import other_side
 from mpc.run.runner import build_simulation, run_simulation
