@@ -24,7 +24,7 @@ from mpc.control.cop import (
     sideways_correction_cop,
 )
 from mpc.control.state_guard import StateGuard
-from mpc.control.step_adjuster import StepChooser, StepRequest
+from mpc.control.step_adjuster import StepChoice, StepChooser, StepRequest
 from mpc.control.timing import Rule, TimingRule, make_timing
 from mpc.geometry.frames import NAN2, Vec2, rotate
 from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
@@ -39,15 +39,11 @@ from mpc.pattern.footstep import FootSide, Footstep, other_side, side_sign
 from mpc.pattern.planner import FootstepPlanner, PlannedStep
 from mpc.sim.backend import Command, Measurement, TouchdownEvent
 
-# Region snapshots kept per run (one per disturbed step, for logs and figure 8).
-MAX_REGION_SNAPSHOTS = 20
 # A detected push is assumed to last this long from when it was seen (for its part that
 # acts after contact). [s]
 ASSUMED_PUSH_S = 0.08
 # A footstep is kept this much inside the leg's reach of the CoM at contact. [m]
 LEG_REACH_MARGIN_M = 0.01
-# Candidate touchdown times drawn in a region snapshot.
-SNAPSHOT_CANDIDATES = 25
 
 
 class Phase(Enum):
@@ -89,6 +85,18 @@ class TouchdownIntent:
     adjusted: bool
 
 
+@dataclass(frozen=True, slots=True)
+class DisturbedTick:
+    """A tick whose step was adjusted or pushed: the chooser's question and answer."""
+
+    t_s: float
+    step_index: int
+    request: StepRequest
+    choice: StepChoice
+    elapsed_s: float  # since lift-off [s]
+    nominal_s: float  # nominal swing [s]
+
+
 class WalkingController:
     """Runs the gait on any :class:`~mpc.sim.backend.SimulatorBackend`.
 
@@ -96,9 +104,9 @@ class WalkingController:
         scenario: robot, gait and controller settings.
         planner: footstep source.
         left, right: the initial footsteps (both down).
+        chooser: step chooser (``mpc.footstep_mpc.make_step_chooser`` builds the one
+            ``scenario.controller.step_chooser`` names, aware of the keep-out patches).
         timing: touchdown rule (default: the scenario's).
-        chooser: step chooser (default: the one ``scenario.controller.step_chooser`` names,
-            aware of the scenario's keep-out patches).
     """
 
     def __init__(
@@ -107,8 +115,8 @@ class WalkingController:
         planner: FootstepPlanner,
         left: Footstep,
         right: Footstep,
+        chooser: StepChooser,
         timing: TimingRule | None = None,
-        chooser: StepChooser | None = None,
     ) -> None:
         self._sc = scenario
         self._ctrl = scenario.controller
@@ -116,11 +124,6 @@ class WalkingController:
         self._planner = planner
         self._w = omega(scenario.robot.com_height_m)
         self._timing = timing or make_timing(scenario.controller, scenario.robot)
-        if chooser is None:
-            # Imported here: the MPC package builds on this one.
-            from mpc.footstep_mpc.chooser import make_step_chooser
-
-            chooser = make_step_chooser(scenario)
         self._chooser = chooser
         self._estimator = CpTrajectoryEstimator(
             self._w, scenario.controller.cp_window_samples, scenario.controller.disturbance_gain
@@ -160,9 +163,9 @@ class WalkingController:
         self._cop_override: Vec2 | None = None
         self._plan_feet: tuple[Footstep, ...] = ()
         self._planned_blocked = False
-        # RegionSnapshot at the first tick of a step that was adjusted or pushed.
-        self.region_snapshots: list = []
-        self._snapshot_step = -1
+        # This tick's step choice when the step was adjusted or a push is on (for the
+        # step constraint regions of patent figure 8, drawn by whoever runs the loop).
+        self.disturbed_tick: DisturbedTick | None = None
         self._b_all: tuple[Vec2, ...] = ()
         self._fired_target: Footstep | None = None
 
@@ -203,6 +206,7 @@ class WalkingController:
         non-finite value: a lost CoM state is predicted (:mod:`mpc.control.state_guard`),
         and a command is checked before it leaves."""
         self._chooser.start_tick()
+        self.disturbed_tick = None
         meas, resumed = self._guard.check(
             meas, self._cop_applied, self._midpoint(), self._estimator.has_estimate
         )
@@ -393,7 +397,9 @@ class WalkingController:
                 choice = chooser.choose(request)
                 target, adjusted = choice.footstep, choice.adjusted
                 if adjusted or self._pushed:
-                    self._snapshot(t, request, choice, elapsed, nominal)
+                    self.disturbed_tick = DisturbedTick(
+                        t, st.step_index, request, choice, elapsed, nominal
+                    )
                 self._cop_override = choice.cop_world
                 if choice.fallback:
                     st.fallbacks += 1
@@ -513,30 +519,6 @@ class WalkingController:
         raw, k = self._cp_unshifted, self._push_lookahead
         cp = (raw[0] + (ax - modelled[0]) * k, raw[1] + (ay - modelled[1]) * k)
         return PushedCpRay(cop, cp, modelled, left)
-
-    def _snapshot(self, t, request, choice, elapsed, nominal) -> None:
-        """Keep the regions of the first adjusted or pushed tick of a step (figure 8)."""
-        st = self.status
-        if (
-            st.step_index == self._snapshot_step
-            or len(self.region_snapshots) >= MAX_REGION_SNAPSHOTS
-        ):
-            return
-        from mpc.regions.step_region import region_snapshot  # only on disturbed steps
-
-        self._snapshot_step = st.step_index
-        times = self._timing.landing_times(elapsed, nominal, SNAPSHOT_CANDIDATES)
-        self.region_snapshots.append(
-            region_snapshot(
-                t,
-                st.step_index,
-                request,
-                choice,
-                self._robot,
-                times,
-                self._timing.earliest_remaining(elapsed),
-            )
-        )
 
     def _keep_planned(self, cp: Vec2, cop: Vec2) -> tuple[Vec2, float] | None:
         """[0096]: the crossing of the CP ray with the target trajectory, if close enough.

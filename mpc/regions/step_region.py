@@ -11,12 +11,19 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 from mpc.config.schema import RobotConfig
+from mpc.control.controller import DisturbedTick
 from mpc.control.step_adjuster import StepChoice, StepRequest, step_candidates
+from mpc.control.timing import TimingRule
 from mpc.geometry.frames import Vec2
 from mpc.geometry.polygon import convex_hull
 from mpc.geometry.regions import foot_polygon_world, reach_polygon_world
 from mpc.lipm.estimator import CpRay
 from mpc.regions.capture import one_step_capture_region
+
+# Region snapshots kept per run (one per disturbed step, for logs and figure 8).
+MAX_REGION_SNAPSHOTS = 20
+# Candidate touchdown times drawn in a region snapshot.
+SNAPSHOT_CANDIDATES = 25
 
 
 @dataclass
@@ -85,3 +92,35 @@ def region_snapshot(
         chosen_xy=choice.footstep.pos_world,
         chosen_threshold_xy=choice.threshold_world,
     )
+
+
+class RegionRecorder:
+    """The step constraint regions at the first disturbed tick of each step (up to
+    MAX_REGION_SNAPSHOTS), from the ticks the controller reports."""
+
+    def __init__(self, robot: RobotConfig, timing: TimingRule) -> None:
+        self._robot = robot
+        self._timing = timing
+        self._step = -1
+        self.snapshots: list[RegionSnapshot] = []
+
+    def observe(self, tick: DisturbedTick | None) -> None:
+        """Record ``tick`` (a controller's ``disturbed_tick``) if it starts a step's record."""
+        if tick is None or tick.step_index == self._step:
+            return
+        if len(self.snapshots) >= MAX_REGION_SNAPSHOTS:
+            return
+        self._step = tick.step_index
+        timing = self._timing
+        times = timing.landing_times(tick.elapsed_s, tick.nominal_s, SNAPSHOT_CANDIDATES)
+        self.snapshots.append(
+            region_snapshot(
+                tick.t_s,
+                tick.step_index,
+                tick.request,
+                tick.choice,
+                self._robot,
+                times,
+                timing.earliest_remaining(tick.elapsed_s),
+            )
+        )

@@ -15,11 +15,12 @@ from mpc.config.schema import START_HEADING_RAD, START_POS_WORLD_M, Scenario
 from mpc.control.controller import Phase, WalkingController, initial_feet
 from mpc.control.step_adjuster import adjusted_tolerance_m
 from mpc.control.timing import Rule
-from mpc.footstep_mpc.chooser import MpcStepChooser
+from mpc.footstep_mpc.chooser import MpcStepChooser, make_step_chooser
 from mpc.geometry.keepout import keepouts_of
 from mpc.pattern.commands import BodyPose, command_source
 from mpc.pattern.footstep import Footstep
 from mpc.pattern.planner import FootstepPlanner
+from mpc.regions.step_region import RegionRecorder, RegionSnapshot
 from mpc.run.log import TimeSeriesLog
 from mpc.run.pushes import AppliedPush, PushSchedule, push_force_world, push_label, push_when
 from mpc.sim.backend import SimulatorBackend, TouchdownEvent, percentiles_us
@@ -89,6 +90,12 @@ class Simulation:
     backend: SimulatorBackend
     feet: tuple[Footstep, Footstep]
     sensors: SensorFaults = field(default_factory=lambda: SensorFaults([]))
+    regions: RegionRecorder | None = None  # step constraint regions at disturbed steps
+
+    @property
+    def region_snapshots(self) -> list[RegionSnapshot]:
+        """The step constraint regions recorded so far (none without a recorder)."""
+        return self.regions.snapshots if self.regions is not None else []
 
 
 def make_backend(
@@ -131,10 +138,13 @@ def build_simulation(scenario: Scenario) -> Simulation:
         scenario = bind_model_body(copy.deepcopy(scenario))
     planner = FootstepPlanner(scenario.gait, command_source(scenario.gait, START_POSE.pos_world))
     left, right = initial_feet(planner, START_POSE, scenario.gait.swing_period_s)
-    controller = WalkingController(scenario, planner, left, right)
+    controller = WalkingController(
+        scenario, planner, left, right, chooser=make_step_chooser(scenario)
+    )
     backend = make_backend(scenario, left, right, START_POSE.pos_world)
     sensors = SensorFaults(scenario.faults, scenario.seed)
-    return Simulation(scenario, controller, backend, (left, right), sensors)
+    regions = RegionRecorder(scenario.robot, controller.timing)
+    return Simulation(scenario, controller, backend, (left, right), sensors, regions)
 
 
 def run_simulation(
@@ -161,6 +171,7 @@ def run_simulation(
     wall0 = time.perf_counter()
     t = 0.0
     sensors = simulation.sensors
+    regions = simulation.regions
     for tick in range(n_ticks):
         raw = sim.measure()
         meas = sensors.apply(raw)
@@ -168,6 +179,8 @@ def run_simulation(
         tick_start_ns = time.perf_counter_ns()
         command = ctrl.step(meas)
         controller_us = (time.perf_counter_ns() - tick_start_ns) * NS_TO_US
+        if regions is not None:
+            regions.observe(ctrl.disturbed_tick)
         for push in schedule.due(t, status):
             force = push_force_world(push, status)
             sim.apply_push(force, push.duration_s)
@@ -205,6 +218,7 @@ def run_simulation(
         initial_feet=simulation.feet,
         extra={
             **_chooser_stats(ctrl),
+            "region_snapshots": simulation.region_snapshots,
             **tick_time_stats(log.column("controller_us"), _tick_budget_us(scenario)),
             **sim.stats(),
             "sensor_dropout_ticks": sensors.dropout_ticks,
@@ -220,7 +234,6 @@ def _chooser_stats(ctrl: WalkingController) -> dict[str, Any]:
     chooser = ctrl.chooser
     stats: dict[str, Any] = {
         "fallbacks": ctrl.status.fallbacks,
-        "region_snapshots": ctrl.region_snapshots,
         "deadline_hits": chooser.deadline_hits,
     }
     if isinstance(chooser, MpcStepChooser):

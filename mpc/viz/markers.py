@@ -15,6 +15,7 @@ import numpy as np
 from mpc.control.controller import Phase, WalkingController
 from mpc.geometry.frames import Vec2
 from mpc.geometry.regions import reach_polygon_world
+from mpc.regions.step_region import RegionSnapshot
 
 # Heights above the floor so markers are not hidden in it. [m]
 MARKER_Z_M = 0.004
@@ -98,9 +99,11 @@ def add_footprint(
     )
 
 
-def draw_plan(scene: mujoco.MjvScene, controller: WalkingController) -> None:
+def draw_plan(
+    scene: mujoco.MjvScene, controller: WalkingController, snaps: list[RegionSnapshot]
+) -> None:
     """CP, threshold, swing target, planned footsteps, reach range and the step constraint
-    region of the current step (when the step was adjusted)."""
+    region of the current step (when the step was adjusted: its snapshot in ``snaps``)."""
     st = controller.status
     robot = controller._robot
     half = (0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m)
@@ -118,6 +121,5 @@ def draw_plan(scene: mujoco.MjvScene, controller: WalkingController) -> None:
         [tuple(v) for v in reach_polygon_world(robot.reach, controller.stance).vertices],
         RGBA_REACH,
     )
-    snaps = controller.region_snapshots
     if snaps and snaps[-1].step_index == st.step_index and snaps[-1].region_polygon:
         add_polyline(scene, [tuple(p) for p in snaps[-1].region_polygon], RGBA_REGION)

@@ -138,7 +138,7 @@ class VideoRecorder:
         flags = self._renderer.scene.flags
         flags[self._mj.mjtRndFlag.mjRND_SHADOW] = False
         flags[self._mj.mjtRndFlag.mjRND_REFLECTION] = False
-        draw_plan(self._renderer.scene, self._sim.controller)
+        draw_plan(self._renderer.scene, self._sim.controller, self._sim.region_snapshots)
         frame = blend_overlay(np.asarray(self._renderer.render()), self._legend, LEGEND_MARGIN_PX)
         self._writer.append_data(frame)
         self.frames += 1

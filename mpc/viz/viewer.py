@@ -31,7 +31,7 @@ def view_scenario(scenario: Scenario) -> None:
         def show(t_s: float) -> None:
             with viewer.lock():
                 viewer.user_scn.ngeom = 0
-                draw_plan(viewer.user_scn, sim.controller)
+                draw_plan(viewer.user_scn, sim.controller, sim.region_snapshots)
             viewer.sync()
             lag = t_s - (time.perf_counter() - wall0)
             if lag > 0:
