@@ -1,4 +1,5 @@
-"""Walking control: timing rules, the step chooser, CoP laws and the controller."""
+"""Walking control: the timing rule, the CoP laws, the state guard and the controller that
+runs them with a step chooser (:mod:`mpc.stepping`)."""
 
 from mpc.control.controller import (
     ControllerStatus,
@@ -6,14 +7,6 @@ from mpc.control.controller import (
     TouchdownIntent,
     WalkingController,
     initial_feet,
-)
-from mpc.control.step_adjuster import (
-    AnalyticStepChooser,
-    StepCandidate,
-    StepChoice,
-    StepChooser,
-    StepRequest,
-    step_candidates,
 )
 from mpc.control.timing import (
     ClockTiming,
@@ -25,21 +18,15 @@ from mpc.control.timing import (
 )
 
 __all__ = [
-    "AnalyticStepChooser",
     "ClockTiming",
     "ControllerStatus",
     "MechanicalTiming",
     "Phase",
     "Rule",
-    "StepCandidate",
-    "StepChoice",
-    "StepChooser",
-    "StepRequest",
     "SwingLimits",
     "TimingRule",
     "TouchdownIntent",
     "WalkingController",
     "initial_feet",
     "make_timing",
-    "step_candidates",
 ]

@@ -24,7 +24,6 @@ from mpc.control.cop import (
     sideways_correction_cop,
 )
 from mpc.control.state_guard import StateGuard
-from mpc.control.step_adjuster import StepChoice, StepChooser, StepRequest
 from mpc.control.timing import Rule, TimingRule, make_timing
 from mpc.geometry.frames import NAN2, Vec2, rotate
 from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
@@ -38,6 +37,7 @@ from mpc.pattern.commands import BodyPose
 from mpc.pattern.footstep import FootSide, Footstep, other_side, side_sign
 from mpc.pattern.planner import FootstepPlanner, PlannedStep
 from mpc.sim.backend import Command, Measurement, TouchdownEvent
+from mpc.stepping.choice import DisturbedTick, StepChooser, StepRequest
 
 # A detected push is assumed to last this long from when it was seen (for its part that
 # acts after contact). [s]
@@ -85,18 +85,6 @@ class TouchdownIntent:
     adjusted: bool
 
 
-@dataclass(frozen=True, slots=True)
-class DisturbedTick:
-    """A tick whose step was adjusted or pushed: the chooser's question and answer."""
-
-    t_s: float
-    step_index: int
-    request: StepRequest
-    choice: StepChoice
-    elapsed_s: float  # since lift-off [s]
-    nominal_s: float  # nominal swing [s]
-
-
 class WalkingController:
     """Runs the gait on any :class:`~mpc.sim.backend.SimulatorBackend`.
 
@@ -104,7 +92,7 @@ class WalkingController:
         scenario: robot, gait and controller settings.
         planner: footstep source.
         left, right: the initial footsteps (both down).
-        chooser: step chooser (``mpc.footstep_mpc.make_step_chooser`` builds the one
+        chooser: step chooser (``mpc.stepping.make_step_chooser`` builds the one
             ``scenario.controller.step_chooser`` names, aware of the keep-out patches).
         timing: touchdown rule (default: the scenario's).
     """

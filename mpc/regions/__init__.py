@@ -1,13 +1,10 @@
-"""Regions as first-class objects: capture regions, capturable bounds, step constraint region."""
+"""Capture regions and capturable bounds (the step constraint region, which the step
+chooser samples, is :mod:`mpc.stepping.region`)."""
 
 from mpc.regions.capture import capturable_limit, capturable_offsets, one_step_capture_region
-from mpc.regions.step_region import RegionRecorder, RegionSnapshot, region_snapshot
 
 __all__ = [
-    "RegionRecorder",
-    "RegionSnapshot",
     "capturable_limit",
     "capturable_offsets",
     "one_step_capture_region",
-    "region_snapshot",
 ]

@@ -13,19 +13,19 @@ import numpy as np
 
 from mpc.config.schema import START_HEADING_RAD, START_POS_WORLD_M, Scenario
 from mpc.control.controller import Phase, WalkingController, initial_feet
-from mpc.control.step_adjuster import adjusted_tolerance_m
 from mpc.control.timing import Rule
-from mpc.footstep_mpc.chooser import MpcStepChooser, make_step_chooser
 from mpc.geometry.keepout import keepouts_of
 from mpc.pattern.commands import BodyPose, command_source
 from mpc.pattern.footstep import Footstep
 from mpc.pattern.planner import FootstepPlanner
-from mpc.regions.step_region import RegionRecorder, RegionSnapshot
 from mpc.run.log import TimeSeriesLog
 from mpc.run.pushes import AppliedPush, PushSchedule, push_force_world, push_label, push_when
 from mpc.sim.backend import SimulatorBackend, TouchdownEvent, percentiles_us
 from mpc.sim.faults import SensorFaults, plant_faults
 from mpc.sim.lipm_sim import LipmSimulator
+from mpc.stepping.choice import adjusted_tolerance_m
+from mpc.stepping.mpc_chooser import MpcStepChooser, make_step_chooser
+from mpc.stepping.region import RegionRecorder, RegionSnapshot
 
 # The robot starts standing here, facing +x. [m], [rad]
 START_POSE = BodyPose(START_POS_WORLD_M, START_HEADING_RAD)

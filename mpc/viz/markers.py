@@ -15,7 +15,7 @@ import numpy as np
 from mpc.control.controller import Phase, WalkingController
 from mpc.geometry.frames import Vec2
 from mpc.geometry.regions import reach_polygon_world
-from mpc.regions.step_region import RegionSnapshot
+from mpc.stepping.region import RegionSnapshot
 
 # Heights above the floor so markers are not hidden in it. [m]
 MARKER_Z_M = 0.004

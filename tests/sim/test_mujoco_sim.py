@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from mpc.config.loader import list_scenarios, load_scenario
-from mpc.footstep_mpc.chooser import make_step_chooser
 from mpc.pattern.footstep import Footstep
 from mpc.run.runner import build_simulation, run_scenario, run_simulation
+from mpc.stepping.mpc_chooser import make_step_chooser
 from tests.helpers import assert_walks_steadily
 
 MUJOCO = ["simulator.backend=mujoco"]

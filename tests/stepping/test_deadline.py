@@ -7,10 +7,10 @@ import time
 import numpy as np
 
 from mpc.config.loader import load_scenario
-from mpc.control.deadline import TickDeadline
-from mpc.footstep_mpc import MpcStepChooser, QpSolver
 from mpc.qp.solvers import make_solver
 from mpc.run.runner import build_simulation, run_simulation
+from mpc.stepping import MpcStepChooser, QpSolver
+from mpc.stepping.deadline import TickDeadline
 
 # What the artificially slow solver adds to every solve. [s]
 SLOW_SOLVE_S = 0.002

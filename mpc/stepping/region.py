@@ -9,16 +9,16 @@ contact the set of thresholds (814a-814b).
 from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
+from typing import Protocol
 
 from mpc.config.schema import RobotConfig
-from mpc.control.controller import DisturbedTick
-from mpc.control.step_adjuster import StepChoice, StepRequest, step_candidates
-from mpc.control.timing import TimingRule
 from mpc.geometry.frames import Vec2
 from mpc.geometry.polygon import convex_hull
 from mpc.geometry.regions import foot_polygon_world, reach_polygon_world
 from mpc.lipm.estimator import CpRay
 from mpc.regions.capture import one_step_capture_region
+from mpc.stepping.analytic import step_candidates
+from mpc.stepping.choice import DisturbedTick, StepChoice, StepRequest
 
 # Region snapshots kept per run (one per disturbed step, for logs and figure 8).
 MAX_REGION_SNAPSHOTS = 20
@@ -94,11 +94,19 @@ def region_snapshot(
     )
 
 
+class TouchdownTimes(Protocol):
+    """What a recorder needs of the timing rule (:class:`mpc.control.timing.TimingRule`)."""
+
+    def landing_times(self, elapsed_s: float, nominal_s: float, count: int) -> list[float]: ...
+
+    def earliest_remaining(self, elapsed_s: float) -> float: ...
+
+
 class RegionRecorder:
     """The step constraint regions at the first disturbed tick of each step (up to
     MAX_REGION_SNAPSHOTS), from the ticks the controller reports."""
 
-    def __init__(self, robot: RobotConfig, timing: TimingRule) -> None:
+    def __init__(self, robot: RobotConfig, timing: TouchdownTimes) -> None:
         self._robot = robot
         self._timing = timing
         self._step = -1

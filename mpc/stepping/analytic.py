@@ -8,73 +8,38 @@ the timing rule can produce, ``u(r)`` sweeps a curve; its part inside the reach 
 the step constraint region. The chooser keeps the candidate that returns the CP best
 and, among those, the one closest to the pattern; its ``xi(r)`` is the threshold.
 
-This analytic chooser is the MPC's fallback (issue 3 puts an MPC behind the same
-interface).
+This analytic chooser is the MPC's fallback (:mod:`mpc.stepping.mpc_chooser`, behind the
+same interface, :mod:`mpc.stepping.choice`).
 """
 
 from __future__ import annotations
 
 import math
-from abc import ABC, abstractmethod
-from collections.abc import Sequence
 from dataclasses import dataclass, replace
 
 from mpc.config.schema import ReachConfig
 from mpc.geometry.frames import Vec2, rotate
-from mpc.geometry.keepout import KeepOut, push_out
-from mpc.geometry.regions import clip_to_reach
-from mpc.geometry.swing_reach import SwingReach
-from mpc.lipm.estimator import CpRay, PushedCpRay
+from mpc.lipm.estimator import PushedCpRay
 from mpc.pattern.footstep import Footstep
+from mpc.stepping.choice import (
+    NO_TERRAIN,
+    StepChoice,
+    StepChooser,
+    StepRequest,
+    Terrain,
+    adjusted_tolerance_m,
+    reachable_footstep,
+)
 
 # Cost weights: returning the CP comes first, then closeness to the pattern, then a
 # slight preference for the nominal touchdown time (breaks ties).
 CP_ERROR_WEIGHT = 100.0  # [1/m^2]
 PATTERN_DEVIATION_WEIGHT = 1.0  # [1/m^2]
 TIMING_DEVIATION_WEIGHT = 1e-3  # [1/s^2]
-# A footstep moved from the pattern by more than this fraction of the forward reach counts
-# as adjusted: a step adjustment, not the few centimetres an optimiser moves a step on a
-# multibody robot every step (measured: up to 3.4 cm on the biped, 1.4 cm on the
-# quadruped; pushed steps 5-12 cm). [-]
-ADJUSTED_REACH_FRACTION = 0.1
 # A candidate whose ideal footstep is this close to reachable lies in the region. [m]
 REGION_TOLERANCE_M = 1e-9
 # Added cost of a candidate that would still touch a keep-out patch. [-]
 BLOCKED_PENALTY = 1e6
-
-
-def adjusted_tolerance_m(reach: ReachConfig) -> float:
-    """How far from the pattern a footstep counts as adjusted [m]."""
-    return ADJUSTED_REACH_FRACTION * reach.forward_m
-
-
-@dataclass(frozen=True, slots=True)
-class StepChoice:
-    """The chosen next footstep, its threshold and when it lands."""
-
-    footstep: Footstep  # where the swing foot goes
-    threshold_world: Vec2  # CP position at touchdown [m]
-    remaining_s: float  # from now to contact [s]
-    cp_error_m: float  # how far the CP misses its target trajectory after it [m]
-    adjusted: bool  # moved from the pattern beyond adjusted_tolerance_m
-    cop_world: Vec2 | None = None  # CoP for the stance foot until touchdown (None: caller's law)
-    fallback: bool = False  # an optimising chooser failed and the analytic choice stands
-
-
-@dataclass(frozen=True, slots=True)
-class StepRequest:
-    """What a step chooser needs at a tick."""
-
-    ray: CpRay  # current CP trajectory
-    w: float  # [1/s]
-    stance: Footstep
-    planned: Footstep  # the pattern's next footstep
-    b_start_world: Vec2  # threshold minus the next CoP in the pattern [m]
-    remaining_s: Sequence[float]  # candidate times to contact [s]
-    nominal_remaining_s: float  # time to the nominal touchdown [s]
-    plan: Sequence[Footstep] = ()  # the pattern's next footsteps, ``planned`` first
-    b_world: Sequence[Vec2] = ()  # per planned footstep: its threshold minus its CoP [m]
-    swing: SwingReach | None = None  # where the swing foot can get to (None: anywhere)
 
 
 @dataclass(frozen=True, slots=True)
@@ -95,52 +60,6 @@ class StepCandidate:
         """Inside the step constraint region: reachable, off keep-outs, and returns the CP
         in one step."""
         return self.free and self.cp_error_m <= REGION_TOLERANCE_M
-
-
-@dataclass(frozen=True)
-class Terrain:
-    """Keep-out patches and the sole's half-sizes [m] (to keep the whole sole off them)."""
-
-    keepouts: tuple[KeepOut, ...] = ()
-    half_length_m: float = 0.0
-    half_width_m: float = 0.0
-
-    def blocks(self, footstep: Footstep) -> bool:
-        return any(
-            k.blocks(
-                footstep.pos_world, footstep.heading_rad, self.half_length_m, self.half_width_m
-            )
-            for k in self.keepouts
-        )
-
-    def free(
-        self, foot: Vec2, heading_rad: float, reach: ReachConfig, stance: Footstep
-    ) -> tuple[Vec2, bool]:
-        """A reachable foot position off every patch near ``foot``; False if none found."""
-        if not self.keepouts:
-            return foot, True
-        out, moved = push_out(
-            list(self.keepouts), foot, heading_rad, self.half_length_m, self.half_width_m
-        )
-        if moved:
-            out, _ = clip_to_reach(reach, stance, out)
-        ok = not any(
-            k.blocks(out, heading_rad, self.half_length_m, self.half_width_m) for k in self.keepouts
-        )
-        return out, ok
-
-
-NO_TERRAIN = Terrain()
-
-
-def reachable_footstep(
-    reach: ReachConfig, request: StepRequest, foot_world: Vec2, remaining_s: float
-) -> Vec2:
-    """``foot_world`` moved where the swing foot can still get to in ``remaining_s`` (if
-    the request says), then into the reach range: the hard limit, so last."""
-    if request.swing is not None:
-        foot_world = request.swing.clip(foot_world, remaining_s)
-    return clip_to_reach(reach, request.stance, foot_world)[0]
 
 
 def step_candidates(
@@ -175,31 +94,6 @@ def step_candidates(
         )
         out.append(StepCandidate(r, xi, ideal, foot, err, dev, cost, free))
     return out
-
-
-class StepChooser(ABC):
-    """Chooses the next footstep and its threshold.
-
-    ``every_tick``: run at every tick, also when the CP follows its target trajectory
-    (an optimiser that also sets the CoP); otherwise only on a disturbance.
-    """
-
-    every_tick: bool = False
-
-    @abstractmethod
-    def choose(self, request: StepRequest) -> StepChoice: ...
-
-    def blocked(self, footstep: Footstep) -> bool:
-        """Whether the terrain forbids this footstep (then the pattern's cannot be kept)."""
-        return False
-
-    def start_tick(self) -> None:  # noqa: B027  an optional hook: most choosers have no budget
-        """A control tick begins (a chooser with a time budget starts its clock)."""
-
-    @property
-    def deadline_hits(self) -> int:
-        """Ticks whose search the time budget cut short."""
-        return 0
 
 
 class AnalyticStepChooser(StepChooser):

@@ -41,7 +41,7 @@ import casadi as ca
 import numpy as np
 import scipy.sparse as sp
 
-from mpc.footstep_mpc.layout import Layout
+from mpc.stepping.layout import Layout
 
 # Bound used for "no bound" in l/u (OSQP treats >= 1e20 as infinite).
 INFINITE_BOUND = 1e20

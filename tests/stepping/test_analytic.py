@@ -9,17 +9,13 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from mpc.config.schema import ReachConfig
-from mpc.control.step_adjuster import (
-    AnalyticStepChooser,
-    StepRequest,
-    parabola_vertex,
-    step_candidates,
-)
 from mpc.geometry.regions import reach_polygon_world
 from mpc.lipm.estimator import CpRay
 from mpc.lipm.model import omega, propagate_cp
 from mpc.lipm.nominal import nominal_offsets
 from mpc.pattern.footstep import Footstep
+from mpc.stepping.analytic import AnalyticStepChooser, parabola_vertex, step_candidates
+from mpc.stepping.choice import StepRequest
 
 W = omega(0.85)
 T = 0.5

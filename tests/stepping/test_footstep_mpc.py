@@ -12,13 +12,13 @@ from hypothesis import strategies as st
 
 from mpc.config.loader import load_scenario
 from mpc.config.schema import PushConfig, Scenario
-from mpc.control.step_adjuster import AnalyticStepChooser
 from mpc.errors import SolverError
-from mpc.footstep_mpc import FootstepMpc, MpcStepChooser, QpSolution, QpSolver
 from mpc.geometry.regions import reach_polygon_world
 from mpc.geometry.swing_reach import SwingReach
 from mpc.pattern.footstep import Footstep
 from mpc.run.runner import build_simulation, run_scenario, run_simulation
+from mpc.stepping import FootstepMpc, MpcStepChooser, QpSolution, QpSolver
+from mpc.stepping.analytic import AnalyticStepChooser
 
 # OSQP is approximate (eps 1e-5): footsteps agree with an exact solve to 1 mm; constraint
 # violation is checked on its own.
@@ -200,9 +200,9 @@ def test_solver_names_are_checked():
 def test_pushed_cp_now_gives_the_pushed_cp_at_contact_for_any_cop(cop, c, r, push_s):
     """The QP's ``xi_1 = c + (xi_now - c) E_0`` with the push folded into ``xi_now`` is the
     pushed ray's CP at contact, whatever stance CoP ``c`` the QP picks."""
-    from mpc.footstep_mpc.mpc import _pushed_cp_now
     from mpc.lipm.estimator import PushedCpRay
     from mpc.lipm.model import omega
+    from mpc.stepping.footstep_mpc import _pushed_cp_now
 
     w = omega(0.85)
     cp = (0.05, 0.03)

@@ -15,21 +15,21 @@ from array import array
 from dataclasses import replace
 
 from mpc.config.schema import MpcConfig, RobotConfig, Scenario
-from mpc.control.deadline import TickDeadline
-from mpc.control.step_adjuster import (
+from mpc.errors import SolverError
+from mpc.geometry.keepout import keepouts_of
+from mpc.lipm.estimator import PushedCpRay
+from mpc.qp.solvers import QpSolver
+from mpc.stepping.analytic import AnalyticStepChooser
+from mpc.stepping.choice import (
     NO_TERRAIN,
-    AnalyticStepChooser,
     StepChoice,
     StepChooser,
     StepRequest,
     Terrain,
     adjusted_tolerance_m,
 )
-from mpc.errors import SolverError
-from mpc.footstep_mpc.mpc import FootstepMpc
-from mpc.geometry.keepout import keepouts_of
-from mpc.lipm.estimator import PushedCpRay
-from mpc.qp.solvers import QpSolver
+from mpc.stepping.deadline import TickDeadline
+from mpc.stepping.footstep_mpc import FootstepMpc
 
 # Keep-outs closer than this to a pattern footstep constrain it. [m]
 NEAR_KEEPOUT_M = 0.6

@@ -14,15 +14,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from mpc.config.schema import MpcConfig, RobotConfig
-from mpc.control.step_adjuster import StepRequest, reachable_footstep
 from mpc.errors import SolverError
-from mpc.footstep_mpc.formulation import INFINITE_BOUND, QpStructure, build_structure
 from mpc.geometry.frames import Vec2, rotate
 from mpc.geometry.regions import clip_to_foot, clip_to_reach
 from mpc.lipm.estimator import PushedCpRay
 from mpc.lipm.model import omega
 from mpc.pattern.footstep import Footstep, side_sign
 from mpc.qp.solvers import QpSolver, make_solver
+from mpc.stepping.choice import StepRequest, reachable_footstep
+from mpc.stepping.formulation import INFINITE_BOUND, QpStructure, build_structure
 
 # Free-region half-planes per footstep in the QP (unused rows are inactive).
 FREE_HALFSPACES = 4
