@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import time
 from abc import ABC, abstractmethod
-from dataclasses import dataclass
+from collections.abc import Callable
+from dataclasses import dataclass, replace
 
 import numpy as np
 import scipy.sparse as sp
@@ -198,6 +199,66 @@ class DaqpSolver(QpSolver):
             iterations=int(info.get("iterations", 0)) if isinstance(info, dict) else 0,
             objective=float(fval) if ok else 0.0,
         )
+
+
+class BackedUpSolver(QpSolver):
+    """A primary solver, and a backup that takes over a solve the primary leaves unsolved:
+    the one backup policy of the footstep MPC and the whole-body QP.
+
+    The backup is made and set up on first use with the problem's latest data (so it
+    costs nothing while the primary copes); ``backup_solves`` counts the solves it took
+    over. ``solve(allow_backup=False)`` tries the primary alone (the whole-body QP first
+    drops its torque limits before it calls on the backup).
+    """
+
+    def __init__(self, primary: QpSolver, make_backup: Callable[[], QpSolver] | None) -> None:
+        self.primary = primary
+        self.name = primary.name
+        self._make_backup = make_backup
+        self.backup: QpSolver | None = None
+        self._backup_is_setup = False
+        self.backup_solves = 0
+        self._P: sp.csc_matrix | None = None  # sparsity with the latest values
+        self._A: sp.csc_matrix | None = None
+        self._vectors: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+
+    def setup(self, P_upper, q, A, l, u) -> None:
+        self.primary.setup(P_upper, q, A, l, u)
+        self._P, self._A = P_upper.copy(), A.copy()
+        self._vectors = (q, l, u)
+        self._backup_is_setup = False
+
+    def update(self, q, Px, Ax, l, u) -> None:
+        self.primary.update(q, Px, Ax, l, u)
+        if self._P is not None and Px is not None:
+            self._P.data[:] = Px
+        if self._A is not None and Ax is not None:
+            self._A.data[:] = Ax
+        self._vectors = (q, l, u)
+
+    def solve(self, allow_backup: bool = True) -> QpSolution:
+        sol = self.primary.solve()
+        if sol.usable or not allow_backup or self._make_backup is None:
+            return sol
+        backup = self._loaded_backup()
+        second = backup.solve()
+        if not second.usable:
+            return replace(second, status=f"{sol.status}; backup: {second.status}")
+        self.backup_solves += 1
+        return second
+
+    def _loaded_backup(self) -> QpSolver:
+        assert self._P is not None and self._A is not None and self._vectors is not None
+        q, l, u = self._vectors
+        if self.backup is None:
+            assert self._make_backup is not None
+            self.backup = self._make_backup()
+        if not self._backup_is_setup:
+            self.backup.setup(self._P, q, self._A, l, u)
+            self._backup_is_setup = True
+        else:
+            self.backup.update(q, self._P.data, self._A.data, l, u)
+        return self.backup
 
 
 SOLVERS: dict[str, type[QpSolver]] = {"osqp": OsqpSolver, "daqp": DaqpSolver}

@@ -20,7 +20,7 @@ from mpc.geometry.regions import clip_to_foot, clip_to_reach
 from mpc.lipm.estimator import PushedCpRay
 from mpc.lipm.model import omega
 from mpc.pattern.footstep import Footstep, side_sign
-from mpc.qp.solvers import QpSolver, make_solver
+from mpc.qp.solvers import BackedUpSolver, QpSolver, make_solver
 from mpc.stepping.choice import StepRequest, reachable_footstep
 from mpc.stepping.formulation import INFINITE_BOUND, QpStructure, build_structure
 
@@ -70,14 +70,13 @@ class FootstepMpc:
         for i, out in enumerate((self._q, self._Px, self._Ax, self._l, self._u)):
             buf.set_res(i, memoryview(out))
         self._buf = buf  # keep the buffer alive
-        self._solver = solver or make_solver(config.solver)
-        self._is_setup = False
+        primary = solver or make_solver(config.solver)
         # An exact active-set solve of the same data when OSQP does not converge (near
         # touchdown the stance-CoP rows scale with 1 - E_0 and the QP turns ill-conditioned
-        # for a first-order method); None where the primary is already DAQP or a test's own.
-        self._backup: QpSolver | None = None
-        self._backup_name = BACKUP_SOLVER if self._solver.name == "osqp" else None
-        self.backup_solves = 0  # solves the backup solver took over
+        # for a first-order method); none where the primary is already DAQP or a test's own.
+        make_backup = (lambda: make_solver(BACKUP_SOLVER)) if primary.name == "osqp" else None
+        self._solver = BackedUpSolver(primary, make_backup)
+        self._is_setup = False
         self._f_view = qp.variables.blocks["f"]
         self._xi_view = qp.variables.blocks["xi"]
         self._plan_key: tuple | None = None
@@ -155,27 +154,13 @@ class FootstepMpc:
             self._solver.update(self._q, None, None, self._l, self._u)
         sol = self._solver.solve()
         if not sol.usable:
-            if self._backup_name is None:
-                raise SolverError(f"QP not solved: {sol.status}")
-            first_status = sol.status
-            sol = self._backup_solve()
-            if not sol.usable:
-                raise SolverError(f"QP not solved: {first_status}; backup: {sol.status}")
-            self.backup_solves += 1
+            raise SolverError(f"QP not solved: {sol.status}")
         return self._extract(request, remaining_s, sol, t0)
 
-    def _backup_solve(self):
-        """The current QP data solved by the backup solver (set up on first use)."""
-        if self._backup is None:
-            self._backup = make_solver(self._backup_name)
-            P = self.qp.P_pattern.copy()
-            P.data[:] = self._Px
-            A = self.qp.A_pattern.copy()
-            A.data[:] = self._Ax
-            self._backup.setup(P, self._q, A, self._l, self._u)
-        else:
-            self._backup.update(self._q, self._Px, self._Ax, self._l, self._u)
-        return self._backup.solve()
+    @property
+    def backup_solves(self) -> int:
+        """Solves the backup solver took over."""
+        return self._solver.backup_solves
 
     def _fill(self, request: StepRequest, remaining_s: float) -> bool:
         """Fill the parameters; True when the plan (hence ``P`` and ``A``) changed."""

@@ -32,7 +32,7 @@ from scipy import sparse
 
 from mpc.errors import SolverError
 from mpc.multibody.model import MultibodyRobot
-from mpc.qp.solvers import OsqpSolver, QpSolver, make_solver
+from mpc.qp.solvers import BackedUpSolver, OsqpSolver, QpSolver, make_solver
 from mpc.wbc.gains import TsidGains
 from mpc.wbc.tasks import (
     LWA,
@@ -125,12 +125,13 @@ class Tsid:
             else None
         )
         self._build_constraint_layout()
-        self._solver = solver or make_solver(WBC_DEFAULT_SOLVER)
-        self._backup: QpSolver | None = (
-            OsqpSolver(BACKUP_EPS, BACKUP_EPS, BACKUP_MAX_ITER) if solver is None else None
+        self._solver = BackedUpSolver(
+            solver or make_solver(WBC_DEFAULT_SOLVER),
+            (lambda: OsqpSolver(BACKUP_EPS, BACKUP_EPS, BACKUP_MAX_ITER))
+            if solver is None
+            else None,
         )
-        self._is_setup: set = set()
-        self.backup_solves = 0  # solves the backup solver took over
+        self._is_setup = False
         self.relaxed_solves = 0  # solves without torque limits (torques clipped after)
         self._P_mask = np.triu(np.ones((self.n, self.n), dtype=bool))
         self.last_solve_s = 0.0
@@ -273,33 +274,36 @@ class Tsid:
     def _qp(self, H, c, A, lo, hi) -> np.ndarray:
         Px = H.T[self._P_mask.T]  # column-major upper triangle
         Ax = A.T[self._A_mask.T]
-        sol = self._run(self._solver, Px, c, Ax, lo, hi)
+        sol = self._run(Px, c, Ax, lo, hi, allow_backup=False)
         if not sol.ok:
             # Infeasible within the torque limits (a leg near full extension holding the
             # body): solve without them; the torques are clipped to the limits afterwards.
+            # The active-set solver can still fail on a degenerate problem; the
+            # first-order backup then returns a usable answer.
             lo, hi = lo.copy(), hi.copy()
             lo[self.rows_tau], hi[self.rows_tau] = -INF, INF
             lo[self.rows_lim], hi[self.rows_lim] = -INF, INF
-            sol = self._run(self._solver, Px, c, Ax, lo, hi)
+            sol = self._run(Px, c, Ax, lo, hi, allow_backup=True)
             self.relaxed_solves += 1
-        if not sol.ok and self._backup is not None:
-            # The active-set solver can still fail on a degenerate problem; the first-order
-            # solver returns a usable answer.
-            sol = self._run(self._backup, Px, c, Ax, lo, hi)
-            self.backup_solves += 1
         self.last_solve_s = sol.solve_time_s
         if not sol.usable:
             raise SolverError(f"whole-body QP not solved: {sol.status}")
         return sol.x
 
-    def _run(self, solver: QpSolver, Px, c, Ax, lo, hi):
-        if solver not in self._is_setup:
+    @property
+    def backup_solves(self) -> int:
+        """Solves the backup solver took over."""
+        return self._solver.backup_solves
+
+    def _run(self, Px, c, Ax, lo, hi, allow_backup: bool):
+        solver = self._solver
+        if not self._is_setup:
             P = sparse.csc_matrix(np.where(self._P_mask, 1.0, 0.0))
             P.data[:] = Px
             Am = sparse.csc_matrix(np.where(self._A_mask, 1.0, 0.0))
             Am.data[:] = Ax
             solver.setup(P, c, Am, lo, hi)
-            self._is_setup.add(solver)
+            self._is_setup = True
         else:
             solver.update(c, Px, Ax, lo, hi)
-        return solver.solve()
+        return solver.solve(allow_backup=allow_backup)

@@ -16,6 +16,7 @@ from mpc.errors import SolverError
 from mpc.geometry.regions import reach_polygon_world
 from mpc.geometry.swing_reach import SwingReach
 from mpc.pattern.footstep import Footstep
+from mpc.qp.solvers import BackedUpSolver
 from mpc.run.runner import build_simulation, run_scenario, run_simulation
 from mpc.stepping import FootstepMpc, MpcStepChooser, QpSolution, QpSolver
 from mpc.stepping.analytic import AnalyticStepChooser
@@ -169,8 +170,8 @@ def test_injected_failure_falls_back_and_keeps_walking():
     sim = build_simulation(sc)
     chooser = sim.controller.chooser
     assert isinstance(chooser, MpcStepChooser)
-    chooser.mpc._solver = FailingSolver()
-    chooser.mpc._backup = FailingSolver()  # the backup solver fails as well
+    # The backup solver fails as well.
+    chooser.mpc._solver = BackedUpSolver(FailingSolver(), FailingSolver)
     result = run_simulation(sim)
     assert not result.fell
     assert result.extra["fallbacks"] > 100
@@ -297,7 +298,7 @@ def test_backup_solver_takes_over_when_osqp_does_not_converge():
     reference = run_scenario(sc)
     sim = build_simulation(sc)
     mpc = sim.controller.chooser.mpc
-    mpc._solver = UnsolvedOsqp()
+    mpc._solver.primary = UnsolvedOsqp()  # the MPC's own backup policy stays
     result = run_simulation(sim)
     assert result.extra["fallbacks"] == 0  # no analytic fallback: DAQP solved every QP
     assert result.extra["mpc_backup_solves"] > 100

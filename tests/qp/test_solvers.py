@@ -1,0 +1,104 @@
+"""The QP solvers and the one backup policy (BackedUpSolver), against scipy's solver."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import scipy.sparse as sp
+from scipy.optimize import minimize
+
+from mpc.qp.solvers import BackedUpSolver, QpSolution, QpSolver, make_solver
+
+# Agreement with an independent solve of a well-conditioned QP. [-]
+X_TOL = 1e-5
+
+
+class Unsolved(QpSolver):
+    """Never solves; counts its calls."""
+
+    name = "unsolved"
+
+    def __init__(self) -> None:
+        self.solves = 0
+
+    def setup(self, *problem) -> None:
+        pass
+
+    def update(self, *vectors) -> None:
+        pass
+
+    def solve(self) -> QpSolution:
+        self.solves += 1
+        return QpSolution(None, False, "injected", 0.0, 0)
+
+
+def small_qp(shift: float):
+    """min 1/2 |x - (1 + shift, 2)|^2  s.t.  x0 + x1 <= 2,  -5 <= x <= 5."""
+    P = sp.csc_matrix(np.eye(2))
+    q = -np.array([1.0 + shift, 2.0])
+    A = sp.csc_matrix(np.array([[1.0, 1.0], [1.0, 0.0], [0.0, 1.0]]))
+    l, u = np.array([-np.inf, -5.0, -5.0]), np.array([2.0, 5.0, 5.0])
+    return P, q, A, l, u
+
+
+def reference(P, q, A, l, u) -> np.ndarray:
+    Pd, Ad = P.toarray(), A.toarray()
+    cons = [{"type": "ineq", "fun": lambda x: u - Ad @ x}]
+    cons.append({"type": "ineq", "fun": lambda x: (Ad @ x - l)[1:]})
+    res = minimize(
+        lambda x: 0.5 * x @ Pd @ x + q @ x,
+        np.zeros(2),
+        jac=lambda x: Pd @ x + q,
+        constraints=cons,
+        method="SLSQP",
+        options={"ftol": 1e-12},
+    )
+    return res.x
+
+
+@pytest.mark.parametrize("backup", ["daqp", "osqp"])
+def test_backup_takes_over_with_the_latest_data(backup):
+    primary = Unsolved()
+    solver = BackedUpSolver(primary, lambda: make_solver(backup))
+    for k, shift in enumerate((0.0, 0.5, -1.0)):
+        P, q, A, l, u = small_qp(shift)
+        if k == 0:
+            solver.setup(P, q, A, l, u)
+        else:
+            solver.update(q, P.data, A.data, l, u)
+        sol = solver.solve()
+        assert sol.usable
+        np.testing.assert_allclose(sol.x, reference(P, q, A, l, u), atol=X_TOL)
+    assert solver.backup_solves == 3 and primary.solves == 3
+
+
+def test_primary_alone_when_asked_or_without_a_backup():
+    P, q, A, l, u = small_qp(0.0)
+    for solver, kwargs in (
+        (BackedUpSolver(Unsolved(), lambda: make_solver("daqp")), {"allow_backup": False}),
+        (BackedUpSolver(Unsolved(), None), {}),
+    ):
+        solver.setup(P, q, A, l, u)
+        sol = solver.solve(**kwargs)
+        assert not sol.usable and sol.status == "injected"
+        assert solver.backup_solves == 0
+
+
+def test_a_failing_backup_reports_both():
+    P, q, A, l, u = small_qp(0.0)
+    solver = BackedUpSolver(Unsolved(), Unsolved)
+    solver.setup(P, q, A, l, u)
+    sol = solver.solve()
+    assert not sol.usable
+    assert sol.status == "injected; backup: injected"
+    assert solver.backup_solves == 0
+
+
+def test_a_working_primary_needs_no_backup():
+    P, q, A, l, u = small_qp(0.3)
+    made = []
+    solver = BackedUpSolver(make_solver("daqp"), lambda: made.append(1) or make_solver("osqp"))
+    solver.setup(P, q, A, l, u)
+    sol = solver.solve()
+    np.testing.assert_allclose(sol.x, reference(P, q, A, l, u), atol=X_TOL)
+    assert not made and solver.backup_solves == 0
