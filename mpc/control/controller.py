@@ -14,8 +14,6 @@ import math
 from dataclasses import dataclass, replace
 from enum import Enum
 
-import numpy as np
-
 from mpc.config.schema import RobotConfig, Scenario
 from mpc.control.cop import (
     posture_shift,
@@ -23,27 +21,24 @@ from mpc.control.cop import (
     regulation_cop,
     sideways_correction_cop,
 )
+from mpc.control.crossing import crossing_of_target, swing_arrives
+from mpc.control.leg_reach import max_lean_m, within_leg_reach
+from mpc.control.push_detector import PushDetector
 from mpc.control.state_guard import StateGuard
 from mpc.control.timing import Rule, TimingRule, make_timing
 from mpc.geometry.frames import NAN2, Vec2, rotate
 from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
-from mpc.geometry.regions import clip_to_foot, clip_to_reach, support_polygon_world
+from mpc.geometry.regions import clip_to_foot, support_polygon_world
 from mpc.geometry.swing_reach import SwingReach
-from mpc.lipm.estimator import CpRay, CpTrajectoryEstimator, PushedCpRay
-from mpc.lipm.model import omega, propagate_com
+from mpc.lipm.estimator import CpRay, CpTrajectoryEstimator
+from mpc.lipm.model import omega
 from mpc.lipm.nominal import nominal_offsets
-from mpc.lipm.threshold import crossing_rule, threshold_recursion, time_to_threshold
+from mpc.lipm.threshold import threshold_recursion
 from mpc.pattern.commands import BodyPose
 from mpc.pattern.footstep import FootSide, Footstep, other_side, side_sign
 from mpc.pattern.planner import FootstepPlanner, PlannedStep
 from mpc.sim.backend import Command, Measurement, TouchdownEvent
 from mpc.stepping.choice import DisturbedTick, StepChooser, StepRequest
-
-# A detected push is assumed to last this long from when it was seen (for its part that
-# acts after contact). [s]
-ASSUMED_PUSH_S = 0.08
-# A footstep is kept this much inside the leg's reach of the CoM at contact. [m]
-LEG_REACH_MARGIN_M = 0.01
 
 
 class Phase(Enum):
@@ -116,19 +111,12 @@ class WalkingController:
         self._estimator = CpTrajectoryEstimator(
             self._w, scenario.controller.cp_window_samples, scenario.controller.disturbance_gain
         )
-        self._push_threshold2 = scenario.controller.disturbance_threshold_mps2**2
-        self._push_lookahead = scenario.controller.push_lookahead_s / self._w
-        self._pushed = False
+        self._push = PushDetector(scenario.controller, self._w)
         self._swing_reach: SwingReach | None = None
-        self._push_seen_t = 0.0
-        self._cp_unshifted: Vec2 = NAN2
         self._com_world: Vec2 = NAN2
         self._com_vel_world: Vec2 = NAN2
         self._guard = StateGuard(self._w)
-        robot = scenario.robot
-        self._max_lean_m = (
-            math.sqrt(robot.leg_length_m**2 - robot.com_height_m**2) - LEG_REACH_MARGIN_M
-        )
+        self._max_lean_m = max_lean_m(scenario.robot)
         self._half_tick = 0.5 / scenario.controller.rate_hz
 
         self._feet: dict[FootSide, Footstep] = {"left": left, "right": right}
@@ -237,17 +225,9 @@ class WalkingController:
 
     def _tick(self, meas: Measurement) -> Command:
         cp = self._estimator.update(meas.t_s, meas.cp_world, self._cop_applied)
-        ax, ay = self._estimator.accel_world
-        pushed = ax * ax + ay * ay > self._push_threshold2
-        if pushed and not self._pushed:
-            self._push_seen_t = meas.t_s
-        self._pushed = pushed
-        self._cp_unshifted = cp
+        cp = self._push.update(meas.t_s, cp, self._estimator.accel_world)
         self._com_world, self._com_vel_world = meas.com_world, meas.com_vel_world
         self._swing_reach = self._measured_swing(meas)
-        if pushed:
-            # A push is on: plan for where it is taking the CP (the CP gains a dt / w).
-            cp = (cp[0] + ax * self._push_lookahead, cp[1] + ay * self._push_lookahead)
         st = self.status
         st.cp_est_world = cp
         phase = st.phase
@@ -354,11 +334,15 @@ class WalkingController:
             # The crossing rule keeps the planned footstep when the CP ray meets the target
             # trajectory; under a push toward the swing side the CP keeps running sideways
             # after the crossing, so the MPC chooses footstep and time instead.
-            swing_push = self._pushed and self._swing_side_push() != (0.0, 0.0)
+            pushed = self._push.pushed
+            swing_push = pushed and self._push.swing_side_accel(self._stance) != (0.0, 0.0)
             timing = self._timing
             if timing.follows_crossing and not self._planned_blocked and not swing_push:
-                keep = self._keep_planned(cp, cop)
-                if keep is not None and not self._swing_arrives(planned, elapsed, keep[1]):
+                tol = self._ctrl.crossing_tolerance_m
+                keep = crossing_of_target(cp, cop, self._p1, self._theta0, self._theta1, w, tol)
+                if keep is not None and not swing_arrives(
+                    self._swing_reach, timing, planned, elapsed, keep[1], tol
+                ):
                     keep = None  # too soon for the foot: choose footstep and time instead
             if keep is not None and not chooser.every_tick:
                 threshold, target, adjusted, st.rule = keep[0], planned, False, Rule.CROSSING
@@ -369,7 +353,7 @@ class WalkingController:
                     remaining = self._timing.landing_times(
                         elapsed, nominal, self._ctrl.adjust_candidates
                     )
-                ray = self._pushed_ray(cop, t) if self._pushed else CpRay(cop, cp)
+                ray = self._push.pushed_ray(cop, t, self._stance) if pushed else CpRay(cop, cp)
                 request = StepRequest(
                     ray=ray,
                     w=w,
@@ -384,7 +368,7 @@ class WalkingController:
                 )
                 choice = chooser.choose(request)
                 target, adjusted = choice.footstep, choice.adjusted
-                if adjusted or self._pushed:
+                if adjusted or pushed:
                     self.disturbed_tick = DisturbedTick(
                         t, st.step_index, request, choice, elapsed, nominal
                     )
@@ -397,14 +381,24 @@ class WalkingController:
             ray_origin = self._cop_override if self._cop_override is not None else cop
             # Under a push a chosen threshold lies on the pushed CP trajectory, reached after
             # the time chosen.
-            chosen_s = choice.remaining_s if keep is None and self._pushed else None
+            chosen_s = choice.remaining_s if keep is None and pushed else None
             tau = timing.time_to_threshold(cp, ray_origin, threshold, w, chosen_s)
             st.time_to_threshold_s = tau
             st.threshold_world = threshold
             st.adjusted = adjusted
             delay = self._timing.touchdown_delay(elapsed, nominal, tau)
             if delay is not None:
-                target = self._within_leg_reach(target, delay, ray_origin)
+                target = within_leg_reach(
+                    target,
+                    self._stance,
+                    self._robot.reach,
+                    self._com_world,
+                    self._com_vel_world,
+                    ray_origin,
+                    w,
+                    delay,
+                    self._max_lean_m,
+                )
                 self._fired_target = target
                 self._intent = TouchdownIntent(
                     planned_world=planned.pos_world,
@@ -443,26 +437,6 @@ class WalkingController:
         )
 
     # -- helpers ----------------------------------------------------------------------
-    def _within_leg_reach(self, target: Footstep, delay_s: float, cop: Vec2) -> Footstep:
-        """The footstep pulled toward the CoM predicted at contact until the new stance leg
-        can hold the CoM (within ``sqrt(l^2 - z0^2)``, less a margin): the reach box allows
-        diagonal steps the leg cannot support at once."""
-        com, _ = propagate_com(
-            np.array(self._com_world),
-            np.array(self._com_vel_world),
-            np.array(cop),
-            self._w,
-            delay_s,
-        )
-        cx, cy = float(com[0]), float(com[1])
-        dx, dy = target.pos_world[0] - cx, target.pos_world[1] - cy
-        dist = math.hypot(dx, dy)
-        if not math.isfinite(dist) or dist <= self._max_lean_m:
-            return target
-        k = self._max_lean_m / dist
-        pos, _ = clip_to_reach(self._robot.reach, self._stance, (cx + dx * k, cy + dy * k))
-        return target.moved_to(pos)
-
     def _measured_swing(self, meas: Measurement) -> SwingReach | None:
         """The swing foot's reach before contact, where the backend measures its motion."""
         if self.status.phase is not Phase.WALKING:
@@ -471,66 +445,6 @@ class WalkingController:
         if foot.in_contact or foot.vel_world is None:
             return None
         return SwingReach(foot.pos_world, foot.vel_world, self._robot.swing_max_accel_mps2)
-
-    def _swing_arrives(self, planned: Footstep, elapsed_s: float, remaining_s: float) -> bool:
-        """Whether the swing foot can reach ``planned`` (within the crossing tolerance) by
-        contact after ``remaining_s`` [s]. A push along the walking direction keeps the CP
-        on its target trajectory but brings the crossing forward; a touchdown there before
-        the foot can arrive lands it short, the CP ahead again, and so on, step after
-        quicker step (measured on Spot pushed forward late in the swing)."""
-        reach = self._swing_reach
-        if reach is None:
-            return True
-        r = self._timing.clip_remaining(elapsed_s, remaining_s)
-        q = reach.clip(planned.pos_world, r)
-        p = planned.pos_world
-        return math.hypot(q[0] - p[0], q[1] - p[1]) <= self._ctrl.crossing_tolerance_m
-
-    def _swing_side_push(self) -> Vec2:
-        """The detected push's sideways part toward the swing side [m/s^2, world]; zero
-        toward the stance side (the other leg steps out next anyway)."""
-        ax, ay = self._estimator.accel_world
-        h = self._stance.heading_rad
-        c, s = math.cos(h), math.sin(h)
-        lateral = -s * ax + c * ay
-        if lateral * -side_sign(self._stance.side) <= 0.0:
-            return (0.0, 0.0)
-        return (-s * lateral, c * lateral)
-
-    def _pushed_ray(self, cop: Vec2, t: float) -> PushedCpRay:
-        """The ray with the sideways part of the push, assumed to last ASSUMED_PUSH_S from
-        when it was seen, before and after contact (the legs cannot cross to follow it);
-        the rest of the push enters as the look-ahead shift of the CP."""
-        ax, ay = self._estimator.accel_world
-        modelled = self._swing_side_push()
-        left = max(ASSUMED_PUSH_S - (t - self._push_seen_t), 0.0)
-        raw, k = self._cp_unshifted, self._push_lookahead
-        cp = (raw[0] + (ax - modelled[0]) * k, raw[1] + (ay - modelled[1]) * k)
-        return PushedCpRay(cop, cp, modelled, left)
-
-    def _keep_planned(self, cp: Vec2, cop: Vec2) -> tuple[Vec2, float] | None:
-        """[0096]: the crossing of the CP ray with the target trajectory, if close enough.
-
-        Returns the crossing (the threshold) and the time until the CP gets there [s].
-        """
-        tol = self._ctrl.crossing_tolerance_m
-        th = self._theta0
-        hit = crossing_rule(cp, cop, self._p1, self._theta1, self._w)
-        if hit is not None:
-            tau, pt = hit
-            return (pt, tau) if math.hypot(pt[0] - th[0], pt[1] - th[1]) <= tol else None
-        # Degenerate target trajectory (a stop: the next target is the next CoP): keep the
-        # footstep when the ray passes within tolerance of the threshold, ahead of the CoP.
-        rx, ry = cp[0] - cop[0], cp[1] - cop[1]
-        norm = math.hypot(rx, ry)
-        if norm == 0.0:
-            return None
-        tx, ty = th[0] - cop[0], th[1] - cop[1]
-        along = (tx * rx + ty * ry) / norm
-        across = abs(tx * ry - ty * rx) / norm
-        if along > 0.0 and across <= tol:
-            return th, time_to_threshold(cp, cop, th, self._w)
-        return None
 
     def _replan(self, t_swing_start: float) -> None:
         """Plan from the stance foot and run the threshold recursion."""

@@ -1,0 +1,70 @@
+"""Push detection: when the CP-trajectory estimator's disturbance (the push's ``F / m``)
+counts as a push, where it is taking the CP, and the part of it the legs cannot follow.
+
+A push counts from ``controller.disturbance_threshold_mps2``; while it is on the
+controller plans with the CP it is heading for (``push_lookahead_s`` ahead) and a step
+chooser sees its sideways part toward the swing side as a force that goes on after
+contact (:class:`~mpc.lipm.estimator.PushedCpRay`).
+"""
+
+from __future__ import annotations
+
+import math
+
+from mpc.config.schema import ControllerConfig
+from mpc.geometry.frames import NAN2, Vec2
+from mpc.lipm.estimator import PushedCpRay
+from mpc.pattern.footstep import Footstep, side_sign
+
+# A detected push is assumed to last this long from when it was seen (for its part that
+# acts after contact). [s]
+ASSUMED_PUSH_S = 0.08
+
+
+class PushDetector:
+    """Gates the estimator's disturbance into pushes, tick by tick."""
+
+    def __init__(self, config: ControllerConfig, w: float) -> None:
+        self._threshold2 = config.disturbance_threshold_mps2**2
+        self._lookahead = config.push_lookahead_s / w  # CP gain per unit F / m [s^2]
+        self.pushed = False  # a push is on this tick
+        self._seen_t = 0.0
+        self._accel: Vec2 = (0.0, 0.0)
+        self._cp_unshifted: Vec2 = NAN2
+
+    def update(self, t_s: float, cp: Vec2, accel_world: Vec2) -> Vec2:
+        """This tick's estimate ``cp`` [m] and disturbance ``accel_world`` [m/s^2]; returns
+        the CP to plan with: ``cp`` itself, or where a push is taking it [m, world]."""
+        ax, ay = accel_world
+        pushed = ax * ax + ay * ay > self._threshold2
+        if pushed and not self.pushed:
+            self._seen_t = t_s
+        self.pushed = pushed
+        self._accel = accel_world
+        self._cp_unshifted = cp
+        if pushed:
+            # A push is on: plan for where it is taking the CP (the CP gains a dt / w).
+            return (cp[0] + ax * self._lookahead, cp[1] + ay * self._lookahead)
+        return cp
+
+    def swing_side_accel(self, stance: Footstep) -> Vec2:
+        """The push's sideways part toward the swing side [m/s^2, world]; zero toward the
+        stance side (the other leg steps out next anyway)."""
+        ax, ay = self._accel
+        h = stance.heading_rad
+        c, s = math.cos(h), math.sin(h)
+        lateral = -s * ax + c * ay
+        if lateral * -side_sign(stance.side) <= 0.0:
+            return (0.0, 0.0)
+        return (-s * lateral, c * lateral)
+
+    def pushed_ray(self, cop: Vec2, t_s: float, stance: Footstep) -> PushedCpRay:
+        """The CP ray from ``cop`` with the sideways part of the push, assumed to last
+        ASSUMED_PUSH_S from when it was seen, before and after contact (the legs cannot
+        cross to follow it); the rest of the push enters as the look-ahead shift."""
+        ax, ay = self._accel
+        modelled = self.swing_side_accel(stance)
+        left = max(ASSUMED_PUSH_S - (t_s - self._seen_t), 0.0)
+        raw, k = self._cp_unshifted, self._lookahead
+        cp = (raw[0] + (ax - modelled[0]) * k, raw[1] + (ay - modelled[1]) * k)
+        return PushedCpRay(cop, cp, modelled, left)
