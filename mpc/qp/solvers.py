@@ -7,6 +7,7 @@ and matrix values every tick. Solver exceptions are wrapped in
 
 from __future__ import annotations
 
+import math
 import time
 from abc import ABC, abstractmethod
 from collections.abc import Callable
@@ -41,8 +42,10 @@ class QpSolution:
 
     @property
     def usable(self) -> bool:
-        """Solved, with a finite primal solution."""
-        return self.ok and self.x is not None and bool(np.all(np.isfinite(self.x)))
+        """Solved, with a finite primal solution (tested by its sum, one reduction on every
+        solve: a NaN or inf makes it non-finite, and finite values overflow only beyond
+        1e300, far from any QP here)."""
+        return self.ok and self.x is not None and math.isfinite(float(self.x.sum()))
 
 
 class QpSolver(ABC):
