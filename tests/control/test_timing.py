@@ -42,3 +42,35 @@ def test_latency_is_added():
     rule = MechanicalTiming(lim, DT, lead_s=0.04)
     # Contact wanted 0.041 s from now: latency 0.04 makes it due now.
     assert rule.touchdown_delay(0.4, 0.5, time_to_threshold_s=0.081) == pytest.approx(0.041)
+
+
+def test_each_rule_decides_its_threshold_and_the_time_to_it():
+    """The clock-versus-threshold decisions live in the rule: the threshold in force, the
+    CP's time to it, whether a crossing may keep the planned footstep."""
+    import math
+
+    from mpc.control.timing import Rule
+
+    w = math.sqrt(9.81 / 0.85)
+    cop, cp = (0.0, 0.0), (0.1, 0.02)
+    chosen, pattern = (0.3, 0.06), (0.31, 0.05)
+    mech, clock = MechanicalTiming(LIM, DT, lead_s=0.0), ClockTiming(LIM, DT)
+    assert mech.follows_crossing and not clock.follows_crossing
+    assert mech.threshold_in_force(chosen, pattern) == chosen
+    assert clock.threshold_in_force(chosen, pattern) == pattern
+    # On the ray the CP's distance from the CoP grows as e^{w t}: 0.1 -> 0.3 takes ln 3 / w.
+    assert mech.time_to_threshold(cp, cop, chosen, w, None) == pytest.approx(math.log(3.0) / w)
+    assert mech.time_to_threshold(cp, cop, chosen, w, 0.123) == 0.123  # a chosen time
+    assert clock.time_to_threshold(cp, cop, chosen, w, 0.123) == math.inf
+    assert mech.rule_in_force(kept_crossing=True) is Rule.CROSSING
+    assert mech.rule_in_force(kept_crossing=False) is Rule.ADJUST
+    assert clock.rule_in_force(kept_crossing=False) is Rule.CLOCK
+    # Alone, from these: mechanical fires when the CP is a tick from the threshold, the
+    # clock at the nominal period whatever the CP does.
+    tau = mech.time_to_threshold(cp, cop, chosen, w, None)
+    assert mech.touchdown_delay(0.3, 0.5, tau) is None
+    assert mech.touchdown_delay(0.3, 0.5, 0.5 * DT) == pytest.approx(0.5 * DT)
+    assert (
+        clock.touchdown_delay(0.3, 0.5, clock.time_to_threshold(cp, cop, chosen, w, None)) is None
+    )
+    assert clock.touchdown_delay(0.499, 0.5, math.inf) == pytest.approx(0.001)
