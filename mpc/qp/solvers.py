@@ -221,23 +221,25 @@ class BackedUpSolver(QpSolver):
         self.backup: QpSolver | None = None
         self._backup_is_setup = False
         self.backup_solves = 0
-        self._P: sp.csc_matrix | None = None  # sparsity with the latest values
+        # The sparsity from setup, and the latest data handed over (kept by reference:
+        # copied into the matrices only if the backup is ever needed, not every tick).
+        self._P: sp.csc_matrix | None = None
         self._A: sp.csc_matrix | None = None
-        self._vectors: tuple[np.ndarray, np.ndarray, np.ndarray] | None = None
+        self._latest: tuple[np.ndarray, ...] | None = None  # q, Px, Ax, l, u
 
     def setup(self, P_upper, q, A, l, u) -> None:
         self.primary.setup(P_upper, q, A, l, u)
         self._P, self._A = P_upper.copy(), A.copy()
-        self._vectors = (q, l, u)
+        self._latest = (q, self._P.data, self._A.data, l, u)
         self._backup_is_setup = False
 
     def update(self, q, Px, Ax, l, u) -> None:
         self.primary.update(q, Px, Ax, l, u)
-        if self._P is not None and Px is not None:
-            self._P.data[:] = Px
-        if self._A is not None and Ax is not None:
-            self._A.data[:] = Ax
-        self._vectors = (q, l, u)
+        if self._latest is not None:
+            _, last_Px, last_Ax, _, _ = self._latest
+            px = last_Px if Px is None else Px
+            ax = last_Ax if Ax is None else Ax
+            self._latest = (q, px, ax, l, u)
 
     def solve(self, allow_backup: bool = True) -> QpSolution:
         sol = self.primary.solve()
@@ -251,16 +253,18 @@ class BackedUpSolver(QpSolver):
         return second
 
     def _loaded_backup(self) -> QpSolver:
-        assert self._P is not None and self._A is not None and self._vectors is not None
-        q, l, u = self._vectors
+        assert self._P is not None and self._A is not None and self._latest is not None
+        q, Px, Ax, l, u = self._latest
         if self.backup is None:
             assert self._make_backup is not None
             self.backup = self._make_backup()
         if not self._backup_is_setup:
+            self._P.data[:] = Px
+            self._A.data[:] = Ax
             self.backup.setup(self._P, q, self._A, l, u)
             self._backup_is_setup = True
         else:
-            self.backup.update(q, self._P.data, self._A.data, l, u)
+            self.backup.update(q, Px, Ax, l, u)
         return self.backup
 
 
