@@ -7,38 +7,18 @@ With ``--sim mujoco`` the loop is physics, whole-body control and the MPC.
 
 Runs the scenario N times (the loop only: no plots or file writing, as in
 ``summary.json``'s ``realtime_factor``) and prints the median and p99 of the real-time
-factor and of the wall time per control tick; then times every controller tick of one
-run on its own (median, p99, max).
+factor and of the wall time per control tick, and of the controller's time per tick over
+every tick of every run (median, p99, max; the ``controller_us`` column).
 """
 
 from __future__ import annotations
 
 import argparse
-import time
 
 import numpy as np
 
 from mpc.config.loader import DEFAULT_SCENARIO, load_scenario
-from mpc.config.schema import Scenario
-from mpc.run.runner import build_simulation, run_scenario
-
-
-def controller_tick_us(scenario: Scenario) -> np.ndarray:
-    """Wall time of each ``WalkingController.step`` over one run [us]."""
-    sim = build_simulation(scenario)
-    ctrl, backend = sim.controller, sim.backend
-    n = round(scenario.duration_s / backend.control_period_s)
-    out = np.empty(n)
-    for k in range(n):
-        meas = backend.measure()
-        t0 = time.perf_counter_ns()
-        command = ctrl.step(meas)
-        out[k] = (time.perf_counter_ns() - t0) / 1e3
-        for event in backend.step(command):
-            ctrl.on_touchdown(event)
-        if backend.fell:
-            return out[: k + 1]
-    return out
+from mpc.run.runner import run_scenario
 
 
 def main() -> None:
@@ -55,9 +35,10 @@ def main() -> None:
     overrides += args.set
     scenario = load_scenario(args.scenario, overrides)
     run_scenario(scenario)  # warm up imports and caches
-    factors, tick_us = [], []
+    factors, tick_us, controller_us = [], [], []
     for _ in range(args.repeats):
         result = run_scenario(scenario)
+        controller_us.append(result.log.column("controller_us"))
         factors.append(result.realtime_factor)
         ticks = result.sim_time_s * scenario.controller.rate_hz
         tick_us.append(1e6 * result.wall_time_s / ticks)
@@ -71,7 +52,7 @@ def main() -> None:
         f"  real-time factor: median {np.median(f):.1f}x, p99 (slowest) {np.percentile(f, 1):.1f}x"
     )
     print(f"  wall time per tick: median {np.median(t):.1f} us, p99 {np.percentile(t, 99):.1f} us")
-    c = controller_tick_us(scenario)
+    c = np.concatenate(controller_us)  # each tick's controller time, as the loop logs it
     print(
         f"  controller step alone: median {np.median(c):.1f} us, "
         f"p99 {np.percentile(c, 99):.1f} us, max {c.max():.1f} us"

@@ -345,7 +345,8 @@ class WalkingController:
                 ):
                     keep = None  # too soon for the foot: choose footstep and time instead
             if keep is not None and not chooser.every_tick:
-                threshold, target, adjusted, st.rule = keep[0], planned, False, Rule.CROSSING
+                threshold, target, adjusted = keep[0], planned, False
+                st.rule = timing.rule_in_force(kept_crossing=True)
             else:
                 if keep is not None:  # the crossing fixes the time; the chooser places the step
                     remaining = [self._timing.clip_remaining(elapsed, keep[1])]
