@@ -9,7 +9,8 @@ prints the controller's wall time per tick (timing rule, step chooser/MPC, CoP l
 over the QP solver's own time (p50 over p50), the deadline's hits and the real-time
 factor of the loop; with N > 1 the spread over runs (min-max). The targets: max <= 1 ms,
 p99 <= 200 us, p50 <= 40 us on a quiet 2-core machine. ``--png`` writes a histogram of
-every tick of every run, one line per scenario, log-scaled time axis.
+every tick of every run, one line per scenario, log-scaled time axis (a new file: an
+existing one is refused).
 """
 
 from __future__ import annotations
@@ -83,6 +84,9 @@ def main() -> None:
     parser.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE")
     parser.add_argument("--png", type=Path, help="histogram of the tick times")
     args = parser.parse_args()
+    if args.png is not None and args.png.exists():
+        # Checked before the work: a file this script did not write is never replaced.
+        parser.error(f"--png {args.png} exists; give a new path")
     names = args.scenarios or list_scenarios()
     print(
         f"{'scenario':18s} {'p50 [us]':>10s} {'p99 [us]':>12s} {'max [us]':>13s} "
