@@ -115,7 +115,6 @@ class AnalyticStepChooser(StepChooser):
             footstep=request.planned.moved_to(best.foot_world),
             threshold_world=best.threshold_world,
             remaining_s=best.remaining_s,
-            cp_error_m=best.cp_error_m,
             adjusted=best.deviation_m > adjusted_tolerance_m(self._reach),
         )
 

@@ -37,7 +37,6 @@ class StepChoice:
     footstep: Footstep  # where the swing foot goes
     threshold_world: Vec2  # CP position at touchdown [m]
     remaining_s: float  # from now to contact [s]
-    cp_error_m: float  # how far the CP misses its target trajectory after it [m]
     adjusted: bool  # moved from the pattern beyond adjusted_tolerance_m
     cop_world: Vec2 | None = None  # CoP for the stance foot until touchdown (None: caller's law)
     fallback: bool = False  # an optimising chooser failed and the analytic choice stands

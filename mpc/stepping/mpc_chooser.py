@@ -1,8 +1,8 @@
 """The footstep MPC behind the step-chooser interface, with the analytic fallback.
 
-Every tick the analytic chooser picks the touchdown time among those the timing rule
-allows (one time when the CP follows its target trajectory or under clock timing); the
-MPC then places the footsteps and the stance CoP for that time. While a push toward the
+Every tick the MPC places the footsteps and the stance CoP for a touchdown time: the one
+the timing rule allows when the CP follows its target trajectory or under clock timing,
+else the analytic chooser's pick among those it allows. While a push toward the
 swing side is modelled the MPC picks the time itself among a few candidates (the one-step
 analytic choice misjudges it then: docs/math.md). A failed solve falls back to the
 analytic choice, is counted, and the loop goes on.
@@ -81,17 +81,17 @@ class MpcStepChooser(StepChooser):
         return self.terrain.blocks(footstep)
 
     def choose(self, request: StepRequest) -> StepChoice:
-        analytic = self.fallback.choose(request)
+        # One time allowed (the CP on its target trajectory, clock timing): that is the
+        # analytic time, and the analytic footstep is needed only if the MPC fails.
+        single = len(request.remaining_s) == 1
+        analytic = None if single else self.fallback.choose(request)
+        analytic_s = request.remaining_s[0] if analytic is None else analytic.remaining_s
         try:
-            sol, remaining_s = self._solve_over_times(request, analytic.remaining_s)
+            sol, remaining_s = self._solve_over_times(request, analytic_s)
         except SolverError as err:
-            self.fallbacks += 1
-            self.last_error = str(err)
-            return replace(analytic, fallback=True)
+            return self._fell_back(request, analytic, str(err))
         if sol is None:  # every free region infeasible
-            self.fallbacks += 1
-            self.last_error = "no free region admits a solution"
-            return replace(analytic, fallback=True)
+            return self._fell_back(request, analytic, "no free region admits a solution")
         self.solve_wall_s.append(sol.wall_time_s)
         self.solver_time_s.append(sol.solver_time_s)
         planned = request.planned.pos_world
@@ -102,10 +102,16 @@ class MpcStepChooser(StepChooser):
             footstep=sol.footstep,
             threshold_world=sol.threshold_world,
             remaining_s=remaining_s,
-            cp_error_m=analytic.cp_error_m,
             adjusted=moved > self._adjusted_tol_m,
             cop_world=sol.cop_world,
         )
+
+    def _fell_back(self, request: StepRequest, analytic: StepChoice | None, error: str):
+        """The analytic choice for a failed solve, counted and its error kept."""
+        self.fallbacks += 1
+        self.last_error = error
+        choice = self.fallback.choose(request) if analytic is None else analytic
+        return replace(choice, fallback=True)
 
     def _solve_over_times(self, request: StepRequest, analytic_s: float):
         """The analytic chooser's time alone; while a push toward the swing side is modelled
