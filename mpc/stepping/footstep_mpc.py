@@ -60,11 +60,13 @@ class FootstepMpc:
         qp = self.qp
         self.params = np.zeros(qp.params.size)
         self._p = qp.params.views(self.params)
-        self._q = np.zeros(qp.n)
+        # q, l and u in one buffer: one sum tells whether all of them are finite.
+        self._qlu = np.zeros(qp.n + 2 * qp.m)
+        self._q = self._qlu[: qp.n]
+        self._l = self._qlu[qp.n : qp.n + qp.m]
+        self._u = self._qlu[qp.n + qp.m :]
         self._Px = np.zeros(qp.P_pattern.nnz)
         self._Ax = np.zeros(qp.A_pattern.nnz)
-        self._l = np.zeros(qp.m)
-        self._u = np.zeros(qp.m)
         buf, self._eval = qp.evaluate.buffer()
         buf.set_arg(0, memoryview(self.params))
         for i, out in enumerate((self._q, self._Px, self._Ax, self._l, self._u)):
@@ -137,7 +139,8 @@ class FootstepMpc:
         t0 = time.perf_counter()
         new_plan = self._fill(request, remaining_s)
         self._eval()
-        if not (math.isfinite(float(self._q.sum())) and math.isfinite(float(self._l.sum()))):
+        # Bounds are at most INFINITE_BOUND, so the sum is finite exactly when the data are.
+        if not math.isfinite(float(self._qlu.sum())):
             raise SolverError("QP data is not finite")
         if not self._is_setup:
             P = self.qp.P_pattern.copy()
@@ -165,8 +168,11 @@ class FootstepMpc:
     def _fill(self, request: StepRequest, remaining_s: float) -> bool:
         """Fill the parameters; True when the plan (hence ``P`` and ``A``) changed."""
         p = self._p
-        p["xi_now"][0, :] = _pushed_cp_now(request.ray, remaining_s, self._w)
-        p["E"][0, 0] = math.exp(self._w * max(remaining_s, 0.0))
+        # Kept for _extract: the CP now (a push folded in) and E_0.
+        self._xi_now = _pushed_cp_now(request.ray, remaining_s, self._w)
+        self._e0 = math.exp(self._w * max(remaining_s, 0.0))
+        p["xi_now"][0, :] = self._xi_now
+        p["E"][0, 0] = self._e0
         ray = request.ray
         if isinstance(ray, PushedCpRay):  # what a push still on after contact adds
             first = request.plan[0] if request.plan else request.planned
@@ -235,7 +241,7 @@ class FootstepMpc:
     def _extract(self, request, remaining_s, sol, t0) -> MpcSolution:
         x = sol.x
         off, rows, cols = self._f_view
-        feet = x[off : off + rows * cols].reshape(cols, rows).copy()
+        feet = x[off : off + rows * cols].reshape(cols, rows)  # x is the solve's own
         stance = request.stance
         self._prev_feet = feet
         # OSQP is approximate: put the first footstep and the CoP exactly inside their sets
@@ -243,8 +249,7 @@ class FootstepMpc:
         first = reachable_footstep(
             self._robot.reach, request, (float(feet[0, 0]), float(feet[0, 1])), remaining_s
         )
-        e0 = math.exp(self._w * max(remaining_s, 0.0))
-        xi = _pushed_cp_now(request.ray, remaining_s, self._w)
+        e0, xi = self._e0, self._xi_now
         off_xi = self._xi_view[0]
         xi1 = (float(x[off_xi]), float(x[off_xi + 1]))
         if e0 - 1.0 > MIN_COP_LEVER:
