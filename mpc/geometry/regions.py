@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import math
+
 from mpc.config.schema import ReachConfig, RobotConfig
-from mpc.geometry.frames import Vec2, from_frame, to_frame
+from mpc.geometry.frames import Vec2, from_frame
 from mpc.geometry.polygon import ConvexPolygon, convex_hull
 from mpc.pattern.footstep import FootSide, Footstep, side_sign
 
@@ -51,15 +53,56 @@ def reach_polygon_stance(reach: ReachConfig, stance_side: FootSide) -> ConvexPol
     Forward/backward limits along the stance heading; a minimum and maximum lateral
     distance toward the swing side so the legs neither cross nor over-stretch.
     """
-    s = -side_sign(stance_side)  # the swing foot lies on the other side
-    y_lo, y_hi = sorted((s * reach.lateral_min_m, s * reach.lateral_max_m))
+    y_lo, y_hi = _lateral_range(reach, stance_side)
     return ConvexPolygon.rectangle(-reach.backward_m, reach.forward_m, y_lo, y_hi)
+
+
+def _lateral_range(reach: ReachConfig, stance_side: FootSide) -> tuple[float, float]:
+    """The swing foot's lateral range in the stance frame, on the other side [m]."""
+    s = -side_sign(stance_side)
+    y_lo, y_hi = sorted((s * reach.lateral_min_m, s * reach.lateral_max_m))
+    return y_lo, y_hi
 
 
 def reach_polygon_world(reach: ReachConfig, stance: Footstep) -> ConvexPolygon:
     return reach_polygon_stance(reach, stance.side).transformed(
         stance.pos_world, stance.heading_rad
     )
+
+
+class FrameBox:
+    """A rectangle ``[x_lo, x_hi] x [y_lo, y_hi]`` in the frame at ``origin_world`` with yaw
+    ``heading_rad`` [m]; the frame's rotation is computed once, for clipping many points
+    (the same arithmetic as :func:`~mpc.geometry.frames.to_frame` and ``from_frame``)."""
+
+    __slots__ = ("_box", "_c_in", "_c_out", "_ox", "_oy", "_s_in", "_s_out")
+
+    def __init__(
+        self,
+        origin_world: Vec2,
+        heading_rad: float,
+        x_lo: float,
+        x_hi: float,
+        y_lo: float,
+        y_hi: float,
+    ) -> None:
+        self._ox, self._oy = origin_world
+        self._c_in, self._s_in = math.cos(-heading_rad), math.sin(-heading_rad)
+        self._c_out, self._s_out = math.cos(heading_rad), math.sin(heading_rad)
+        self._box = (x_lo, x_hi, y_lo, y_hi)
+
+    def clip(self, p_world: Vec2) -> tuple[Vec2, bool]:
+        """Nearest point of the rectangle to ``p_world`` [m, world]; and whether it moved."""
+        dx, dy = p_world[0] - self._ox, p_world[1] - self._oy
+        c, s = self._c_in, self._s_in
+        x, y = c * dx - s * dy, s * dx + c * dy
+        x_lo, x_hi, y_lo, y_hi = self._box
+        cx, cy = min(x_hi, max(x_lo, x)), min(y_hi, max(y_lo, y))
+        if cx == x and cy == y:
+            return (float(p_world[0]), float(p_world[1])), False
+        moved = abs(cx - x) > CLIP_TOLERANCE_M or abs(cy - y) > CLIP_TOLERANCE_M
+        c, s = self._c_out, self._s_out
+        return (self._ox + (c * cx - s * cy), self._oy + (s * cx + c * cy)), moved
 
 
 def clip_to_rectangle_in_frame(
@@ -72,32 +115,30 @@ def clip_to_rectangle_in_frame(
     y_hi: float,
 ) -> tuple[Vec2, bool]:
     """Nearest point of a frame-aligned rectangle to ``p_world``; and whether it moved."""
-    x, y = to_frame(p_world, origin_world, heading_rad)
-    cx, cy = min(x_hi, max(x_lo, x)), min(y_hi, max(y_lo, y))
-    if cx == x and cy == y:
-        return (float(p_world[0]), float(p_world[1])), False
-    moved = abs(cx - x) > CLIP_TOLERANCE_M or abs(cy - y) > CLIP_TOLERANCE_M
-    return from_frame((cx, cy), origin_world, heading_rad), moved
+    return FrameBox(origin_world, heading_rad, x_lo, x_hi, y_lo, y_hi).clip(p_world)
+
+
+def reach_box(reach: ReachConfig, stance: Footstep) -> FrameBox:
+    """The reach range (patent 810) of the swing foot as a box in the stance frame."""
+    y_lo, y_hi = _lateral_range(reach, stance.side)
+    return FrameBox(
+        stance.pos_world, stance.heading_rad, -reach.backward_m, reach.forward_m, y_lo, y_hi
+    )
 
 
 def clip_to_reach(reach: ReachConfig, stance: Footstep, foot_world: Vec2) -> tuple[Vec2, bool]:
     """The reachable foot position nearest ``foot_world``; and whether it was clipped."""
-    s = -side_sign(stance.side)
-    y_lo, y_hi = sorted((s * reach.lateral_min_m, s * reach.lateral_max_m))
-    return clip_to_rectangle_in_frame(
-        foot_world,
-        stance.pos_world,
-        stance.heading_rad,
-        -reach.backward_m,
-        reach.forward_m,
-        y_lo,
-        y_hi,
-    )
+    return reach_box(reach, stance).clip(foot_world)
+
+
+def sole_box(robot: RobotConfig, foot_pos_world: Vec2, heading_rad: float) -> FrameBox:
+    """The sole as a box in the foot's frame (where a CoP can be) [m]."""
+    hl, hw = 0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m
+    return FrameBox(foot_pos_world, heading_rad, -hl, hl, -hw, hw)
 
 
 def clip_to_foot(
     robot: RobotConfig, foot_pos_world: Vec2, heading_rad: float, p_world: Vec2
 ) -> Vec2:
     """Nearest point of the sole to ``p_world`` (a CoP kept inside the foot) [m, world]."""
-    hl, hw = 0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m
-    return clip_to_rectangle_in_frame(p_world, foot_pos_world, heading_rad, -hl, hl, -hw, hw)[0]
+    return sole_box(robot, foot_pos_world, heading_rad).clip(p_world)[0]

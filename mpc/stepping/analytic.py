@@ -19,6 +19,7 @@ from dataclasses import dataclass, replace
 
 from mpc.config.schema import ReachConfig
 from mpc.geometry.frames import Vec2, rotate
+from mpc.geometry.regions import reach_box
 from mpc.lipm.estimator import PushedCpRay
 from mpc.pattern.footstep import Footstep
 from mpc.stepping.choice import (
@@ -72,6 +73,7 @@ def step_candidates(
     ray = request.ray
     pushed = isinstance(ray, PushedCpRay)
     e_next = math.exp(request.w * planned.stance_s)
+    box = reach_box(reach, request.stance)
     out: list[StepCandidate] = []
     for r in request.remaining_s:
         xi = ray.at(r, request.w)
@@ -81,7 +83,7 @@ def step_candidates(
             # (u = xi - b_start + D / E, D the push's share of the next step's CP).
             d = ray.after_contact(r, planned.stance_s, request.w)
             ideal = (ideal[0] + d[0] / e_next, ideal[1] + d[1] / e_next)
-        foot = reachable_footstep(reach, request, ideal, r)
+        foot = reachable_footstep(box, request, ideal, r)
         foot, free = terrain.free(foot, planned.heading_rad, reach, request.stance)
         err = math.hypot(ideal[0] - foot[0], ideal[1] - foot[1])
         dev = math.hypot(foot[0] - planned.pos_world[0], foot[1] - planned.pos_world[1])

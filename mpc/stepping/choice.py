@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from mpc.config.schema import ReachConfig
 from mpc.geometry.frames import Vec2
 from mpc.geometry.keepout import KeepOut, push_out
-from mpc.geometry.regions import clip_to_reach
+from mpc.geometry.regions import FrameBox, clip_to_reach
 from mpc.geometry.swing_reach import SwingReach
 from mpc.lipm.estimator import CpRay
 from mpc.pattern.footstep import Footstep
@@ -95,13 +95,14 @@ NO_TERRAIN = Terrain()
 
 
 def reachable_footstep(
-    reach: ReachConfig, request: StepRequest, foot_world: Vec2, remaining_s: float
+    reach: FrameBox, request: StepRequest, foot_world: Vec2, remaining_s: float
 ) -> Vec2:
     """``foot_world`` moved where the swing foot can still get to in ``remaining_s`` (if
-    the request says), then into the reach range: the hard limit, so last."""
+    the request says), then into the reach range ``reach`` (:func:`reach_box` of the
+    request's stance foot): the hard limit, so last."""
     if request.swing is not None:
         foot_world = request.swing.clip(foot_world, remaining_s)
-    return clip_to_reach(reach, request.stance, foot_world)[0]
+    return reach.clip(foot_world)[0]
 
 
 class StepChooser(ABC):

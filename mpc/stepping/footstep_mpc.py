@@ -16,7 +16,7 @@ import numpy as np
 from mpc.config.schema import MpcConfig, RobotConfig
 from mpc.errors import SolverError
 from mpc.geometry.frames import Vec2, rotate
-from mpc.geometry.regions import clip_to_foot, clip_to_reach
+from mpc.geometry.regions import reach_box, sole_box
 from mpc.lipm.estimator import PushedCpRay
 from mpc.lipm.model import omega
 from mpc.pattern.footstep import Footstep, side_sign
@@ -168,6 +168,14 @@ class FootstepMpc:
     def _fill(self, request: StepRequest, remaining_s: float) -> bool:
         """Fill the parameters; True when the plan (hence ``P`` and ``A``) changed."""
         p = self._p
+        # What changes only with the plan first (new tuples at every replan).
+        key = (id(request.plan), id(request.stance), request.planned.pos_world)
+        new_plan = key != self._plan_key
+        if new_plan:
+            self._plan_key = key
+            self._fill_plan(request)
+        elif self._prev_feet is not None:
+            p["f_prev"][:] = self._prev_feet
         # Kept for _extract: the CP now (a push folded in) and E_0.
         self._xi_now = _pushed_cp_now(request.ray, remaining_s, self._w)
         self._e0 = math.exp(self._w * max(remaining_s, 0.0))
@@ -184,22 +192,14 @@ class FootstepMpc:
             # Widened to the reachable point nearest its centre if it misses the reach
             # range (a fast swing foot's box can), so the QP stays feasible.
             centre = (0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]))
-            near, _ = clip_to_reach(self._robot.reach, request.stance, centre)
+            near, _ = self._reach_box.clip(centre)
             lo = (min(lo[0], near[0]), min(lo[1], near[1]))
             hi = (max(hi[0], near[0]), max(hi[1], near[1]))
             p["swing_lo"][0, :], p["swing_hi"][0, :] = lo, hi
         else:
             p["swing_lo"][0, :] = (-INFINITE_BOUND, -INFINITE_BOUND)
             p["swing_hi"][0, :] = (INFINITE_BOUND, INFINITE_BOUND)
-        # The rest changes only with the plan (new tuples at every replan).
-        key = (id(request.plan), id(request.stance), request.planned.pos_world)
-        if key == self._plan_key:
-            if self._prev_feet is not None:
-                p["f_prev"][:] = self._prev_feet
-            return False
-        self._plan_key = key
-        self._fill_plan(request)
-        return True
+        return new_plan
 
     def _fill_plan(self, request: StepRequest) -> None:
         p, n = self._p, self.n_steps
@@ -207,6 +207,9 @@ class FootstepMpc:
         plan = list(request.plan) or [request.planned]
         b_world = list(request.b_world) or [request.b_start_world]
         stance = request.stance
+        # The stance foot's reach range and sole, for _extract (they change with the plan).
+        self._reach_box = reach_box(reach, stance)
+        self._sole_box = sole_box(robot, stance.pos_world, stance.heading_rad)
         p["f0"][0, :] = stance.pos_world
         E = p["E"][0]
         p["heading"][0, :] = (math.cos(stance.heading_rad), math.sin(stance.heading_rad))
@@ -247,7 +250,7 @@ class FootstepMpc:
         # OSQP is approximate: put the first footstep and the CoP exactly inside their sets
         # (reach last: the hard limit, as in the analytic chooser).
         first = reachable_footstep(
-            self._robot.reach, request, (float(feet[0, 0]), float(feet[0, 1])), remaining_s
+            self._reach_box, request, (float(feet[0, 0]), float(feet[0, 1])), remaining_s
         )
         e0, xi = self._e0, self._xi_now
         off_xi = self._xi_view[0]
@@ -257,7 +260,7 @@ class FootstepMpc:
             raw = ((xi1[0] - e0 * xi[0]) / (1.0 - e0), (xi1[1] - e0 * xi[1]) / (1.0 - e0))
         else:  # touchdown is now: the CoP no longer matters; keep it on target
             raw = stance.cop_world
-        cop = clip_to_foot(self._robot, stance.pos_world, stance.heading_rad, raw)
+        cop = self._sole_box.clip(raw)[0]
         threshold = (cop[0] + (xi[0] - cop[0]) * e0, cop[1] + (xi[1] - cop[1]) * e0)
         planned = request.plan[0] if request.plan else request.planned
         return MpcSolution(
