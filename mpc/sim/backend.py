@@ -17,7 +17,9 @@ from mpc.geometry.frames import Vec2
 from mpc.pattern.footstep import FootSide, Footstep
 
 
-@dataclass(frozen=True, slots=True)
+# Read-only by convention, not frozen: built every tick, and a frozen dataclass's
+# __init__ takes about 6x as long (1.1 vs 0.17 us measured).
+@dataclass(slots=True)
 class FootState:
     """Where a foot is and whether it bears weight."""
 
@@ -29,7 +31,8 @@ class FootState:
     vel_world: Vec2 | None = None
 
 
-@dataclass(frozen=True, slots=True)
+# Read-only by convention, not frozen (as FootState).
+@dataclass(slots=True)
 class Measurement:
     """What the controller measures at a tick.
 
@@ -48,7 +51,8 @@ class Measurement:
         return self.left if side == "left" else self.right
 
 
-@dataclass(frozen=True, slots=True)
+# Read-only by convention, not frozen (as FootState).
+@dataclass(slots=True)
 class Command:
     """What the controller asks for until the next tick.
 
