@@ -185,12 +185,14 @@ class LipmSimulator(SimulatorBackend):
             if command.touchdown and self._touchdown_at is None:
                 self._schedule_touchdown(command.touchdown_in_s)
         self._cop = self._clip_cop(command.cop_world)
+        slips = bool(self._plant.friction)
         for _ in range(self._n_sub):
-            self._maybe_force_touchdown()
+            if self._liftoff_t is not None and self._touchdown_at is None:
+                self._maybe_force_touchdown()
             if self._touchdown_at is not None and self._touchdown_at <= self._t + TIME_EPS_S:
                 events.append(self._land())
             self._integrate()
-            if self._check_fall() or self._check_slip():
+            if self._check_fall() or (slips and self._check_slip()):
                 break
         return events
 
@@ -302,10 +304,11 @@ class LipmSimulator(SimulatorBackend):
     def _check_fall(self) -> bool:
         """Fallen when the CoM is beyond what every stance leg can support at z0."""
         best = math.inf
+        cx, cy, contact, feet = self._cx, self._cy, self._contact, self._feet
         for side in ("left", "right"):
-            if self._contact[side]:
-                f = self._feet[side].pos_world  # type: ignore[index]
-                best = min(best, math.hypot(self._cx - f[0], self._cy - f[1]))
+            if contact[side]:
+                f = feet[side].pos_world  # type: ignore[index]
+                best = min(best, math.hypot(cx - f[0], cy - f[1]))
         if best > self._max_lean_m:
             self._record_fall(
                 f"CoM {best:.3f} m from the nearest stance foot exceeds the leg's reach "
