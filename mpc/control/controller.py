@@ -201,9 +201,10 @@ class WalkingController:
     def _finite_command(self, cmd: Command) -> Command:
         """The command with any non-finite value replaced by a safe one (the stance foot's
         CoP; the planned footstep), counted in ``status.nan_guards``."""
-        cop_ok = all(math.isfinite(v) for v in cmd.cop_world)
+        # A sum is non-finite exactly when a term is (positions are far from overflow).
+        cop_ok = math.isfinite(cmd.cop_world[0] + cmd.cop_world[1])
         target = cmd.swing_target
-        target_ok = target is None or all(math.isfinite(v) for v in target.pos_world)
+        target_ok = target is None or math.isfinite(target.pos_world[0] + target.pos_world[1])
         delay_ok = math.isfinite(cmd.touchdown_in_s)
         if cop_ok and target_ok and delay_ok:
             return cmd

@@ -19,8 +19,10 @@ from mpc.lipm.model import propagate_com
 from mpc.sim.backend import Measurement
 
 
-def _finite(values) -> bool:
-    return all(math.isfinite(v) for v in values)
+def _finite(values: tuple[float, ...]) -> bool:
+    """All finite: a NaN or inf makes the sum non-finite (finite values could overflow it
+    only beyond 1e308, which is no state either). One sum instead of a test per value."""
+    return math.isfinite(sum(values))
 
 
 class StateGuard:
