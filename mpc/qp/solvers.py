@@ -93,6 +93,11 @@ class OsqpSolver(QpSolver):
         self._solver = osqp.OSQP()
         self._eps = (eps_abs, eps_rel)
         self._max_iter = max_iter
+        # OSQP's compiled solver, when this osqp has one where 1.x keeps it: the public
+        # update and solve spend ~2x the solve itself in Python (clip, derivative cache,
+        # a namespace of the info per solve) that a vector update does not need.
+        self._ext = None
+        self._infty = math.inf
 
     def setup(self, P_upper, q, A, l, u) -> None:
         try:
@@ -111,10 +116,20 @@ class OsqpSolver(QpSolver):
             )
         except Exception as err:  # OSQPException, ValueError: wrap, never leak
             raise SolverError(f"OSQP setup failed: {err}") from err
+        ext = getattr(self._solver, "_solver", None)
+        if all(hasattr(ext, a) for a in ("update_data_vec", "solve", "info", "solution")):
+            self._ext = ext
+            self._infty = float(self._solver.constant("OSQP_INFTY"))
 
     def update(self, q, Px, Ax, l, u) -> None:
         try:
-            if Px is None:
+            if Px is None and Ax is None and self._ext is not None:
+                # What the public update does with the vectors: bounds clipped to OSQP's
+                # infinity, then handed over.
+                self._ext.update_data_vec(
+                    q=q, l=np.maximum(l, -self._infty), u=np.minimum(u, self._infty)
+                )
+            elif Px is None:
                 self._solver.update(q=q, l=l, u=u)
             else:
                 self._solver.update(q=q, Px=Px, Ax=Ax, l=l, u=u)
@@ -123,17 +138,22 @@ class OsqpSolver(QpSolver):
 
     def solve(self) -> QpSolution:
         try:
-            res = self._solver.solve(raise_error=False)
+            if self._ext is not None:
+                self._ext.solve()
+                info, x = self._ext.info, self._ext.solution.x
+            else:
+                res = self._solver.solve(raise_error=False)
+                info, x = res.info, res.x
         except Exception as err:
             raise SolverError(f"OSQP solve failed: {err}") from err
-        ok = res.info.status_val == OSQP_SOLVED
+        ok = info.status_val == OSQP_SOLVED
         return QpSolution(
-            x=np.array(res.x) if ok else None,
+            x=np.array(x) if ok else None,
             ok=ok,
-            status=str(res.info.status),
-            solve_time_s=float(res.info.solve_time),
-            iterations=int(res.info.iter),
-            objective=float(res.info.obj_val),
+            status=str(info.status),
+            solve_time_s=float(info.solve_time),
+            iterations=int(info.iter),
+            objective=float(info.obj_val) if ok else 0.0,
         )
 
 

@@ -102,3 +102,26 @@ def test_a_working_primary_needs_no_backup():
     sol = solver.solve()
     np.testing.assert_allclose(sol.x, reference(P, q, A, l, u), atol=X_TOL)
     assert not made and solver.backup_solves == 0
+
+
+def test_osqp_direct_path_equals_the_public_interface():
+    """OsqpSolver hands vector updates straight to OSQP's compiled solver; the same sequence
+    of problems through osqp's public update and solve gives the same iterates bit for bit
+    (and both agree with scipy)."""
+    from mpc.qp.solvers import OsqpSolver
+
+    direct, public = OsqpSolver(), OsqpSolver()
+    for k, shift in enumerate((0.0, 0.5, -1.0, 0.25)):
+        P, q, A, l, u = small_qp(shift)
+        for solver in (direct, public):
+            if k == 0:
+                solver.setup(P, q, A, l, u)
+            else:
+                solver.update(q, None, None, l, u)
+        public._ext = None  # the public osqp interface only
+        a, b = direct.solve(), public.solve()
+        assert direct._ext is not None, "this osqp has no compiled solver where 1.x keeps it"
+        assert a.usable and b.usable
+        np.testing.assert_array_equal(a.x, b.x)
+        assert (a.iterations, a.objective) == (b.iterations, b.objective)
+        np.testing.assert_allclose(a.x, reference(P, q, A, l, u), atol=X_TOL)
