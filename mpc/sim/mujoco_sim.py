@@ -136,6 +136,10 @@ class MujocoSimulator(SimulatorBackend):
         self._act = joint_actuators(m, joints)
         self._foot_geoms = layout.foot_geoms
         self._floor = m.geom(FLOOR_GEOM).id
+        # Per geom id: may it touch the floor (a foot)? Index -1 (no floor contact): yes.
+        self._may_touch_floor = np.zeros(m.ngeom + 1, dtype=bool)
+        self._may_touch_floor[list(self._foot_geoms)] = True
+        self._may_touch_floor[-1] = True
         self._kinematics_t = math.nan  # time of the state the kinematics were computed for
         self._place(left, right)
         tau_max = np.array([m.actuator_ctrlrange[a, 1] for a in self._act])
@@ -258,13 +262,23 @@ class MujocoSimulator(SimulatorBackend):
         (the measurement: the whole-body control's many pose queries do not need it)."""
         group = self._layout.feet[side]
         sids = [self._site[f.site] for f in group]
-        pts = np.array([self._d.site_xpos[sid][:2] for sid in sids])
-        pos = pts.mean(axis=0)
+        xpos = self._d.site_xpos
         if len(group) == 1:
+            pos = (float(xpos[sids[0], 0]), float(xpos[sids[0], 1]))
             yaw = yaw_of(self._d.site_xmat[sids[0]].reshape(3, 3))
         else:
+            if len(group) == 2:  # the mean as numpy takes it, without building an array
+                a, b = sids
+                pos = (
+                    (float(xpos[a, 0]) + float(xpos[b, 0])) / 2,
+                    (float(xpos[a, 1]) + float(xpos[b, 1])) / 2,
+                )
+            else:
+                mean = xpos[sids, :2].mean(axis=0)
+                pos = (float(mean[0]), float(mean[1]))
             (ox0, oy0), (ox1, oy1) = group[0].offset_foot, group[-1].offset_foot
-            dx, dy = pts[0] - pts[-1]
+            dx = float(xpos[sids[0], 0]) - float(xpos[sids[-1], 0])
+            dy = float(xpos[sids[0], 1]) - float(xpos[sids[-1], 1])
             yaw = wrap_angle(math.atan2(dy, dx) - math.atan2(oy0 - oy1, ox0 - ox1))
         vel = None
         if with_velocity:
@@ -275,7 +289,7 @@ class MujocoSimulator(SimulatorBackend):
                 )
                 v += self._vel6[3:5]  # [angular; linear], world
             vel = (float(v[0] / len(sids)), float(v[1] / len(sids)))
-        return FootState((float(pos[0]), float(pos[1])), yaw, self._stance(side), vel)
+        return FootState(pos, yaw, self._stance(side), vel)
 
     def apply_push(self, force_world_n: Vec2, duration_s: float) -> None:
         t = float(self._d.time)
@@ -518,16 +532,22 @@ class MujocoSimulator(SimulatorBackend):
                 f"its initial height, at t={d.time:.3f} s"
             )
             return True
-        for i in range(d.ncon):
-            con = d.contact[i]
-            g1, g2 = int(con.geom1), int(con.geom2)
-            other = g2 if g1 == self._floor else g1 if g2 == self._floor else None
-            if other is not None and other not in self._foot_geoms:
+        if d.ncon:
+            # The geom in contact with the floor (-1: a contact without the floor), all
+            # contacts at once: a loop over MuJoCo's contact structs took ~3 us each.
+            geom = d.contact.geom[: d.ncon]
+            g1, g2 = geom[:, 0], geom[:, 1]
+            floor = self._floor
+            other = np.where(g1 == floor, g2, np.where(g2 == floor, g1, -1))
+            bad = ~self._may_touch_floor[other]
+            if bad.any():
+                hit = int(other[int(np.argmax(bad))])
                 self._record_fall(
-                    f"{geom_label(self._m, other)} touched the floor at t={d.time:.3f} s"
+                    f"{geom_label(self._m, hit)} touched the floor at t={d.time:.3f} s"
                 )
                 return True
-        if not np.all(np.isfinite(d.qpos)):
+        # A sum is non-finite exactly when a term is (no state is near overflow).
+        if not math.isfinite(float(d.qpos.sum())):
             self._record_fall(f"simulation diverged at t={d.time:.3f} s")
             return True
         return False
