@@ -98,6 +98,7 @@ class OsqpSolver(QpSolver):
         # a namespace of the info per solve) that a vector update does not need.
         self._ext = None
         self._infty = math.inf
+        self._bounds: tuple[np.ndarray, np.ndarray] | None = None
 
     def setup(self, P_upper, q, A, l, u) -> None:
         try:
@@ -126,8 +127,11 @@ class OsqpSolver(QpSolver):
             if Px is None and Ax is None and self._ext is not None:
                 # What the public update does with the vectors: bounds clipped to OSQP's
                 # infinity, then handed over.
+                l_clip, u_clip = self._bounds_buffers(l)
                 self._ext.update_data_vec(
-                    q=q, l=np.maximum(l, -self._infty), u=np.minimum(u, self._infty)
+                    q=q,
+                    l=np.maximum(l, -self._infty, out=l_clip),
+                    u=np.minimum(u, self._infty, out=u_clip),
                 )
             elif Px is None:
                 self._solver.update(q=q, l=l, u=u)
@@ -135,6 +139,12 @@ class OsqpSolver(QpSolver):
                 self._solver.update(q=q, Px=Px, Ax=Ax, l=l, u=u)
         except Exception as err:
             raise SolverError(f"OSQP update failed: {err}") from err
+
+    def _bounds_buffers(self, l: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Two arrays like ``l`` for the clipped bounds, allocated once."""
+        if self._bounds is None or self._bounds[0].shape != l.shape:
+            self._bounds = (np.empty_like(l, dtype=float), np.empty_like(l, dtype=float))
+        return self._bounds
 
     def solve(self) -> QpSolution:
         try:
@@ -148,7 +158,7 @@ class OsqpSolver(QpSolver):
             raise SolverError(f"OSQP solve failed: {err}") from err
         ok = info.status_val == OSQP_SOLVED
         return QpSolution(
-            x=np.array(x) if ok else None,
+            x=np.asarray(x) if ok else None,  # OSQP hands out a new array per access
             ok=ok,
             status=str(info.status),
             solve_time_s=float(info.solve_time),
