@@ -62,10 +62,6 @@ def push_sizes(lo_mps: float, hi_mps: float, step_mps: float) -> tuple[float, ..
     return tuple(round(lo_mps + i * step_mps, 9) for i in range(n))
 
 
-def _survives(base: Scenario, trial: PushTrial, dv_mps: float, timing: str) -> bool:
-    return survives_push(base, trial, dv_mps, timing)
-
-
 def survival_grid(
     base: Scenario,
     trials: Sequence[PushTrial],
@@ -79,7 +75,7 @@ def survival_grid(
     sizes = tuple(sorted(dv_mps))
     tasks = [(base, trial, dv, timing) for trial in trials for dv in sizes]
     results: list[bool] = [False] * len(tasks)
-    for done, (i, ok) in enumerate(run_local(_survives, tasks, jobs), start=1):
+    for done, (i, ok) in enumerate(run_local(survives_push, tasks, jobs), start=1):
         results[i] = bool(ok)
         if progress is not None:
             progress(done, len(tasks))

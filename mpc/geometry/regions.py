@@ -105,19 +105,6 @@ class FrameBox:
         return (self._ox + (c * cx - s * cy), self._oy + (s * cx + c * cy)), moved
 
 
-def clip_to_rectangle_in_frame(
-    p_world: Vec2,
-    origin_world: Vec2,
-    heading_rad: float,
-    x_lo: float,
-    x_hi: float,
-    y_lo: float,
-    y_hi: float,
-) -> tuple[Vec2, bool]:
-    """Nearest point of a frame-aligned rectangle to ``p_world``; and whether it moved."""
-    return FrameBox(origin_world, heading_rad, x_lo, x_hi, y_lo, y_hi).clip(p_world)
-
-
 def reach_box(reach: ReachConfig, stance: Footstep) -> FrameBox:
     """The reach range (patent 810) of the swing foot as a box in the stance frame."""
     y_lo, y_hi = _lateral_range(reach, stance.side)

@@ -224,9 +224,9 @@ class LipmSimulator(SimulatorBackend):
         self._touchdown_at = max(asked, earliest)
 
     def _maybe_force_touchdown(self) -> None:
-        """A swing past the maximum swing time comes down where it was headed."""
-        if self._liftoff_t is None or self._touchdown_at is not None:
-            return
+        """A swing past the maximum swing time comes down where it was headed (called while
+        a swing is on and no touchdown is scheduled)."""
+        assert self._liftoff_t is not None
         if self._t - self._liftoff_t >= self._robot.max_swing_s - TIME_EPS_S:
             self._early_clipped = False
             self._touchdown_at = self._t
@@ -289,8 +289,9 @@ class LipmSimulator(SimulatorBackend):
         self._t += self._dt
 
     def _check_slip(self) -> bool:
-        """Fallen when the ground force needs more friction than the ground has."""
-        mu = self._plant.friction_at(self._t) if self._plant.friction else None
+        """Fallen when the ground force needs more friction than the ground has (called
+        when the plant has friction faults)."""
+        mu = self._plant.friction_at(self._t)
         if mu is None:
             return False
         need = self._w * self._w * math.hypot(self._cx - self._cop[0], self._cy - self._cop[1])
