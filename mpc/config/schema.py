@@ -373,7 +373,10 @@ class MpcConfig:
     """The footstep MPC: horizon, QP solver and cost weights."""
 
     horizon_steps: int = bounded(3, 1, 10)  # footsteps optimised each tick
-    solver: QpSolverName = "osqp"
+    # DAQP (exact, dense active-set, warm-started from the last working set): OSQP reached
+    # its iteration limit on 2% of the solves near touchdown (2 ms each) before DAQP
+    # solved them as its backup; DAQP alone keeps every tick short (benchmarks/tick_times.py)
+    solver: QpSolverName = "daqp"
     track_weight: float = bounded(0.1, 0.0, 1e6, lo_open=True)  # pattern tracking [1/m^2]
     cp_weight: float = bounded(100.0, 0.0, 1e6, lo_open=True)  # CP at each touchdown [1/m^2]
     cop_weight: float = bounded(10.0, 0.0, 1e6, lo_open=True)  # CoP near its target [1/m^2]

@@ -27,6 +27,8 @@ OSQP_MAX_ITER = 4000
 OSQP_SOLVED = 1
 # DAQP constraint sense for an equality (active and immutable).
 DAQP_EQUALITY = 5
+# DAQP's exit flag for a problem it proved primal infeasible.
+DAQP_INFEASIBLE = -1
 
 
 # Read-only by convention, not frozen: built every tick, and a frozen dataclass's
@@ -41,6 +43,9 @@ class QpSolution:
     solve_time_s: float  # the solver's own time (wall clock where it reports none)
     iterations: int
     objective: float = 0.0  # 1/2 x'Px + q'x at the solution
+    # Proved infeasible by an exact method: another solver cannot do better, so a backup
+    # is not tried (OSQP's verdict is by tolerance and leaves this False).
+    infeasible: bool = False
 
     @property
     def usable(self) -> bool:
@@ -168,10 +173,10 @@ class OsqpSolver(QpSolver):
 
 
 class DaqpSolver(QpSolver):
-    """DAQP, a dual active-set solver, on the dense problem (``pip install daqp``).
-
-    Each solve starts from the previous active set. Its own time is the wall time of the
-    ``daqp.solve`` call (setup included), as DAQP's reported times are not comparable.
+    """DAQP, a dual active-set solver, on the dense problem (``pip install daqp``), in one
+    workspace (``daqp.Model``): memory is allocated at setup, an update hands over only
+    what changed, and each solve starts from the previous working set. Its own time is
+    the wall time of the ``solve`` call (DAQP's reported times are not comparable).
     """
 
     name = "daqp"
@@ -185,9 +190,11 @@ class DaqpSolver(QpSolver):
                 field="controller.mpc.solver",
             ) from err
         self._daqp = daqp
+        self._model = None
         self._H = np.zeros((0, 0))
         self._A = np.zeros((0, 0))
-        self._sense: np.ndarray | None = None
+        self._equality = np.zeros(0, dtype=bool)
+        self._equality_bytes = b""
 
     def setup(self, P_upper, q, A, l, u) -> None:
         upper = P_upper.tocoo()
@@ -196,43 +203,78 @@ class DaqpSolver(QpSolver):
         self._a_rows, self._a_cols = a.row, a.col
         self._H = np.zeros(P_upper.shape)
         self._A = np.zeros(A.shape)
-        self._sense = np.zeros(A.shape[0], dtype=np.int32)
-        self.update(q, P_upper.tocsc().data, A.tocsc().data, l, u)
+        self._fill(P_upper.tocsc().data, A.tocsc().data)
+        self._equality = l == u
+        self._equality_bytes = self._equality.tobytes()
+        self._model = self._daqp.Model()
+        try:
+            self._model.setup(
+                self._H,
+                np.ascontiguousarray(q, dtype=float),
+                self._A,
+                np.ascontiguousarray(u, dtype=float),
+                np.ascontiguousarray(l, dtype=float),
+                self._sense(),
+            )
+        except Exception as err:
+            raise SolverError(f"DAQP setup failed: {err}") from err
 
-    def update(self, q, Px, Ax, l, u) -> None:
+    def _fill(self, Px, Ax) -> None:
         # CSC data order equals the COO order of a CSC matrix's tocoo().
         if Px is not None:
             self._H[self._p_rows, self._p_cols] = Px
             self._H[self._p_cols, self._p_rows] = Px
         if Ax is not None:
             self._A[self._a_rows, self._a_cols] = Ax
-        self._q, self._l, self._u = np.ascontiguousarray(q), l, u
-        if self._sense is not None:
-            eq = l == u
-            self._sense[eq] = DAQP_EQUALITY
-            self._sense[~eq & (self._sense == DAQP_EQUALITY)] = 0
+
+    def _sense(self) -> np.ndarray:
+        return np.where(self._equality, DAQP_EQUALITY, 0).astype(np.int32)
+
+    def update(self, q, Px, Ax, l, u) -> None:
+        model = self._model
+        if model is None:
+            raise SolverError("DAQP updated before setup")
+        matrices = {}
+        if Px is not None or Ax is not None:
+            self._fill(Px, Ax)
+            if Px is not None:
+                matrices["H"] = self._H
+            if Ax is not None:
+                matrices["A"] = self._A
+        equality = l == u
+        if equality.tobytes() != self._equality_bytes:
+            # Rows whose bounds meet (or part) change kind: a new working set from them.
+            self._equality = equality
+            self._equality_bytes = equality.tobytes()
+            matrices["sense"] = self._sense()
+        try:
+            # DAQP takes array-likes and copies them into its workspace.
+            flag = model.update(f=q, bupper=u, blower=l, **matrices)
+        except Exception as err:
+            raise SolverError(f"DAQP update failed: {err}") from err
+        if flag < 0:
+            raise SolverError(f"DAQP update failed: exitflag {flag}")
 
     def solve(self) -> QpSolution:
+        model = self._model
+        if model is None:
+            raise SolverError("DAQP solved before setup")
         t0 = time.perf_counter()
         try:
-            x, fval, exitflag, info = self._daqp.solve(
-                self._H, self._q, self._A, self._u, self._l, self._sense
-            )
+            x, fval, exitflag, info = model.solve()
         except Exception as err:
             raise SolverError(f"DAQP solve failed: {err}") from err
         elapsed = time.perf_counter() - t0
         ok = exitflag >= 1
-        if ok and isinstance(info, dict) and "lam" in info and self._sense is not None:
-            # Warm start: the constraints active now start the next solve; equalities stay.
-            active = np.abs(info["lam"][-len(self._sense) :]) > 0.0
-            self._sense[:] = np.where(self._l == self._u, DAQP_EQUALITY, active.astype(np.int32))
+        # ``x`` is a new array on every solve: kept as it is.
         return QpSolution(
-            x=np.array(x) if ok else None,
-            ok=ok,
-            status=f"exitflag {exitflag}",
-            solve_time_s=elapsed,
-            iterations=int(info.get("iterations", 0)) if isinstance(info, dict) else 0,
-            objective=float(fval) if ok else 0.0,
+            x if ok else None,
+            ok,
+            f"exitflag {exitflag}",
+            elapsed,
+            info["iterations"],
+            fval if ok else 0.0,
+            exitflag == DAQP_INFEASIBLE,
         )
 
 
@@ -241,13 +283,21 @@ class BackedUpSolver(QpSolver):
     the one backup policy of the footstep MPC and the whole-body QP.
 
     The backup is made and set up on first use with the problem's latest data (so it
-    costs nothing while the primary copes); ``backup_solves`` counts the solves it took
-    over. ``solve(allow_backup=False)`` tries the primary alone (the whole-body QP first
-    drops its torque limits before it calls on the backup).
+    costs nothing while the primary copes), or with ``eager`` at setup, so that its setup
+    (a factorisation, ~1-20 ms) never lands on a timed tick; ``backup_solves`` counts the
+    solves it took over. A solution the primary proved infeasible is final.
+    ``solve(allow_backup=False)`` tries the primary alone (the whole-body QP first drops
+    its torque limits before it calls on the backup).
     """
 
-    def __init__(self, primary: QpSolver, make_backup: Callable[[], QpSolver] | None) -> None:
+    def __init__(
+        self,
+        primary: QpSolver,
+        make_backup: Callable[[], QpSolver] | None,
+        eager: bool = False,
+    ) -> None:
         self.primary = primary
+        self._eager = eager
         self.name = primary.name
         self._make_backup = make_backup
         self.backup: QpSolver | None = None
@@ -264,6 +314,8 @@ class BackedUpSolver(QpSolver):
         self._P, self._A = P_upper.copy(), A.copy()
         self._latest = (q, self._P.data, self._A.data, l, u)
         self._backup_is_setup = False
+        if self._eager and self._make_backup is not None:
+            self._loaded_backup()
 
     def update(self, q, Px, Ax, l, u) -> None:
         self.primary.update(q, Px, Ax, l, u)
@@ -275,7 +327,7 @@ class BackedUpSolver(QpSolver):
 
     def solve(self, allow_backup: bool = True) -> QpSolution:
         sol = self.primary.solve()
-        if sol.usable or not allow_backup or self._make_backup is None:
+        if sol.usable or sol.infeasible or not allow_backup or self._make_backup is None:
             return sol
         backup = self._loaded_backup()
         second = backup.solve()

@@ -30,8 +30,8 @@ FREE_HALFSPACES = 4
 INACTIVE_B = 1.0
 # Below this ``E_0 - 1`` (about 0.3 ms to touchdown) the stance CoP has no lever on the CP.
 MIN_COP_LEVER = 1e-3
-# Solves the same QP when OSQP fails, before the analytic fallback.
-BACKUP_SOLVER = "daqp"
+# Solves the same QP when the primary solver fails, before the analytic fallback.
+BACKUP_SOLVER = {"osqp": "daqp", "daqp": "osqp"}
 
 
 # Read-only by convention, not frozen: built every tick, and a frozen dataclass's
@@ -75,11 +75,13 @@ class FootstepMpc:
             buf.set_res(i, memoryview(out))
         self._buf = buf  # keep the buffer alive
         primary = solver or make_solver(config.solver)
-        # An exact active-set solve of the same data when OSQP does not converge (near
-        # touchdown the stance-CoP rows scale with 1 - E_0 and the QP turns ill-conditioned
-        # for a first-order method); none where the primary is already DAQP or a test's own.
-        make_backup = (lambda: make_solver(BACKUP_SOLVER)) if primary.name == "osqp" else None
-        self._solver = BackedUpSolver(primary, make_backup)
+        # The other solver on the same data when one fails: DAQP behind OSQP, which does not
+        # converge near touchdown (the stance-CoP rows scale with 1 - E_0 and the QP turns
+        # ill-conditioned for a first-order method), OSQP behind DAQP (a degenerate active
+        # set); none behind a test's own.
+        backup = BACKUP_SOLVER.get(primary.name)
+        make_backup = (lambda: make_solver(backup)) if backup is not None else None
+        self._solver = BackedUpSolver(primary, make_backup, eager=True)
         self._is_setup = False
         self._f_view = qp.variables.blocks["f"]
         self._xi_view = qp.variables.blocks["xi"]
@@ -87,6 +89,32 @@ class FootstepMpc:
         self._regions_changed = False
         self._prev_feet: np.ndarray | None = None
         self._fill_constants()
+        self._setup_solver()
+
+    def _setup_solver(self) -> None:
+        """Set the solvers up now, on the constants alone (``E = 1``: touchdown now), so
+        that their setup does not land on the first timed tick; the first solve hands over
+        its plan's matrices. Where that problem does not set up, the first solve does it."""
+        self._p["E"][:] = 1.0
+        self._eval()
+        try:
+            self._setup(self.qp.P_pattern.copy(), self.qp.A_pattern.copy())
+        except SolverError:
+            self._is_setup = False
+
+    def _setup(self, P, A) -> None:
+        P.data[:] = self._Px
+        A.data[:] = self._Ax
+        self._solver.setup(P, self._q, A, self._l, self._u)
+        self._is_setup = True
+
+    def use_solver(self, solver: QpSolver) -> None:
+        """Solve with ``solver`` (a backed-up one, or a test's own) from now on; it is set up
+        on the next solve."""
+        self._solver = (
+            solver if isinstance(solver, BackedUpSolver) else BackedUpSolver(solver, None)
+        )
+        self._is_setup = False
 
     @property
     def config(self) -> MpcConfig:
@@ -145,12 +173,7 @@ class FootstepMpc:
         if not math.isfinite(float(self._qlu.sum())):
             raise SolverError("QP data is not finite")
         if not self._is_setup:
-            P = self.qp.P_pattern.copy()
-            P.data[:] = self._Px
-            A = self.qp.A_pattern.copy()
-            A.data[:] = self._Ax
-            self._solver.setup(P, self._q, A, self._l, self._u)
-            self._is_setup = True
+            self._setup(self.qp.P_pattern.copy(), self.qp.A_pattern.copy())
         elif new_plan or self._regions_changed:
             # P and A depend on the plan and free regions only: refactorise then.
             self._solver.update(self._q, self._Px, self._Ax, self._l, self._u)

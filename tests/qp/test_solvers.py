@@ -125,3 +125,41 @@ def test_osqp_direct_path_equals_the_public_interface():
         np.testing.assert_array_equal(a.x, b.x)
         assert (a.iterations, a.objective) == (b.iterations, b.objective)
         np.testing.assert_allclose(a.x, reference(P, q, A, l, u), atol=X_TOL)
+
+
+def infeasible_qp():
+    """x0 + x1 <= 2 and x0 + x1 >= 3: no solution."""
+    P = sp.csc_matrix(np.eye(2))
+    q = np.zeros(2)
+    A = sp.csc_matrix(np.array([[1.0, 1.0], [1.0, 1.0]]))
+    return P, q, A, np.array([-np.inf, 3.0]), np.array([2.0, np.inf])
+
+
+def test_daqp_proves_infeasibility_and_the_backup_is_not_tried():
+    """DAQP is exact: its infeasible verdict is final, so an infeasible candidate (a free
+    region that cannot hold the footstep) costs one active-set solve, not an OSQP solve
+    run until its own infeasibility test (~1600 iterations on the MPC's QP)."""
+    P, q, A, l, u = infeasible_qp()
+    backup = Unsolved()
+    solver = BackedUpSolver(make_solver("daqp"), lambda: backup)
+    solver.setup(P, q, A, l, u)
+    sol = solver.solve()
+    assert sol.infeasible and not sol.usable
+    assert backup.solves == 0 and solver.backup_solves == 0
+    # OSQP's verdict is by tolerance: not marked, so a backup would be tried.
+    osqp = make_solver("osqp")
+    osqp.setup(P, q, A, l, u)
+    assert not osqp.solve().infeasible
+
+
+def test_an_eager_backup_is_set_up_with_the_primary_and_takes_over():
+    made = []
+    solver = BackedUpSolver(Unsolved(), lambda: made.append(1) or make_solver("daqp"), eager=True)
+    P, q, A, l, u = small_qp(0.0)
+    solver.setup(P, q, A, l, u)
+    assert made == [1] and solver.backup is not None  # made and set up before any solve
+    P, q, A, l, u = small_qp(0.5)
+    solver.update(q, P.data, A.data, l, u)
+    sol = solver.solve()
+    np.testing.assert_allclose(sol.x, reference(P, q, A, l, u), atol=X_TOL)
+    assert made == [1] and solver.backup_solves == 1

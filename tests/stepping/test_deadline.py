@@ -7,7 +7,7 @@ import time
 import numpy as np
 
 from mpc.config.loader import load_scenario
-from mpc.qp.solvers import BackedUpSolver, make_solver
+from mpc.qp.solvers import make_solver
 from mpc.run.runner import build_simulation, run_simulation
 from mpc.stepping import MpcStepChooser, QpSolver
 from mpc.stepping.deadline import TickDeadline
@@ -77,7 +77,7 @@ def run_slow(budget_us: float):
     chooser = sim.controller.chooser
     assert isinstance(chooser, MpcStepChooser)
     slow = SlowSolver()
-    chooser.mpc._solver = BackedUpSolver(slow, None)
+    chooser.mpc.use_solver(slow)
     start = chooser.start_tick
 
     def start_tick() -> None:

@@ -79,18 +79,22 @@ def pushed(dv_mps, direction_deg, phase=0.5, step=3, duration_s=5.0):
     return sc
 
 
+@pytest.mark.parametrize("solver", ["daqp", "osqp"])
 @pytest.mark.parametrize(
     "t_s, dv, direction", [(2.0, 0.0, 0.0), (2.62, 0.6, 0.0), (2.62, 0.5, 90.0), (2.62, 0.4, 250.0)]
 )
-def test_matches_independent_solver(t_s, dv, direction):
-    sim = walk_until(pushed(dv, direction), t_s)
+def test_matches_independent_solver(t_s, dv, direction, solver):
+    sc = pushed(dv, direction)
+    sc.controller.mpc.solver = solver
+    sim = walk_until(sc, t_s)
     mpc = sim.controller.chooser.mpc
+    assert mpc.solver_name == solver
     sol = mpc._solver.solve()  # the tick's problem, warm
     P, q, A, l, u = dense_qp(mpc)
     x_ref = slsqp(P, q, A, l, u, np.zeros(mpc.qp.n))
     n_f = 2 * mpc.n_steps
     np.testing.assert_allclose(sol.x[:n_f], x_ref[:n_f], atol=FOOTSTEP_TOL_M)
-    # Optimality: OSQP's cost is no worse than the exact one beyond its tolerance.
+    # Optimality: the cost is no worse than the exact one beyond OSQP's tolerance.
     cost = lambda x: 0.5 * x @ P @ x + q @ x  # noqa: E731
     assert cost(sol.x) <= cost(x_ref) + 1e-3 * (1 + abs(cost(x_ref)))
     # Feasibility, separately.
@@ -99,16 +103,16 @@ def test_matches_independent_solver(t_s, dv, direction):
 
 
 def test_daqp_matches_osqp():
-    pytest.importorskip("daqp")
-    from mpc.qp.solvers import DaqpSolver
+    from mpc.qp.solvers import OsqpSolver
 
     sim = walk_until(pushed(0.6, 30.0), 2.62)
     mpc = sim.controller.chooser.mpc
+    assert mpc.solver_name == "daqp"
     _, q, _, l, u = dense_qp(mpc)
-    daqp = DaqpSolver()
-    daqp.setup(mpc.qp.P_pattern.copy(), q, mpc.qp.A_pattern.copy(), l, u)
-    daqp.update(q, mpc._Px, mpc._Ax, l, u)
-    got = daqp.solve()
+    osqp = OsqpSolver()
+    osqp.setup(mpc.qp.P_pattern.copy(), q, mpc.qp.A_pattern.copy(), l, u)
+    osqp.update(q, mpc._Px, mpc._Ax, l, u)
+    got = osqp.solve()
     assert got.ok
     ref = mpc._solver.solve()
     np.testing.assert_allclose(
@@ -171,7 +175,7 @@ def test_injected_failure_falls_back_and_keeps_walking():
     chooser = sim.controller.chooser
     assert isinstance(chooser, MpcStepChooser)
     # The backup solver fails as well.
-    chooser.mpc._solver = BackedUpSolver(FailingSolver(), FailingSolver)
+    chooser.mpc.use_solver(BackedUpSolver(FailingSolver(), FailingSolver))
     result = run_simulation(sim)
     assert not result.fell
     assert result.extra["fallbacks"] > 100
@@ -293,8 +297,8 @@ class UnsolvedOsqp(QpSolver):
 
 
 def test_backup_solver_takes_over_when_osqp_does_not_converge():
-    pytest.importorskip("daqp")
     sc = pushed(0.5, 0.0, duration_s=6.0)
+    sc.controller.mpc.solver = "osqp"
     reference = run_scenario(sc)
     sim = build_simulation(sc)
     mpc = sim.controller.chooser.mpc
@@ -307,3 +311,24 @@ def test_backup_solver_takes_over_when_osqp_does_not_converge():
     assert len(result.touchdowns) == len(reference.touchdowns)
     for got, ref in zip(result.touchdowns, reference.touchdowns, strict=True):
         assert math.dist(got.actual_xy, ref.actual_xy) < FOOTSTEP_TOL_M
+
+
+@pytest.mark.parametrize("solver", ["daqp", "osqp"])
+def test_solvers_are_set_up_before_the_first_tick(solver, monkeypatch):
+    """The MPC sets its solver and the backup up when it is built (their setup took ~1 ms,
+    the first tick's whole cost); the first solve then hands over the plan's matrices. With
+    DAQP (exact) the run is the same to the last bit as with the setup on the first tick;
+    with OSQP to its tolerance (its scaling comes from the setup's matrices)."""
+    sc = pushed(0.5, 0.0)
+    sc.controller.mpc.solver = solver
+    eager = build_simulation(sc)
+    mpc = eager.controller.chooser.mpc
+    assert mpc._is_setup and mpc._solver._backup_is_setup
+    run_simulation(eager, until_s=2.62)
+    monkeypatch.setattr(FootstepMpc, "_setup_solver", lambda self: None)
+    lazy = walk_until(sc, 2.62)
+    a, b = mpc._solver.solve(), lazy.controller.chooser.mpc._solver.solve()
+    if solver == "daqp":
+        np.testing.assert_array_equal(a.x, b.x)
+    else:
+        np.testing.assert_allclose(a.x, b.x, atol=FOOTSTEP_TOL_M)
