@@ -80,6 +80,30 @@ class QpSolver(ABC):
     @abstractmethod
     def solve(self) -> QpSolution: ...
 
+    # (rows, cols) of P's upper triangle and of A in CSC data order, kept at setup.
+    _pattern: tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None = None
+
+    def _keep_pattern(self, P_upper: sp.csc_matrix, A: sp.csc_matrix) -> None:
+        # A CSC matrix's COO form lists its entries in data order.
+        p, a = P_upper.tocsc().tocoo(), A.tocsc().tocoo()
+        self._pattern = (p.row, p.col, a.row, a.col)
+
+    def _values(self, P: np.ndarray, A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """The CSC data of dense ``P`` (upper triangle) and ``A`` at the setup's sparsity."""
+        if self._pattern is None:
+            raise SolverError(f"{self.name}: a dense update before setup")
+        p_rows, p_cols, a_rows, a_cols = self._pattern
+        return P[p_rows, p_cols], A[a_rows, a_cols]
+
+    def update_dense(
+        self, q: np.ndarray, P: np.ndarray, A: np.ndarray, l: np.ndarray, u: np.ndarray
+    ) -> None:
+        """New vectors and both matrices as dense arrays: ``P``'s upper triangle is read,
+        and both are zero outside the setup's sparsity. Here their values at the sparsity
+        go to :meth:`update`; a solver on dense matrices takes them as they are."""
+        Px, Ax = self._values(P, A)
+        self.update(q, Px, Ax, l, u)
+
 
 class OsqpSolver(QpSolver):
     """OSQP with warm starting (the previous tick's solution starts the next)."""
@@ -122,6 +146,7 @@ class OsqpSolver(QpSolver):
             )
         except Exception as err:  # OSQPException, ValueError: wrap, never leak
             raise SolverError(f"OSQP setup failed: {err}") from err
+        self._keep_pattern(P_upper, A)
         ext = getattr(self._solver, "_solver", None)
         if all(hasattr(ext, a) for a in ("update_data_vec", "solve", "info", "solution")):
             self._ext = ext
@@ -197,10 +222,8 @@ class DaqpSolver(QpSolver):
         self._equality_bytes = b""
 
     def setup(self, P_upper, q, A, l, u) -> None:
-        upper = P_upper.tocoo()
-        self._p_rows, self._p_cols = upper.row, upper.col
-        a = A.tocoo()
-        self._a_rows, self._a_cols = a.row, a.col
+        self._keep_pattern(P_upper, A)
+        self._upper = np.triu(np.ones(P_upper.shape, dtype=bool))
         self._H = np.zeros(P_upper.shape)
         self._A = np.zeros(A.shape)
         self._fill(P_upper.tocsc().data, A.tocsc().data)
@@ -220,20 +243,18 @@ class DaqpSolver(QpSolver):
             raise SolverError(f"DAQP setup failed: {err}") from err
 
     def _fill(self, Px, Ax) -> None:
-        # CSC data order equals the COO order of a CSC matrix's tocoo().
+        assert self._pattern is not None
+        p_rows, p_cols, a_rows, a_cols = self._pattern
         if Px is not None:
-            self._H[self._p_rows, self._p_cols] = Px
-            self._H[self._p_cols, self._p_rows] = Px
+            self._H[p_rows, p_cols] = Px
+            self._H[p_cols, p_rows] = Px
         if Ax is not None:
-            self._A[self._a_rows, self._a_cols] = Ax
+            self._A[a_rows, a_cols] = Ax
 
     def _sense(self) -> np.ndarray:
         return np.where(self._equality, DAQP_EQUALITY, 0).astype(np.int32)
 
     def update(self, q, Px, Ax, l, u) -> None:
-        model = self._model
-        if model is None:
-            raise SolverError("DAQP updated before setup")
         matrices = {}
         if Px is not None or Ax is not None:
             self._fill(Px, Ax)
@@ -241,6 +262,19 @@ class DaqpSolver(QpSolver):
                 matrices["H"] = self._H
             if Ax is not None:
                 matrices["A"] = self._A
+        self._send(q, l, u, matrices)
+
+    def update_dense(self, q, P, A, l, u) -> None:
+        # What _fill makes of P's upper triangle and of A, copied without indexing.
+        np.copyto(self._H, P.T)
+        np.copyto(self._H, P, where=self._upper)
+        np.copyto(self._A, A)
+        self._send(q, l, u, {"H": self._H, "A": self._A})
+
+    def _send(self, q, l, u, matrices: dict) -> None:
+        model = self._model
+        if model is None:
+            raise SolverError("DAQP updated before setup")
         equality = l == u
         if equality.tobytes() != self._equality_bytes:
             # Rows whose bounds meet (or part) change kind: a new working set from them.
@@ -308,9 +342,12 @@ class BackedUpSolver(QpSolver):
         self._P: sp.csc_matrix | None = None
         self._A: sp.csc_matrix | None = None
         self._latest: tuple[np.ndarray, ...] | None = None  # q, Px, Ax, l, u
+        self._latest_dense: tuple[np.ndarray, ...] | None = None  # q, P, A, l, u
 
     def setup(self, P_upper, q, A, l, u) -> None:
         self.primary.setup(P_upper, q, A, l, u)
+        self._keep_pattern(P_upper, A)
+        self._latest_dense = None
         self._P, self._A = P_upper.copy(), A.copy()
         self._latest = (q, self._P.data, self._A.data, l, u)
         self._backup_is_setup = False
@@ -319,6 +356,7 @@ class BackedUpSolver(QpSolver):
 
     def update(self, q, Px, Ax, l, u) -> None:
         self.primary.update(q, Px, Ax, l, u)
+        self._materialise_dense()
         if self._latest is not None:
             _, last_Px, last_Ax, _, _ = self._latest
             px = last_Px if Px is None else Px
@@ -336,7 +374,24 @@ class BackedUpSolver(QpSolver):
         self.backup_solves += 1
         return second
 
+    def update_dense(self, q, P, A, l, u) -> None:
+        if type(self.primary).update_dense is QpSolver.update_dense:
+            # No dense path of its own: the CSC data, read here at the setup's sparsity.
+            self.update(q, *self._values(P, A), l, u)
+            return
+        self.primary.update_dense(q, P, A, l, u)
+        # Kept by reference; their CSC data are read only if the backup is needed.
+        self._latest_dense = (q, P, A, l, u)
+
+    def _materialise_dense(self) -> None:
+        """The latest dense data as the CSC data the backup is handed."""
+        if self._latest_dense is not None:
+            q, P, A, l, u = self._latest_dense
+            self._latest = (q, *self._values(P, A), l, u)
+            self._latest_dense = None
+
     def _loaded_backup(self) -> QpSolver:
+        self._materialise_dense()
         assert self._P is not None and self._A is not None and self._latest is not None
         q, Px, Ax, l, u = self._latest
         if self.backup is None:

@@ -19,6 +19,9 @@ from mpc.geometry.swing_reach import DEFAULT_SWING_MAX_ACCEL_MPS2, QUINTIC_PEAK_
 
 # Shortest time a quintic segment is planned over (a faster move is not asked of a leg). [s]
 MIN_SEGMENT_S = 0.03
+# A target closer than this to the last one is the same target (numpy's allclose). [m], [-]
+TARGET_ATOL_M = 1e-6
+TARGET_RTOL = 1e-5
 
 
 def quintic(p0, v0, a0, p1, v1, a1, duration_s: float):
@@ -42,6 +45,15 @@ def evaluate(c: np.ndarray, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarra
     v = c[1] + t * (2 * c[2] + t * (3 * c[3] + t * (4 * c[4] + t * 5 * c[5])))
     a = 2 * c[2] + t * (6 * c[3] + t * (12 * c[4] + t * 20 * c[5]))
     return p, v, a
+
+
+def _close(a: np.ndarray, b: np.ndarray) -> bool:
+    """``np.allclose(a, b, atol=TARGET_ATOL_M)`` for two finite 2-vectors, without numpy's
+    overhead (about 20 us a call, every tick)."""
+    return all(
+        abs(float(x) - float(y)) <= TARGET_ATOL_M + TARGET_RTOL * abs(float(y))
+        for x, y in zip(a, b, strict=True)
+    )
 
 
 @dataclass
@@ -91,7 +103,7 @@ class SwingTrajectory:
     def set_target(self, t_s: float, target_xy: np.ndarray) -> None:
         """A (possibly new) landing point; re-plans the horizontal motion if it moved."""
         target_xy = np.asarray(target_xy, dtype=float)
-        if np.allclose(target_xy, self._target, atol=1e-6):
+        if _close(target_xy, self._target):
             return
         self._sync(t_s)
         self._target = target_xy.copy()

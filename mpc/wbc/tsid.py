@@ -44,6 +44,8 @@ from mpc.wbc.tasks import (
 )
 
 INF = 1e20
+# Weight on the joint accelerations that keeps H positive definite. [-]
+ACC_REGULARISATION = 1e-6
 # DAQP solves this dense ~40-variable QP several times faster than OSQP, which must
 # refactorise every tick (measured: benchmarks/realtime_factor.py --sim mujoco).
 WBC_DEFAULT_SOLVER = "daqp"
@@ -134,6 +136,13 @@ class Tsid:
         self._is_setup = False
         self.relaxed_solves = 0  # solves without torque limits (torques clipped after)
         self._P_mask = np.triu(np.ones((self.n, self.n), dtype=bool))
+        self._upper_nv = np.triu(np.ones((self.nv, self.nv), dtype=bool))
+        # Diagonal entries of H: the contact forces' and the accelerations'.
+        diag = np.arange(self.n)
+        self._diag_f = (diag[self.nv :], diag[self.nv :])
+        self._diag_v = (diag[: self.nv], diag[: self.nv])
+        # Lower bounds of the stance corners' forces: free tangentially, a least normal force.
+        self._force_floor = np.tile([-INF, -INF, self.g.min_normal_n], self.nc)
         self.last_solve_s = 0.0
         weights = (
             np.full(self.na, self.g.w_posture)
@@ -198,7 +207,8 @@ class Tsid:
         pm, data, g = self.model, self.data, self.g
         nv = self.nv
         pin.computeAllTerms(pm, data, q, v)
-        M = np.triu(data.M) + np.triu(data.M, 1).T
+        # pinocchio fills the upper triangle of M: mirror it (a mask, not np.triu's copies).
+        M = np.where(self._upper_nv, data.M, data.M.T)
         h = data.nle.copy()
         if self.joint_damping is not None:
             h[6:] += self.joint_damping * v[6:]
@@ -238,13 +248,13 @@ class Tsid:
                 A[rows, :nv] = J
                 lo[rows] = hi[rows] = -g.contact_kd * (J @ v) - drift
                 lo[fric], hi[fric] = -INF, 0.0
-                lo[fbox] = np.tile([-INF, -INF, g.min_normal_n], nc)
+                lo[fbox] = self._force_floor
                 hi[fbox] = INF
             else:
                 lo[fbox] = hi[fbox] = 0.0
                 lo[fric], hi[fric] = -INF, INF
-        H[nv:, nv:] += g.w_force * np.eye(self.nf)
-        H[:nv, :nv] += 1e-6 * np.eye(nv)
+        H[self._diag_f] += g.w_force
+        H[self._diag_v] += ACC_REGULARISATION
 
         # Dynamics: M a + h = S^T tau + Jc^T f.
         A[self.rows_dyn, :nv] = M[:6]
@@ -272,9 +282,7 @@ class Tsid:
         )
 
     def _qp(self, H, c, A, lo, hi) -> np.ndarray:
-        Px = H.T[self._P_mask.T]  # column-major upper triangle
-        Ax = A.T[self._A_mask.T]
-        sol = self._run(Px, c, Ax, lo, hi, allow_backup=False)
+        sol = self._run(H, c, A, lo, hi, allow_backup=False)
         if not sol.ok:
             # Infeasible within the torque limits (a leg near full extension holding the
             # body): solve without them; the torques are clipped to the limits afterwards.
@@ -283,7 +291,7 @@ class Tsid:
             lo, hi = lo.copy(), hi.copy()
             lo[self.rows_tau], hi[self.rows_tau] = -INF, INF
             lo[self.rows_lim], hi[self.rows_lim] = -INF, INF
-            sol = self._run(Px, c, Ax, lo, hi, allow_backup=True)
+            sol = self._run(H, c, A, lo, hi, allow_backup=True)
             self.relaxed_solves += 1
         self.last_solve_s = sol.solve_time_s
         if not sol.usable:
@@ -295,15 +303,15 @@ class Tsid:
         """Solves the backup solver took over."""
         return self._solver.backup_solves
 
-    def _run(self, Px, c, Ax, lo, hi, allow_backup: bool):
+    def _run(self, H, c, A, lo, hi, allow_backup: bool):
         solver = self._solver
         if not self._is_setup:
             P = sparse.csc_matrix(np.where(self._P_mask, 1.0, 0.0))
-            P.data[:] = Px
+            P.data[:] = H.T[self._P_mask.T]  # column-major upper triangle: CSC data order
             Am = sparse.csc_matrix(np.where(self._A_mask, 1.0, 0.0))
-            Am.data[:] = Ax
+            Am.data[:] = A.T[self._A_mask.T]
             solver.setup(P, c, Am, lo, hi)
             self._is_setup = True
         else:
-            solver.update(c, Px, Ax, lo, hi)
+            solver.update_dense(c, H, A, lo, hi)
         return solver.solve(allow_backup=allow_backup)

@@ -163,3 +163,59 @@ def test_an_eager_backup_is_set_up_with_the_primary_and_takes_over():
     sol = solver.solve()
     np.testing.assert_allclose(sol.x, reference(P, q, A, l, u), atol=X_TOL)
     assert made == [1] and solver.backup_solves == 1
+
+
+@pytest.mark.parametrize("name", ["daqp", "osqp"])
+def test_a_dense_update_equals_the_sparse_one(name):
+    """``update_dense`` (the whole-body QP's matrices as they are built) gives what
+    ``update`` with the same values at the setup's sparsity gives: bit for bit."""
+    P0, q0, A0, l0, u0 = small_qp(0.0)
+    dense, sparse_ = make_solver(name), make_solver(name)
+    for solver in (dense, sparse_):
+        solver.setup(P0, q0, A0, l0, u0)
+    P, q, A, l, u = small_qp(0.7)
+    P_full = P.toarray() * 2.0 + np.array([[0.0, 0.0], [0.3, 0.0]])  # lower part not read
+    A_full = A.toarray() * 1.5
+    dense.update_dense(q, P_full, A_full, l, u)
+    sparse_.update(q, sp.csc_matrix(np.triu(P_full)).data, sp.csc_matrix(A_full).data, l, u)
+    a, b = dense.solve(), sparse_.solve()
+    np.testing.assert_array_equal(a.x, b.x)
+    Pd = np.triu(P_full) + np.triu(P_full, 1).T
+    ref = reference(sp.csc_matrix(Pd), q, sp.csc_matrix(A_full), l, u)
+    np.testing.assert_allclose(a.x, ref, atol=X_TOL)
+
+
+def test_the_backup_takes_a_dense_update():
+    primary = Unsolved()
+    solver = BackedUpSolver(primary, lambda: make_solver("daqp"))
+    solver.setup(*small_qp(0.0))
+    P, q, A, l, u = small_qp(-0.5)
+    solver.update_dense(q, P.toarray(), A.toarray(), l, u)
+    sol = solver.solve()
+    assert solver.backup_solves == 1
+    np.testing.assert_allclose(sol.x, reference(P, q, A, l, u), atol=X_TOL)
+    # A vector update after it keeps the dense update's matrices.
+    q2 = q + 0.25
+    solver.update(q2, None, None, l, u)
+    np.testing.assert_allclose(solver.solve().x, reference(P, q2, A, l, u), atol=X_TOL)
+
+
+def test_the_backup_of_a_dense_primary_gets_the_latest_dense_data():
+    """A primary with its own dense path (DAQP) that fails: the backup is handed the CSC
+    data of the latest dense update, read only then."""
+    from mpc.qp.solvers import DaqpSolver
+
+    class FailingDaqp(DaqpSolver):
+        def solve(self):
+            super().solve()
+            return QpSolution(None, False, "injected", 0.0, 0)
+
+    solver = BackedUpSolver(FailingDaqp(), lambda: make_solver("osqp"))
+    solver.setup(*small_qp(0.0))
+    for shift in (0.4, -0.8):
+        P, q, A, l, u = small_qp(shift)
+        solver.update_dense(q, 3.0 * P.toarray(), A.toarray(), l, u)
+        sol = solver.solve()
+        ref = reference(3.0 * P, q, A, l, u)
+        np.testing.assert_allclose(sol.x, ref, atol=X_TOL)
+    assert solver.backup_solves == 2
