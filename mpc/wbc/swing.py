@@ -24,10 +24,17 @@ TARGET_ATOL_M = 1e-6
 TARGET_RTOL = 1e-5
 
 
-def quintic(p0, v0, a0, p1, v1, a1, duration_s: float):
-    """Coefficients ``c[k]`` (``p(t) = sum c_k t^k``) of a quintic matching both ends."""
+Quintic = tuple[float, float, float, float, float, float]
+
+
+def quintic(
+    p0: float, v0: float, a0: float, p1: float, v1: float, a1: float, duration_s: float
+) -> Quintic:
+    """Coefficients ``c[k]`` (``p(t) = sum c_k t^k``) of a quintic matching both ends, one
+    axis (plain floats: a tick re-plans a swing foot's axes, and numpy on 2-vectors took
+    several times as long)."""
     T = max(duration_s, 1e-6)
-    p0, v0, a0, p1, v1, a1 = (np.asarray(x, dtype=float) for x in (p0, v0, a0, p1, v1, a1))
+    p0, v0, a0, p1, v1, a1 = (float(x) for x in (p0, v0, a0, p1, v1, a1))
     c0, c1, c2 = p0, v0, 0.5 * a0
     h = p1 - p0 - v0 * T - 0.5 * a0 * T**2
     dv = v1 - v0 - a0 * T
@@ -35,10 +42,10 @@ def quintic(p0, v0, a0, p1, v1, a1, duration_s: float):
     c3 = (10 * h - 4 * dv * T + 0.5 * da * T**2) / T**3
     c4 = (-15 * h + 7 * dv * T - da * T**2) / T**4
     c5 = (6 * h - 3 * dv * T + 0.5 * da * T**2) / T**5
-    return np.array([c0, c1, c2, c3, c4, c5])
+    return (c0, c1, c2, c3, c4, c5)
 
 
-def evaluate(c: np.ndarray, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def evaluate(c: Quintic, t: float) -> tuple[float, float, float]:
     """Position, velocity and acceleration of a quintic at ``t``."""
     t = float(t)
     p = c[0] + t * (c[1] + t * (c[2] + t * (c[3] + t * (c[4] + t * c[5]))))
@@ -47,12 +54,11 @@ def evaluate(c: np.ndarray, t: float) -> tuple[np.ndarray, np.ndarray, np.ndarra
     return p, v, a
 
 
-def _close(a: np.ndarray, b: np.ndarray) -> bool:
+def _close(a: tuple[float, float], b: tuple[float, float]) -> bool:
     """``np.allclose(a, b, atol=TARGET_ATOL_M)`` for two finite 2-vectors, without numpy's
     overhead (about 20 us a call, every tick)."""
     return all(
-        abs(float(x) - float(y)) <= TARGET_ATOL_M + TARGET_RTOL * abs(float(y))
-        for x, y in zip(a, b, strict=True)
+        abs(x - y) <= TARGET_ATOL_M + TARGET_RTOL * abs(y) for x, y in zip(a, b, strict=True)
     )
 
 
@@ -92,7 +98,7 @@ class SwingTrajectory:
         self._land_t = t0_s + nominal_s
         self._descending = False
         self._lowering = False
-        self._target = self._pos[:2].copy()
+        self._target = (float(self._pos[0]), float(self._pos[1]))
         self._plan_z(t0_s)
         self._plan_xy(t0_s)
 
@@ -102,11 +108,11 @@ class SwingTrajectory:
 
     def set_target(self, t_s: float, target_xy: np.ndarray) -> None:
         """A (possibly new) landing point; re-plans the horizontal motion if it moved."""
-        target_xy = np.asarray(target_xy, dtype=float)
-        if _close(target_xy, self._target):
+        target = (float(target_xy[0]), float(target_xy[1]))
+        if _close(target, self._target):
             return
         self._sync(t_s)
-        self._target = target_xy.copy()
+        self._target = target
         self._plan_xy(t_s)
 
     def touch_down(self, t_s: float, contact_in_s: float) -> None:
@@ -125,11 +131,13 @@ class SwingTrajectory:
     # -- internals ----------------------------------------------------------------------
     def _sync(self, t_s: float) -> None:
         """Advance the desired state to ``t_s`` along the current segments."""
-        txy = min(t_s, self._land_xy_t) - self._xy_t0
-        p, v, a = evaluate(self._xy, max(txy, 0.0))
-        if t_s > self._land_xy_t:
-            v, a = np.zeros(2), np.zeros(2)
-        self._pos[:2], self._vel[:2], self._acc[:2] = p, v, a
+        txy = max(min(t_s, self._land_xy_t) - self._xy_t0, 0.0)
+        moving = t_s <= self._land_xy_t
+        pos, vel, acc = self._pos, self._vel, self._acc
+        for axis, c in enumerate(self._xy):
+            p, v, a = evaluate(c, txy)
+            pos[axis] = p
+            vel[axis], acc[axis] = (v, a) if moving else (0.0, 0.0)
         tz = t_s - self._z_t0
         if tz <= self._z_T:
             pz, vz, az = evaluate(self._z, tz)
@@ -153,18 +161,13 @@ class SwingTrajectory:
             arrive = self._land_t
         # No faster than the acceleration a leg can give (peak of a rest-to-rest quintic
         # over distance h in time T: QUINTIC_PEAK_ACCEL h / T^2).
-        dist = float(np.hypot(*(self._target - self._pos[:2])))
+        dist = float(np.hypot(self._target[0] - self._pos[0], self._target[1] - self._pos[1]))
         least = max(MIN_SEGMENT_S, math.sqrt(QUINTIC_PEAK_ACCEL * dist / self.s.max_accel_mps2))
         end = max(arrive, t_s + least)
         self._xy_t0, self._land_xy_t = t_s, end
-        self._xy = quintic(
-            self._pos[:2],
-            self._vel[:2],
-            self._acc[:2],
-            self._target,
-            np.zeros(2),
-            np.zeros(2),
-            end - t_s,
+        self._xy = tuple(
+            quintic(self._pos[k], self._vel[k], self._acc[k], self._target[k], 0.0, 0.0, end - t_s)
+            for k in (0, 1)
         )
 
     def _plan_z(self, t_s: float) -> None:
