@@ -120,6 +120,7 @@ class WalkingController:
         self._half_tick = 0.5 / scenario.controller.rate_hz
 
         self._feet: dict[FootSide, Footstep] = {"left": left, "right": right}
+        self._mid_world: Vec2 = self._feet_midpoint()
         self._next_swing: FootSide = scenario.gait.first_swing
         self.status = ControllerStatus()
         self._cop_applied: Vec2 = self._midpoint()
@@ -243,7 +244,7 @@ class WalkingController:
     def on_touchdown(self, event: TouchdownEvent) -> None:
         """Bookkeeping after the backend reports a contact."""
         landed = event.footstep
-        self._feet[event.side] = landed
+        self._set_foot(landed)
         self._stance = landed
         self._fired_target = None
         self._cop_override = None
@@ -290,7 +291,7 @@ class WalkingController:
             self._planner.footstep_at(body, stance.side, first.swing_period_s),
             pos_world=stance.pos_world,
         )
-        self._feet[stance.side] = self._stance
+        self._set_foot(self._stance)
         self._replan(self._init_end_s)
         # theta_{-1}: where the CP must be at lift-off (one more step of the recursion).
         e = math.exp(-self._w * self._stance.stance_s)
@@ -481,7 +482,16 @@ class WalkingController:
         d = rotate((off.forward_end_m, lateral), foot.heading_rad)
         return (p[0] + d[0], p[1] + d[1])
 
+    def _set_foot(self, foot: Footstep) -> None:
+        self._feet[foot.side] = foot
+        self._mid_world = self._feet_midpoint()
+
     def _midpoint(self) -> Vec2:
+        """Midway between the feet's target CoPs [m, world] (kept as the feet change: the
+        state guard is handed it every tick)."""
+        return self._mid_world
+
+    def _feet_midpoint(self) -> Vec2:
         a, b = self._feet["left"].cop_world, self._feet["right"].cop_world
         return (0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1]))
 

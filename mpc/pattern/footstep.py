@@ -19,7 +19,9 @@ def side_sign(side: FootSide) -> float:
     return 1.0 if side == "left" else -1.0
 
 
-@dataclass(frozen=True, slots=True)
+# Read-only by convention, not frozen (several are built every tick, and a frozen
+# dataclass's __init__ takes about 6x as long); hashable on its fields as before.
+@dataclass(slots=True, unsafe_hash=True)
 class Footstep:
     """One footstep.
 
