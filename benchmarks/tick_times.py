@@ -10,12 +10,16 @@ over the QP solver's own time (p50 over p50), the deadline's hits and the real-t
 factor of the loop; with N > 1 the spread over runs (min-max). The targets: max <= 1 ms,
 p99 <= 200 us, p50 <= 40 us on a quiet 2-core machine. ``--png`` writes a histogram of
 every tick of every run, one line per scenario, log-scaled time axis (a new file: an
-existing one is refused).
+existing one is refused). ``--floor`` adds a row for the machine itself: a constant
+pure-Python workload as long as the median tick, timed as many times as the ticks, so
+that a tail the machine adds (scheduler, interrupts, the other core's load) can be told
+from one the controller causes.
 """
 
 from __future__ import annotations
 
 import argparse
+import time
 from pathlib import Path
 
 import numpy as np
@@ -27,6 +31,38 @@ from mpc.run.runner import run_scenario
 HIST_BINS_US = np.logspace(0, 5, 101)
 # The issue's bounds, drawn on the histogram. [us]
 TARGETS_US = {"p50": 40.0, "p99": 200.0, "max": 1000.0}
+# Repeats of the constant workload that calibrate it to a tick's length.
+FLOOR_CALIBRATION_RUNS = 200
+
+
+def _busy(iterations: int) -> float:
+    x = 0.0
+    for k in range(iterations):
+        x += k * 0.5
+    return x
+
+
+def machine_floor(work_us: float, ticks: int) -> dict:
+    """p50/p99/max [us] of a constant workload about ``work_us`` long, timed ``ticks``
+    times with the clock the controller's ticks are timed with."""
+    iterations = 1000
+    for _ in range(5):  # calibrate: scale the loop to the median it takes
+        times = []
+        for _ in range(FLOOR_CALIBRATION_RUNS):
+            t0 = time.perf_counter()
+            _busy(iterations)
+            times.append(time.perf_counter() - t0)
+        iterations = max(1, round(iterations * work_us * 1e-6 / float(np.median(times))))
+    samples = np.empty(ticks)
+    for i in range(ticks):
+        t0 = time.perf_counter()
+        _busy(iterations)
+        samples[i] = (time.perf_counter() - t0) * 1e6
+    return {
+        "p50": float(np.percentile(samples, 50)),
+        "p99": float(np.percentile(samples, 99)),
+        "max": float(samples.max()),
+    }
 
 
 def measure(name: str, sim: str | None, overrides: list[str]) -> dict:
@@ -83,6 +119,9 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=1)
     parser.add_argument("--set", action="append", default=[], metavar="FIELD=VALUE")
     parser.add_argument("--png", type=Path, help="histogram of the tick times")
+    parser.add_argument(
+        "--floor", action="store_true", help="add the machine's own tail (a constant workload)"
+    )
     args = parser.parse_args()
     if args.png is not None and args.png.exists():
         # Checked before the work: a file this script did not write is never replaced.
@@ -103,6 +142,13 @@ def main() -> None:
             f"{_spread(runs, 'deadline_hits', 'd'):>8s} {_spread(runs, 'rtf', '.1f'):>10s}x"
             f"{fell}",
             flush=True,
+        )
+    if args.floor:
+        ticks = np.concatenate(list(all_ticks.values()))
+        floor = machine_floor(float(np.median(ticks)), len(ticks) // max(len(all_ticks), 1))
+        print(
+            f"{'machine floor':18s} {floor['p50']:>10.0f} {floor['p99']:>12.0f} "
+            f"{floor['max']:>13.0f}   (a constant workload as long as the median tick)"
         )
     if args.png:
         sim = args.sim or "each scenario's simulator"

@@ -27,6 +27,9 @@ OSQP_MAX_ITER = 4000
 OSQP_SOLVED = 1
 # DAQP constraint sense for an equality (active and immutable).
 DAQP_EQUALITY = 5
+# DAQP's exit flag for an optimal solution, and its status (formatted once, not per solve).
+DAQP_OPTIMAL = 1
+DAQP_OPTIMAL_STATUS = f"exitflag {DAQP_OPTIMAL}"
 # DAQP's exit flag for a problem it proved primal infeasible.
 DAQP_INFEASIBLE = -1
 
@@ -304,7 +307,7 @@ class DaqpSolver(QpSolver):
         return QpSolution(
             x if ok else None,
             ok,
-            f"exitflag {exitflag}",
+            DAQP_OPTIMAL_STATUS if exitflag == DAQP_OPTIMAL else f"exitflag {exitflag}",
             elapsed,
             info["iterations"],
             fval if ok else 0.0,
