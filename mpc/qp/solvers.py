@@ -285,7 +285,9 @@ class DaqpSolver(QpSolver):
             self._equality_bytes = equality.tobytes()
             matrices["sense"] = self._sense()
         try:
-            # DAQP takes array-likes and copies them into its workspace.
+            # DAQP keeps references to contiguous float arrays (others it copies) and
+            # derives its workspace from them here; they are rewritten only before the
+            # next update.
             flag = model.update(f=q, bupper=u, blower=l, **matrices)
         except Exception as err:
             raise SolverError(f"DAQP update failed: {err}") from err
