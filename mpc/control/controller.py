@@ -120,10 +120,12 @@ class WalkingController:
         self._half_tick = 0.5 / scenario.controller.rate_hz
 
         self._feet: dict[FootSide, Footstep] = {"left": left, "right": right}
+        # Midway between the feet's target CoPs [m, world], kept as the feet change (the
+        # state guard is handed it every tick).
         self._mid_world: Vec2 = self._feet_midpoint()
         self._next_swing: FootSide = scenario.gait.first_swing
         self.status = ControllerStatus()
-        self._cop_applied: Vec2 = self._midpoint()
+        self._cop_applied: Vec2 = self._mid_world
         self._rest: Vec2 = self._cop_applied
         self._hull: ConvexPolygon = self._double_support_hull()
         self._init_end_s = 0.0
@@ -185,7 +187,7 @@ class WalkingController:
         self._chooser.start_tick()
         self.disturbed_tick = None
         meas, resumed = self._guard.check(
-            meas, self._cop_applied, self._midpoint(), self._estimator.has_estimate
+            meas, self._cop_applied, self._mid_world, self._estimator.has_estimate
         )
         if resumed:
             # Back from a gap: the sample's distance from the prediction is what the gap
@@ -223,7 +225,7 @@ class WalkingController:
     def _safe_cop(self) -> Vec2:
         if self.status.phase is Phase.WALKING:
             return self._stance.cop_world
-        return self._hull.closest_point(self._midpoint())
+        return self._hull.closest_point(self._mid_world)
 
     def _tick(self, meas: Measurement) -> Command:
         cp = self._estimator.update(meas.t_s, meas.cp_world, self._cop_applied)
@@ -485,11 +487,6 @@ class WalkingController:
     def _set_foot(self, foot: Footstep) -> None:
         self._feet[foot.side] = foot
         self._mid_world = self._feet_midpoint()
-
-    def _midpoint(self) -> Vec2:
-        """Midway between the feet's target CoPs [m, world] (kept as the feet change: the
-        state guard is handed it every tick)."""
-        return self._mid_world
 
     def _feet_midpoint(self) -> Vec2:
         a, b = self._feet["left"].cop_world, self._feet["right"].cop_world

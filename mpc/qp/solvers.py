@@ -268,16 +268,21 @@ class DaqpSolver(QpSolver):
         self._send(q, l, u, matrices)
 
     def update_dense(self, q, P, A, l, u) -> None:
+        self._set_up_model("updated")
         # What _fill makes of P's upper triangle and of A, copied without indexing.
         np.copyto(self._H, P.T)
         np.copyto(self._H, P, where=self._upper)
         np.copyto(self._A, A)
         self._send(q, l, u, {"H": self._H, "A": self._A})
 
+    def _set_up_model(self, action: str):
+        """The workspace, or SolverError when ``action`` comes before setup."""
+        if self._model is None:
+            raise SolverError(f"DAQP {action} before setup")
+        return self._model
+
     def _send(self, q, l, u, matrices: dict) -> None:
-        model = self._model
-        if model is None:
-            raise SolverError("DAQP updated before setup")
+        model = self._set_up_model("updated")
         equality = l == u
         if equality.tobytes() != self._equality_bytes:
             # Rows whose bounds meet (or part) change kind: a new working set from them.
@@ -295,9 +300,7 @@ class DaqpSolver(QpSolver):
             raise SolverError(f"DAQP update failed: exitflag {flag}")
 
     def solve(self) -> QpSolution:
-        model = self._model
-        if model is None:
-            raise SolverError("DAQP solved before setup")
+        model = self._set_up_model("solved")
         t0 = time.perf_counter()
         try:
             x, fval, exitflag, info = model.solve()
@@ -361,7 +364,9 @@ class BackedUpSolver(QpSolver):
 
     def update(self, q, Px, Ax, l, u) -> None:
         self.primary.update(q, Px, Ax, l, u)
-        self._materialise_dense()
+        if Px is None or Ax is None:
+            self._materialise_dense()  # the matrices not given are the dense update's
+        self._latest_dense = None
         if self._latest is not None:
             _, last_Px, last_Ax, _, _ = self._latest
             px = last_Px if Px is None else Px

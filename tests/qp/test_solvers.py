@@ -219,3 +219,8 @@ def test_the_backup_of_a_dense_primary_gets_the_latest_dense_data():
         ref = reference(3.0 * P, q, A, l, u)
         np.testing.assert_allclose(sol.x, ref, atol=X_TOL)
     assert solver.backup_solves == 2
+    # A vector update after a dense one: the backup keeps the dense update's matrices.
+    q2 = q - 0.5
+    solver.update(q2, None, None, l, u)
+    np.testing.assert_allclose(solver.solve().x, reference(3.0 * P, q2, A, l, u), atol=X_TOL)
+    assert solver.backup_solves == 3
