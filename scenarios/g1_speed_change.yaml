@@ -8,6 +8,6 @@ gait:
   commands:
     - {t_s: 4.0, speed_mps: 0.5}
     - {t_s: 7.0, swing_period_s: 0.4}
-    - {t_s: 10.0, speed_mps: 0.0}
-    - {t_s: 12.0, speed_mps: 0.3, swing_period_s: 0.45}
-    - {t_s: 16.0, speed_mps: 0.0}
+    - {t_s: 10.0, stop: true}
+    - {t_s: 12.0, stop: false, speed_mps: 0.3, swing_period_s: 0.45}
+    - {t_s: 16.0, stop: true}

@@ -170,9 +170,16 @@ class CommandChange:
     yaw_rate_radps: float | None = bounded(None, -2 * math.pi, 2 * math.pi)  # + left [rad/s]
     # nominal swing period (stride = speed * period) [s]
     swing_period_s: float | None = bounded(None, 0.05, 5.0)
+    # true: come to rest at the next footstep; false: walk (or step in place) again
+    stop: bool | None = None
 
     def validate(self) -> None:
         check_ranges(self)
+        _require(
+            self.stop is None or isinstance(self.stop, bool),
+            "stop",
+            f"must be true or false, got {self.stop!r}",
+        )
 
 
 @dataclass(frozen=True)
@@ -186,6 +193,7 @@ class CommandPoint:
     yaw_rate_radps: float  # [rad/s]
     swing_period_s: float  # [s]
     where: str  # "gait" or "gait.commands[i]"
+    stop: bool = False  # the robot comes to rest (a stop command in force)
 
 
 @dataclass
@@ -201,7 +209,7 @@ class GaitConfig:
     start_s: float = bounded(0.3, 0.0, MAX_DURATION_S)  # standing before the weight shift [s]
     initiation_s: float = bounded(0.4, 0.0, 10.0, lo_open=True)  # weight shift [s]
     first_swing: FootSide = "left"  # foot that takes the first step
-    # from this time the command is zero: the robot stops [s]
+    # from this time the robot comes to rest (a zero speed steps in place) [s]
     stop_s: float | None = bounded(None, 0.0, MAX_DURATION_S)
     commands: list[CommandChange] = field(default_factory=list)
     # path [[x, y], ...] world [m]
@@ -254,6 +262,7 @@ class GaitConfig:
                 cur.yaw_rate_radps if c.yaw_rate_radps is None else c.yaw_rate_radps,
                 cur.swing_period_s if c.swing_period_s is None else c.swing_period_s,
                 f"gait.commands[{i}]",
+                cur.stop if c.stop is None else c.stop,
             )
             out.append(cur)
         return out
@@ -335,10 +344,7 @@ def nominal_liftoffs_s(gait: GaitConfig, count: int) -> list[tuple[float, float]
 
     def command(t: float) -> tuple[bool, float]:
         cur = [c for c in changes if c.t_s <= t][-1]
-        speeds = (cur.speed_mps, cur.lateral_speed_mps, cur.yaw_rate_radps)
-        moving = any(abs(v) > 0.0 for v in speeds) or bool(gait.waypoints)
-        if gait.stop_s is not None and t >= gait.stop_s:
-            moving = False
+        moving = not cur.stop and (gait.stop_s is None or t < gait.stop_s)
         return moving, cur.swing_period_s
 
     def next_change(t: float) -> float | None:

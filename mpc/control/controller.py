@@ -278,7 +278,7 @@ class WalkingController:
         )
         if t + self._half_tick >= self._sc.gait.start_s:
             stance = self._feet[other_side(self._next_swing)]
-            if not self._planner.command_at(t, self._planner.body_of(stance)).is_still:
+            if not self._planner.command_at(t, self._planner.body_of(stance)).stop:
                 self._begin_initiation(t, stance)
         return Command(cop_world=cop)
 

@@ -10,9 +10,6 @@ from typing import Protocol
 from mpc.config.schema import GaitConfig
 from mpc.geometry.frames import Vec2, wrap_angle
 
-# A command below this in every component means "stand still". [m/s], [rad/s]
-STILL_SPEED_MPS = 1e-6
-STILL_YAW_RATE_RADPS = 1e-6
 # Pure-pursuit look-ahead along the path, in strides.
 LOOKAHEAD_STRIDES = 2.0
 # Time over which a heading error is turned out when following a path. [s]
@@ -27,14 +24,8 @@ class VelocityCommand:
     lateral_speed_mps: float  # leftward [m/s]
     yaw_rate_radps: float  # + left [rad/s]
     swing_period_s: float  # nominal swing period [s]
-
-    @property
-    def is_still(self) -> bool:
-        return (
-            abs(self.speed_mps) < STILL_SPEED_MPS
-            and abs(self.lateral_speed_mps) < STILL_SPEED_MPS
-            and abs(self.yaw_rate_radps) < STILL_YAW_RATE_RADPS
-        )
+    # Come to rest at the next footstep. A zero velocity without it steps in place.
+    stop: bool = False
 
 
 @dataclass(frozen=True, slots=True)
@@ -52,13 +43,16 @@ class CommandSource(Protocol):
 
 
 class VelocitySchedule:
-    """The gait's base velocity, its timed changes, and an optional stop time."""
+    """The gait's base velocity, its timed changes (stop commands among them), and an
+    optional stop time. A zero velocity that is not a stop steps in place."""
 
     def __init__(self, gait: GaitConfig) -> None:
         timeline = gait.command_timeline()
         self._times = [p.t_s for p in timeline]
         self._commands = [
-            VelocityCommand(p.speed_mps, p.lateral_speed_mps, p.yaw_rate_radps, p.swing_period_s)
+            VelocityCommand(
+                p.speed_mps, p.lateral_speed_mps, p.yaw_rate_radps, p.swing_period_s, p.stop
+            )
             for p in timeline
         ]
         self._stop_s = gait.stop_s
@@ -66,7 +60,7 @@ class VelocitySchedule:
     def command(self, t_s: float, body: BodyPose) -> VelocityCommand:
         cmd = self._commands[bisect.bisect_right(self._times, t_s) - 1]
         if self._stop_s is not None and t_s >= self._stop_s:
-            return VelocityCommand(0.0, 0.0, 0.0, cmd.swing_period_s)
+            return VelocityCommand(0.0, 0.0, 0.0, cmd.swing_period_s, stop=True)
         return cmd
 
 
@@ -123,7 +117,7 @@ class WaypointFollower:
             or math.hypot(goal[0] - body.pos_world[0], goal[1] - body.pos_world[1])
             <= gait.waypoint_tolerance_m
         ):
-            return VelocityCommand(0.0, 0.0, 0.0, gait.swing_period_s)
+            return VelocityCommand(0.0, 0.0, 0.0, gait.swing_period_s, stop=True)
         target = self._lookahead_point(body.pos_world)
         bearing = math.atan2(target[1] - body.pos_world[1], target[0] - body.pos_world[0])
         err = wrap_angle(bearing - body.heading_rad)

@@ -61,7 +61,7 @@ class FootstepPlanner:
     def plan(self, stance: Footstep, t_swing_start_s: float, count: int) -> list[PlannedStep]:
         """Up to ``count`` footsteps after ``stance``, whose swing starts at ``t_swing_start_s``.
 
-        Stops early at a stop footstep (a zero command): the robot comes to rest there,
+        Stops early at a stop footstep (a stop command): the robot comes to rest there,
         with its target CoP midway between the feet.
         """
         steps: list[PlannedStep] = []
@@ -72,7 +72,7 @@ class FootstepPlanner:
             cmd = self._source.command(t, body)
             period = cmd.swing_period_s
             side = other_side(foot.side)
-            if cmd.is_still:
+            if cmd.stop:
                 nxt = self.footstep_at(body, side, period)
                 mid_foot = to_frame(
                     (

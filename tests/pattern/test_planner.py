@@ -77,4 +77,45 @@ def test_waypoint_follower_turns_toward_and_stops_at_goal():
     assert ahead.speed_mps > 0.3 and abs(ahead.yaw_rate_radps) < 0.5
     corner = follow.command(0.0, BodyPose((2.0, 0.2), 0.0))
     assert corner.yaw_rate_radps > 0  # turn left toward (2, 2)
-    assert follow.command(0.0, BodyPose((2.0, 1.95), math.pi / 2)).is_still
+    assert follow.command(0.0, BodyPose((2.0, 1.95), math.pi / 2)).stop
+
+
+def test_zero_velocity_steps_in_place_and_only_a_stop_command_stops():
+    gait = GaitConfig(
+        speed_mps=0.0,
+        swing_period_s=0.5,
+        commands=[CommandChange(t_s=2.0, stop=True), CommandChange(t_s=3.0, stop=False)],
+    )
+    planner = planner_for(gait)
+    stance = planner.footstep_at(START, "right", 0.5)
+    steps = [ps.footstep for ps in planner.plan(stance, 0.0, 10)]
+    # Four steps on the spot (swings from 0, 0.5, 1, 1.5 s), then the stop step at 2 s.
+    assert [f.is_stop for f in steps] == [False] * 4 + [True]
+    for f in steps[:4]:
+        assert f.pos_world[0] == pytest.approx(0.0, abs=1e-12)
+        assert abs(f.pos_world[1]) == pytest.approx(0.5 * gait.step_width_m)
+    sched = VelocitySchedule(gait)
+    assert not sched.command(1.0, START).stop
+    assert sched.command(2.5, START).stop
+    restarted = sched.command(3.5, START)
+    assert not restarted.stop and restarted.speed_mps == 0.0  # stepping in place again
+
+
+@pytest.mark.parametrize(
+    ("speed", "lateral", "yaw"), [(-0.2, 0.0, 0.0), (0.0, 0.2, 0.0), (0.0, -0.2, -0.3)]
+)
+def test_negative_and_sideways_commands_move_the_pattern_that_way(speed, lateral, yaw):
+    gait = GaitConfig(
+        speed_mps=speed, lateral_speed_mps=lateral, yaw_rate_radps=yaw, swing_period_s=0.5
+    )
+    planner = planner_for(gait)
+    stance = planner.footstep_at(START, "right", 0.5)
+    steps = [ps.footstep for ps in planner.plan(stance, 0.0, 2)]
+    # Two steps: one period of body motion per step, measured at the body (feet midpoint).
+    body = planner.body_of(steps[1])
+    start = planner.body_of(planner.footstep_at(START, "left", 0.5))
+    moved = (body.pos_world[0] - start.pos_world[0], body.pos_world[1] - start.pos_world[1])
+    if yaw == 0.0:
+        assert moved == pytest.approx((2 * 0.5 * speed, 2 * 0.5 * lateral), abs=1e-12)
+    assert body.heading_rad == pytest.approx(2 * 0.5 * yaw)
+    assert not any(f.is_stop for f in steps)

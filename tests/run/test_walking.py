@@ -58,6 +58,48 @@ def test_nominal_walking_is_periodic():
     assert abs(slope) < 1e-5
 
 
+def test_stepping_in_place_is_periodic():
+    """A zero velocity steps on the spot (it is not a stop): every touchdown at the swing
+    period, the CP offset the closed form for a zero stride, the feet where they began."""
+    sc = plain_walk(speed_mps=0.0)
+    result = run_scenario(sc)
+    assert not result.fell
+    tds = result.touchdowns[:PERIODIC_STEPS]
+    assert len(tds) == PERIODIC_STEPS
+    durations = np.array([td.swing_duration_s for td in tds])
+    np.testing.assert_allclose(durations, sc.gait.swing_period_s, rtol=PERIOD_TOLERANCE)
+    assert not any(td.adjusted for td in tds)
+    offsets = cp_offsets_stance(result)[:PERIODIC_STEPS]
+    w = omega(sc.robot.com_height_m)
+    off = nominal_offsets(0.0, sc.gait.step_width_m, sc.gait.swing_period_s, w)
+    np.testing.assert_allclose(offsets[:, 0], off.forward_end_m, atol=CP_OFFSET_DRIFT_TOL_M)
+    np.testing.assert_allclose(offsets[:, 1], off.lateral_end_m, atol=CP_OFFSET_DRIFT_TOL_M)
+    xs = np.array([td.actual_xy[0] for td in tds])
+    assert np.max(np.abs(xs)) < CP_OFFSET_DRIFT_TOL_M
+
+
+@pytest.mark.parametrize(("speed", "lateral"), [(-0.2, 0.0), (0.0, 0.2), (0.0, -0.2)])
+def test_walks_backward_and_sideways_at_the_commanded_speed(speed, lateral):
+    sc = plain_walk(duration_s=10.0, speed_mps=speed, lateral_speed_mps=lateral)
+    result = run_scenario(sc)
+    assert not result.fell, result.fall_reason
+    t = result.log.column("t_s")
+    walking = (t > 3.0) & (t < 9.0)
+    vx = np.polyfit(t[walking], result.log.column("com_x_m")[walking], 1)[0]
+    vy = np.polyfit(t[walking], result.log.column("com_y_m")[walking], 1)[0]
+    assert (vx, vy) == pytest.approx((speed, lateral), abs=0.01)
+
+
+def test_step_in_place_recovers_each_push_and_keeps_stepping():
+    result = run_scenario(load_scenario("step_in_place", ["simulator.backend=lipm"]))
+    assert not result.fell, result.fall_reason
+    assert len(result.pushes) == 4 and not result.missed_pushes
+    assert sum(td.adjusted for td in result.touchdowns) >= 4
+    # A few steps after the last push (step 32), up to the stop, the swings are nominal.
+    late = result.touchdowns[36:-1]
+    assert late and all(abs(td.swing_duration_s - 0.5) < 0.01 for td in late)
+
+
 def test_walks_with_measurement_noise():
     sc = plain_walk()
     sc.simulator.cp_noise_std_m = 0.003
