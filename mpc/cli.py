@@ -11,12 +11,14 @@ from __future__ import annotations
 
 import argparse
 import math
+import os
 import signal
 import sys
 from pathlib import Path
 
 from mpc.analysis.engines import ENGINES, check_engine
 from mpc.analysis.push_limit import (
+    DEFAULT_PUSH_DURATION_S,
     DV_MAX_MPS,
     DV_RESOLUTION_MPS,
     SCAN_STEP_LIPM_MPS,
@@ -35,6 +37,9 @@ LATEST_SWEEP_LINK = "latest-sweep"
 # Sweep arguments' plausible ranges.
 MAX_DIRECTIONS = 72
 MAX_SWEEP_STEP = 200
+# Range of --push-duration [s].
+MIN_PUSH_DURATION_S = 0.001
+MAX_PUSH_DURATION_S = 2.0
 
 
 def _int_in(lo: int, hi: int):
@@ -176,6 +181,19 @@ def _parser() -> argparse.ArgumentParser:
         default=8,
         help="index of the pushed step (default 8)",
     )
+    how = sweep.add_mutually_exclusive_group()
+    how.add_argument(
+        "--push-duration",
+        type=_float_in(MIN_PUSH_DURATION_S, MAX_PUSH_DURATION_S, " s"),
+        default=DEFAULT_PUSH_DURATION_S,
+        metavar="S",
+        help=f"how long each push is held [s] (default {DEFAULT_PUSH_DURATION_S:g})",
+    )
+    how.add_argument(
+        "--impulse",
+        action="store_true",
+        help="instantaneous velocity changes instead of held pushes",
+    )
     sweep.add_argument(
         "--scan-step",
         type=_float_in(DV_RESOLUTION_MPS, DV_MAX_MPS, " m/s"),
@@ -261,6 +279,8 @@ def _sweep_spec(args: argparse.Namespace, scenario: Scenario, angles: list[float
         "step": args.step,
         "timings": timings,
         "scan_step_mps": args.scan_step,
+        "push_duration_s": 0.0 if args.impulse else args.push_duration,
+        "impulse": args.impulse,
     }
 
 
@@ -316,6 +336,8 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
             journal=journal,
             engine=args.engine,
             address=args.address,
+            duration_s=args.push_duration,
+            impulse=args.impulse,
         )
     except KeyboardInterrupt:
         saved = len(journal.done())
@@ -328,7 +350,8 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
         return EXIT_INTERRUPTED
     journal.close()
     bar.close()
-    write_sweep(records, out, f"{scenario.name}: 0.1 s pushes at step {args.step}")
+    pushes = "impulses" if args.impulse else f"{args.push_duration:g} s pushes"
+    write_sweep(records, out, f"{scenario.name}: {pushes} at step {args.step}")
     if args.out is None and args.resume is None:
         point_latest(out, LATEST_SWEEP_LINK)
     print(
@@ -434,6 +457,11 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("\nmpc: interrupted; nothing was written", file=sys.stderr)
         return EXIT_INTERRUPTED
+    except BrokenPipeError:
+        # The reader of stdout left (``mpc run | head -1``): what was written stays; the
+        # rest of the report goes nowhere, without a traceback at exit.
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return EXIT_OK
     finally:
         if previous is not None:
             signal.signal(signal.SIGTERM, previous)

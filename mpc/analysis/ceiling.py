@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import copy
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy.optimize import linprog
@@ -121,13 +121,20 @@ def _push_gain(w: float, seg_start: float, seg_end: float, push_end: float) -> f
 def capturable(
     scenario: Scenario, state: PushState, direction_deg: float, dv_mps: float, duration_s: float
 ) -> bool:
-    """Whether some footstep/timing/CoP plan captures the pushed state (LP per timing)."""
+    """Whether some footstep/timing/CoP plan captures the pushed state (LP per timing).
+    ``duration_s`` 0: an impulse, the CP jumps by ``dv / w`` at the start."""
     robot = scenario.robot
     w = omega(robot.com_height_m)
     n = CAPTURE_STEPS
     ang = math.radians(direction_deg) + state.heading_rad
-    force_over_m = dv_mps / duration_s  # F / m [m/s^2]
-    shift = (force_over_m / (w * w) * math.cos(ang), force_over_m / (w * w) * math.sin(ang))
+    if duration_s <= 0.0:
+        jump = dv_mps / w
+        cp = (state.cp_world[0] + jump * math.cos(ang), state.cp_world[1] + jump * math.sin(ang))
+        state = replace(state, cp_world=cp)
+        shift = (0.0, 0.0)
+    else:
+        force_over_m = dv_mps / duration_s  # F / m [m/s^2]
+        shift = (force_over_m / (w * w) * math.cos(ang), force_over_m / (w * w) * math.sin(ang))
     first_lo = max(robot.min_swing_s - state.swing_elapsed_s, 0.0)
     first_hi = max(robot.max_swing_s - state.swing_elapsed_s, first_lo)
     firsts = np.linspace(first_lo, first_hi, FIRST_STEP_CANDIDATES)
@@ -238,13 +245,13 @@ def capturability_ceiling(
     """Largest capturable ``dv`` [m/s] for the trial's push (bisection)."""
     state = state_at_push(scenario, trial)
     lo, hi = 0.0, dv_max_mps
-    if capturable(scenario, state, trial.direction_deg, hi, trial.duration_s):
+    if capturable(scenario, state, trial.direction_deg, hi, trial.push_s):
         return hi
-    if not capturable(scenario, state, trial.direction_deg, 0.0, trial.duration_s):
+    if not capturable(scenario, state, trial.direction_deg, 0.0, trial.push_s):
         return 0.0
     while hi - lo > resolution_mps:
         mid = 0.5 * (lo + hi)
-        if capturable(scenario, state, trial.direction_deg, mid, trial.duration_s):
+        if capturable(scenario, state, trial.direction_deg, mid, trial.push_s):
             lo = mid
         else:
             hi = mid

@@ -9,6 +9,7 @@ limit one below which every grid push was survived."""
 from __future__ import annotations
 
 import copy
+import math
 from dataclasses import dataclass
 
 from mpc.config.schema import PushConfig, Scenario
@@ -30,30 +31,57 @@ RECOVERED_STEPS = 3
 RECOVERED_PERIOD_FRACTION = 0.2
 
 
+# How long a swept push is held, unless asked otherwise. [s]
+DEFAULT_PUSH_DURATION_S = 0.1
+
+
 @dataclass(frozen=True)
 class PushTrial:
-    """Where and how a push is applied in a trial."""
+    """Where and how a push is applied in a trial: a force held for ``duration_s`` with
+    ``dv = F dt / m``, or with ``impulse`` an instantaneous velocity change ``dv``."""
 
     direction_deg: float  # walking frame, 0 forward, 90 left [deg]
     step: int = 8  # step index being swung
     phase: float = 0.5  # fraction of the nominal swing period
-    duration_s: float = 0.1  # [s]
+    duration_s: float = DEFAULT_PUSH_DURATION_S  # [s] (unused for an impulse)
+    impulse: bool = False  # an instantaneous velocity change instead of a held force
+
+    @property
+    def push_s(self) -> float:
+        """How long the push acts: 0 for an impulse [s]."""
+        return 0.0 if self.impulse else self.duration_s
+
+
+def equivalent_impulse_mps(dv_mps: float, push_s: float, w: float) -> float:
+    """The instantaneous velocity change at the push's start that moves the LIPM's CP as
+    far as ``dv = F dt / m`` held over ``push_s`` does by the push's end, whatever the
+    CoP [m/s]: ``dv (1 - e^{-w dt}) / (w dt)`` (``dv`` itself for an impulse)."""
+    if push_s <= 0.0:
+        return dv_mps
+    x = w * push_s
+    return dv_mps * -math.expm1(-x) / x
 
 
 def trial_scenario(base: Scenario, trial: PushTrial, dv_mps: float, timing: str) -> Scenario:
     """``base`` with the trial's push of ``dv_mps`` [m/s] and long enough to recover."""
     sc = copy.deepcopy(base)
     sc.controller.timing = timing  # type: ignore[assignment]
-    magnitude = dv_mps * sc.robot.mass_kg / trial.duration_s
-    sc.pushes = [
-        PushConfig(
+    if trial.impulse:
+        push = PushConfig(
             step=trial.step,
             phase=trial.phase,
             direction_deg=trial.direction_deg,
-            magnitude_n=magnitude,
+            impulse_mps=dv_mps,
+        )
+    else:
+        push = PushConfig(
+            step=trial.step,
+            phase=trial.phase,
+            direction_deg=trial.direction_deg,
+            magnitude_n=dv_mps * sc.robot.mass_kg / trial.duration_s,
             duration_s=trial.duration_s,
         )
-    ]
+    sc.pushes = [push]
     push_time = sc.gait.start_s + sc.gait.initiation_s + (trial.step + 1) * sc.gait.swing_period_s
     sc.duration_s = push_time + RECOVERY_TIME_S
     sc.validate()

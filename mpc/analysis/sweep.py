@@ -19,8 +19,14 @@ from pathlib import Path
 from mpc.analysis.ceiling import capturability_ceiling
 from mpc.analysis.engines import run_tasks
 from mpc.analysis.journal import SweepJournal, TaskKey
-from mpc.analysis.push_limit import PushTrial, max_survivable_push
+from mpc.analysis.push_limit import (
+    DEFAULT_PUSH_DURATION_S,
+    PushTrial,
+    equivalent_impulse_mps,
+    max_survivable_push,
+)
 from mpc.config.schema import Scenario
+from mpc.lipm.model import omega
 from mpc.run.outdir import atomic_write_text
 
 DEFAULT_PHASES = (0.25, 0.5, 0.75)
@@ -36,9 +42,13 @@ class SweepRecord:
     direction_deg: float  # walking frame, 0 forward, 90 left [deg]
     phase: float  # fraction of the nominal swing period
     timing: str
-    max_dv_mps: float  # largest survived 0.1 s push, dv = F dt / m [m/s]
+    max_dv_mps: float  # largest survived push, dv = F dt / m or the impulse [m/s]
     ceiling_dv_mps: float  # capturability ceiling for the same state and push [m/s]
     ratio: float  # max_dv / ceiling
+    push_duration_s: float = DEFAULT_PUSH_DURATION_S  # how long it was held; 0: impulse [s]
+    # max_dv as the instantaneous velocity change at the push's start that moves the CP
+    # as far (push_limit.equivalent_impulse_mps) [m/s]
+    equivalent_impulse_mps: float = 0.0
 
 
 def evenly_spaced_deg(directions: int) -> list[float]:
@@ -55,11 +65,16 @@ def _task(
 
 
 def sweep_tasks(
-    angles_deg: list[float], timings: list[str], phases: tuple[float, ...], step: int
+    angles_deg: list[float],
+    timings: list[str],
+    phases: tuple[float, ...],
+    step: int,
+    duration_s: float = DEFAULT_PUSH_DURATION_S,
+    impulse: bool = False,
 ) -> list[tuple[TaskKey, PushTrial]]:
     """Every task of a sweep: a ceiling per trial, a limit per trial and timing."""
     trials = [
-        PushTrial(direction_deg=float(a), step=step, phase=float(ph))
+        PushTrial(float(a), step, float(ph), duration_s, impulse)
         for ph in phases
         for a in angles_deg
     ]
@@ -80,17 +95,20 @@ def run_sweep(
     journal: SweepJournal | None = None,
     engine: str = "local",
     address: str | None = None,
+    duration_s: float = DEFAULT_PUSH_DURATION_S,
+    impulse: bool = False,
 ) -> list[SweepRecord]:
     """All trials of the sweep, the tasks on ``engine`` (``jobs`` workers; default: the
     machine's cores); results recorded in ``journal`` as they finish, and tasks it holds
     already skipped. ``directions``: a count (evenly from 0 deg) or the push angles [deg,
     walking frame]. ``scan_step_mps``: grid of the upward push scan
-    (see :func:`max_survivable_push`)."""
+    (see :func:`max_survivable_push`). The pushes are held ``duration_s`` [s], or with
+    ``impulse`` are instantaneous velocity changes."""
     if isinstance(directions, int):
         angles_deg = evenly_spaced_deg(directions)
     else:
         angles_deg = [float(a) for a in directions]
-    tasks = sweep_tasks(angles_deg, timings, phases, step)
+    tasks = sweep_tasks(angles_deg, timings, phases, step, duration_s, impulse)
     results: dict[TaskKey, float] = journal.done() if journal is not None else {}
     todo = [(key, trial) for key, trial in tasks if key not in results]
     done = len(tasks) - len(todo)
@@ -105,6 +123,7 @@ def run_sweep(
         done += 1
         if progress:
             progress(done, len(tasks))
+    w = omega(scenario.robot.com_height_m)
     records = []
     for key, trial in tasks:
         if key[0] != LIMIT:
@@ -119,6 +138,8 @@ def run_sweep(
                 dv,
                 ceiling,
                 dv / ceiling if ceiling > 0 else 0.0,
+                trial.push_s,
+                equivalent_impulse_mps(dv, trial.push_s, w),
             )
         )
     return records

@@ -270,13 +270,14 @@ class GaitConfig:
 
 @dataclass
 class PushConfig:
-    """A horizontal force on the CoM held for ``duration_s``.
+    """A horizontal force on the CoM held for ``duration_s``, or an impulse.
 
     When: ``t_s``, or ``step`` (index of the step being swung, from 0) and ``phase``
     (fraction of its nominal swing period). What: ``force_n`` in the world frame, or a
     magnitude with ``direction`` (in the walking frame at push time: ``inward`` toward the
     swing foot's side, ``outward`` toward the stance foot's) or ``direction_deg``
-    (0 forward, 90 left).
+    (0 forward, 90 left): ``magnitude_n``, a force held for ``duration_s``, or
+    ``impulse_mps``, an instantaneous change of the CoM velocity (``duration_s`` unused).
     """
 
     t_s: float | None = bounded(None, 0.0, MAX_DURATION_S)  # push start [s]
@@ -286,6 +287,8 @@ class PushConfig:
     direction: PushDirection | None = None
     direction_deg: float | None = bounded(None, -360.0, 360.0)  # walking frame, 0 forward [deg]
     magnitude_n: float | None = bounded(None, 0.0, 1e5)  # force magnitude with a direction [N]
+    # instead of a force: an instantaneous CoM velocity change with a direction [m/s]
+    impulse_mps: float | None = bounded(None, 0.0, 100.0)
     duration_s: float = bounded(0.1, 0.0, 10.0, lo_open=True)  # how long it is held [s]
 
     def validate(self) -> None:
@@ -306,8 +309,15 @@ class PushConfig:
         _require(
             by_vector != by_dir,
             "force_n",
-            "give either force_n [fx, fy], or magnitude_n with direction or direction_deg",
-            also=("direction", "direction_deg", "magnitude_n"),
+            "give either force_n [fx, fy], or magnitude_n or impulse_mps with direction or "
+            "direction_deg",
+            also=("direction", "direction_deg", "magnitude_n", "impulse_mps"),
+        )
+        _require(
+            not (by_vector and self.impulse_mps is not None),
+            "impulse_mps",
+            "an impulse takes direction or direction_deg, not force_n",
+            also=("force_n",),
         )
         if by_vector:
             _require(
@@ -322,7 +332,18 @@ class PushConfig:
                 "give direction or direction_deg, not both",
                 also=("direction_deg",),
             )
-            _require(self.magnitude_n is not None, "magnitude_n", "needed with a direction")
+            _require(
+                (self.magnitude_n is None) != (self.impulse_mps is None),
+                "magnitude_n",
+                "give magnitude_n (a held force) or impulse_mps (a velocity change) with a "
+                "direction, one of them",
+                also=("impulse_mps",),
+            )
+
+    @property
+    def is_impulse(self) -> bool:
+        """An instantaneous velocity change, not a held force."""
+        return self.impulse_mps is not None
 
     def nominal_time_s(self, gait: GaitConfig) -> float | None:
         """When the push should start on the nominal gait [s]; None if it never does (the
@@ -451,6 +472,9 @@ class ControllerConfig:
     # push acceleration (F / m) that counts [m/s^2]
     disturbance_threshold_mps2: float = bounded(5.0, 0.0, 1000.0)
     push_lookahead_s: float = bounded(0.05, 0.0, 1.0)  # a push is assumed to go on this long [s]
+    # a CP jump larger than a push of this F / m could cause in one sample is an impulse:
+    # the CP estimate jumps with it (0: every sample filtered) [m/s^2]
+    impulse_accel_mps2: float = bounded(60.0, 0.0, 1e4)
     step_chooser: StepChooserName = "mpc"  # footstep MPC, or the analytic chooser alone
     mpc: MpcConfig = field(default_factory=MpcConfig)
     # Posture adjustment (patent [0098], claim 7): the upper body's CoM is asked to shift

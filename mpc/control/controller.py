@@ -109,7 +109,10 @@ class WalkingController:
         self._timing = timing or make_timing(scenario.controller, scenario.robot)
         self._chooser = chooser
         self._estimator = CpTrajectoryEstimator(
-            self._w, scenario.controller.cp_window_samples, scenario.controller.disturbance_gain
+            self._w,
+            scenario.controller.cp_window_samples,
+            scenario.controller.disturbance_gain,
+            scenario.controller.impulse_accel_mps2,
         )
         self._push = PushDetector(scenario.controller, self._w)
         self._swing_reach: SwingReach | None = None
@@ -174,6 +177,11 @@ class WalkingController:
     @property
     def stance(self) -> Footstep:
         return self._stance
+
+    @property
+    def cp_jumps(self) -> int:
+        """CP samples the estimator took as jumps (impulses), so far."""
+        return self._estimator.jumps
 
     def pop_intent(self) -> TouchdownIntent | None:
         """The intent of the touchdown that just happened (the runner pairs it)."""

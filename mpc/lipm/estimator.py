@@ -77,19 +77,37 @@ class CpTrajectoryEstimator:
     (force / mass), so each innovation ``e`` over ``dt`` corrects the estimate of ``a`` by
     ``gain * e * w^2 / (e^{w dt} - 1)``, and the prediction carries ``a`` forward.
 
+    An impulse (a kick: the CoM velocity changes at once) makes the CP jump by ``dv / w``
+    in one sample. Read as a force, that jump would be a large acceleration that the
+    observer keeps predicting with after the jump, and then overcorrects. So a sample
+    whose innovation is larger than a force of ``jump_accel_mps2`` could cause over the
+    interval (``a (e^{w dt} - 1) / w^2``) is taken as a jump: the estimate moves to it and
+    the disturbance estimate is left as it was (counted in ``jumps``).
+
     Args:
         w: pendulum frequency [1/s].
         window_samples: effective window length ``N`` (>= 1); the weight of a new
             sample is ``2 / (N + 1)``. ``N = 1`` passes measurements through.
         disturbance_gain: observer gain in [0, 1]; 0 turns the observer off.
+        jump_accel_mps2: the force / mass above which a sample is a jump [m/s^2]; 0: no
+            jumps (every innovation is filtered).
     """
 
-    def __init__(self, w: float, window_samples: int, disturbance_gain: float = 0.0) -> None:
+    def __init__(
+        self,
+        w: float,
+        window_samples: int,
+        disturbance_gain: float = 0.0,
+        jump_accel_mps2: float = 0.0,
+    ) -> None:
         if window_samples < 1:
             raise MpcError(f"window_samples must be >= 1, got {window_samples}")
         self._w = w
         self._alpha = 2.0 / (window_samples + 1.0)
         self._gain = disturbance_gain
+        # The jump gate per unit e^{w dt} - 1 [m]; 0: off.
+        self._jump_m = jump_accel_mps2 / (w * w)
+        self.jumps = 0  # samples taken as CP jumps (impulses)
         self._t: float | None = None
         self._x = 0.0
         self._y = 0.0
@@ -139,13 +157,19 @@ class CpTrajectoryEstimator:
             dt = t_s - self._t
             self.propagate(t_s, cop_applied)
             ex, ey = cp_measured[0] - self._x, cp_measured[1] - self._y
-            if self._gain > 0.0 and dt > 0.0:
-                k = self._gain * self._w * self._w / (math.exp(self._w * dt) - 1.0)
-                self._ax += k * ex
-                self._ay += k * ey
-            a = self._alpha
-            self._x += a * ex
-            self._y += a * ey
+            growth = math.exp(self._w * dt) - 1.0 if dt > 0.0 else 0.0
+            gate = self._jump_m * growth
+            if gate > 0.0 and ex * ex + ey * ey > gate * gate:
+                self._x, self._y = float(cp_measured[0]), float(cp_measured[1])
+                self.jumps += 1
+            else:
+                if self._gain > 0.0 and dt > 0.0:
+                    k = self._gain * self._w * self._w / growth
+                    self._ax += k * ex
+                    self._ay += k * ey
+                a = self._alpha
+                self._x += a * ex
+                self._y += a * ey
         self._t = t_s
         return (self._x, self._y)
 

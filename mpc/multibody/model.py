@@ -58,6 +58,11 @@ class MultibodyRobot:
         self._v_mj, self._v_pin = np.array(v_mj), np.array(v_pin)
         self.total_mass_kg = float(sum(i.mass for i in pm.inertias))
 
+    @property
+    def free_vadr(self) -> int:
+        """Where MuJoCo's ``qvel`` holds the free joint's world-frame linear velocity."""
+        return self._free_vadr
+
     # -- state conversion ---------------------------------------------------------------
     def pin_q(self, qpos: np.ndarray) -> np.ndarray:
         """pinocchio configuration from MuJoCo ``qpos``."""

@@ -28,7 +28,9 @@ FIG_WIDTH_IN = 14.0
 FIG_HEIGHT_LIMITS_IN = (3.5, 11.0)
 # Height of the legend row under the axes [in].
 LEGEND_ROW_IN = 0.35
-# Push arrows: this long per newton-second of impulse [m / (N s)].
+# Push arrows: this long per m/s of velocity change [m / (m/s)]; in run directories
+# written before pushes recorded their velocity change, per newton-second [m / (N s)].
+PUSH_ARROW_M_PER_MPS = 0.6
 PUSH_ARROW_M_PER_NS = 0.01
 
 
@@ -131,10 +133,12 @@ def plot_footsteps(data: RunData, path: Path) -> None:
         k = int(np.searchsorted(t, push["t_s"]))
         k = min(k, len(t) - 1)
         origin = (ts["com_x_m"][k], ts["com_y_m"][k])
-        fx, fy = push["force_world_n"]
-        scale = PUSH_ARROW_M_PER_NS * push["duration_s"]
+        if "dv_world_mps" in push:
+            (fx, fy), scale = push["dv_world_mps"], PUSH_ARROW_M_PER_MPS
+        else:
+            (fx, fy), scale = push["force_world_n"], PUSH_ARROW_M_PER_NS * push["duration_s"]
         ax.annotate(
-            f"push {push['dv_mps']:.2f} m/s",
+            f"{'impulse' if push.get('impulse') else 'push'} {push['dv_mps']:.2f} m/s",
             xy=origin,
             xytext=(origin[0] - fx * scale, origin[1] - fy * scale),
             arrowprops={"arrowstyle": "-|>", "color": PUSH_COLOR, "lw": 1.5},

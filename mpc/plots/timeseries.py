@@ -73,4 +73,7 @@ def plot_timeseries(data: RunData, path: Path) -> None:
 
 def _shade_pushes(ax, data: RunData) -> None:
     for push in data.summary["pushes"]:
-        ax.axvspan(push["t_s"], push["t_s"] + push["duration_s"], color="0.6", alpha=0.35, lw=0)
+        if push["duration_s"] > 0.0:
+            ax.axvspan(push["t_s"], push["t_s"] + push["duration_s"], color="0.6", alpha=0.35, lw=0)
+        else:  # an impulse
+            ax.axvline(push["t_s"], color="0.6", alpha=0.8, lw=1.0)

@@ -9,6 +9,7 @@ from mpc.config.schema import PushConfig
 from mpc.control.controller import ControllerStatus, Phase
 from mpc.geometry.frames import Vec2, rotate
 from mpc.pattern.footstep import side_sign
+from mpc.sim.backend import SimulatorBackend
 
 # Walking-frame angles of the sagittal named directions [deg].
 NAMED_DIRECTION_DEG = {"forward": 0.0, "backward": 180.0}
@@ -19,11 +20,13 @@ class AppliedPush:
     """A push as it was applied."""
 
     t_s: float
-    force_world_n: Vec2
-    duration_s: float
-    dv_mps: float  # |F| dt / m
+    force_world_n: Vec2  # held force; zero for an impulse [N]
+    duration_s: float  # how long it was held; 0 for an impulse [s]
+    dv_mps: float  # |F| dt / m, or the impulse [m/s]
     step_index: int
     direction: str
+    dv_world_mps: Vec2 = (0.0, 0.0)  # the velocity change as a vector, F dt / m [m/s]
+    impulse: bool = False  # an instantaneous velocity change
 
 
 def walking_frame_angle_deg(push: PushConfig, status: ControllerStatus) -> float:
@@ -55,12 +58,45 @@ def push_when(push: PushConfig) -> str:
 
 
 def push_force_world(push: PushConfig, status: ControllerStatus) -> Vec2:
-    """The push force in the world frame [N]."""
+    """The push force in the world frame [N] (an impulse: see :func:`impulse_world`)."""
     if push.force_n is not None:
         return (float(push.force_n[0]), float(push.force_n[1]))
     assert push.magnitude_n is not None
-    angle = math.radians(walking_frame_angle_deg(push, status)) + status.stance_heading_rad
-    return rotate((push.magnitude_n, 0.0), angle)
+    return rotate((push.magnitude_n, 0.0), _world_angle_rad(push, status))
+
+
+def impulse_world(push: PushConfig, status: ControllerStatus) -> Vec2:
+    """An impulse push's velocity change in the world frame [m/s]."""
+    assert push.impulse_mps is not None
+    return rotate((push.impulse_mps, 0.0), _world_angle_rad(push, status))
+
+
+def _world_angle_rad(push: PushConfig, status: ControllerStatus) -> float:
+    return math.radians(walking_frame_angle_deg(push, status)) + status.stance_heading_rad
+
+
+def start_push(
+    push: PushConfig, status: ControllerStatus, sim: SimulatorBackend, t_s: float, mass_kg: float
+) -> AppliedPush:
+    """Apply ``push`` on the backend ``sim`` now; the :class:`AppliedPush` record."""
+    if push.is_impulse:
+        dv = impulse_world(push, status)
+        sim.apply_impulse(dv)
+        return AppliedPush(
+            t_s, (0.0, 0.0), 0.0, math.hypot(*dv), status.step_index, push_label(push), dv, True
+        )
+    force = push_force_world(push, status)
+    sim.apply_push(force, push.duration_s)
+    dv = (force[0] * push.duration_s / mass_kg, force[1] * push.duration_s / mass_kg)
+    return AppliedPush(
+        t_s,
+        force,
+        push.duration_s,
+        math.hypot(*force) * push.duration_s / mass_kg,
+        status.step_index,
+        push_label(push),
+        dv,
+    )
 
 
 class PushSchedule:

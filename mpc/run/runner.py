@@ -19,7 +19,7 @@ from mpc.pattern.commands import BodyPose, command_source
 from mpc.pattern.footstep import Footstep
 from mpc.pattern.planner import FootstepPlanner
 from mpc.run.log import TimeSeriesLog
-from mpc.run.pushes import AppliedPush, PushSchedule, push_force_world, push_label, push_when
+from mpc.run.pushes import AppliedPush, PushSchedule, push_when, start_push
 from mpc.sim.backend import SimulatorBackend, TouchdownEvent, percentiles_us
 from mpc.sim.faults import SensorFaults, plant_faults
 from mpc.sim.lipm_sim import LipmSimulator
@@ -182,18 +182,7 @@ def run_simulation(
         if regions is not None:
             regions.observe(ctrl.disturbed_tick)
         for push in schedule.due(t, status):
-            force = push_force_world(push, status)
-            sim.apply_push(force, push.duration_s)
-            applied.append(
-                AppliedPush(
-                    t,
-                    force,
-                    push.duration_s,
-                    math.hypot(*force) * push.duration_s / mass,
-                    status.step_index,
-                    push_label(push),
-                )
-            )
+            applied.append(start_push(push, status, sim, t, mass))
         _log_tick(log, raw, meas.cp_world, status, sim, controller_us)
         for event in sim.step(command):
             touchdowns.append(_touchdown_record(event, ctrl, adjusted_tol))
@@ -224,6 +213,7 @@ def run_simulation(
             "sensor_dropout_ticks": sensors.dropout_ticks,
             "blind_ticks": ctrl.status.blind_ticks,
             "nan_guards": ctrl.status.nan_guards,
+            "cp_jumps": ctrl.cp_jumps,
         },
         missed_pushes=[push_when(p) for p in schedule.pending],
     )

@@ -91,6 +91,7 @@ def build_summary(result: RunResult) -> dict[str, Any]:
         "sensor_dropout_ticks": result.extra.get("sensor_dropout_ticks", 0),
         "blind_ticks": result.extra.get("blind_ticks", 0),
         "nan_guards": result.extra.get("nan_guards", 0),
+        "cp_jumps": result.extra.get("cp_jumps", 0),
         **{k: result.extra[k] for k in BACKEND_STATS if k in result.extra},
         "pushes": [dataclasses.asdict(p) for p in result.pushes],
         "pushes_not_applied": list(result.missed_pushes),

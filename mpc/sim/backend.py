@@ -147,6 +147,11 @@ class SimulatorBackend(ABC):
     def apply_push(self, force_world_n: Vec2, duration_s: float) -> None:
         """Start a horizontal push on the body now, held for ``duration_s``."""
 
+    @abstractmethod
+    def apply_impulse(self, dv_world_mps: Vec2) -> None:
+        """Change the CoM's horizontal velocity by ``dv_world_mps`` [m/s] now (an
+        instantaneous push)."""
+
     # Set once, by _record_fall, when the simulator's own rules judge a fall.
     _fall_reason: str | None = None
 

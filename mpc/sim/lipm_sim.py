@@ -163,6 +163,10 @@ class LipmSimulator(SimulatorBackend):
         f = (float(force_world_n[0]), float(force_world_n[1]))
         self._push = HeldPush(f, self._t, self._t + duration_s)
 
+    def apply_impulse(self, dv_world_mps: Vec2) -> None:
+        self._vx += float(dv_world_mps[0])
+        self._vy += float(dv_world_mps[1])
+
     def _delayed(self, command: Command) -> Command:
         """The command issued ``latency`` ago (the CoP held before the first arrives)."""
         self._queue.append(command)

@@ -296,6 +296,13 @@ class MujocoSimulator(SimulatorBackend):
         f = (float(force_world_n[0]), float(force_world_n[1]))
         self._push = HeldPush(f, t, t + duration_s)
 
+    def apply_impulse(self, dv_world_mps: Vec2) -> None:
+        # The free joint's linear velocity is world-frame: adding dv moves every body, so
+        # the CoM, by dv; nothing turns.
+        b = self._mb.free_vadr
+        self._d.qvel[b] += float(dv_world_mps[0])
+        self._d.qvel[b + 1] += float(dv_world_mps[1])
+
     def step(self, command: Command) -> list[TouchdownEvent]:
         events: list[TouchdownEvent] = []
         if self.fell:

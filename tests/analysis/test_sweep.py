@@ -1,6 +1,7 @@
 """The capturability ceiling bounds every controller; the sweep writes what it promises."""
 
 import json
+import math
 
 import pytest
 
@@ -53,7 +54,10 @@ def test_sweep_cli_writes_records(tmp_path, capsys):
         "max_dv_mps",
         "ceiling_dv_mps",
         "ratio",
+        "push_duration_s",
+        "equivalent_impulse_mps",
     }
+    assert all(r["push_duration_s"] == 0.1 for r in rows)
     assert (out / "sweep.csv").read_text().startswith("direction_deg,phase,timing")
     assert (out / "sweep.png").stat().st_size > 0
     for r in rows:
@@ -115,3 +119,49 @@ def test_run_sweep_takes_a_count_or_the_angles(monkeypatch):
     assert [r.direction_deg for r in by_count] == [0.0, 90.0, 180.0, 270.0]
     by_angles = sweep_mod.run_sweep(BASE, [10.0, -45.0], ["mechanical"], (0.5,), jobs=1)
     assert [(r.direction_deg, r.ratio) for r in by_angles] == [(10.0, 0.5), (-45.0, 0.5)]
+
+
+def test_equivalent_impulse_moves_the_cp_as_far_as_the_held_push():
+    """Against integrating the LIPM: a force held for dt about a fixed CoP, and the
+    equivalent impulse at its start, put the CP at the same place at the push's end."""
+    from mpc.analysis.push_limit import equivalent_impulse_mps
+    from mpc.lipm.model import omega
+
+    w, dv, push_s, cop = omega(0.85), 0.8, 0.1, 0.02
+    steps = 100_000
+    h = push_s / steps
+    xi = 0.05
+    for _ in range(steps):  # xi' = w (xi - p) + a / w, a = dv / dt; midpoint rule
+        k1 = w * (xi - cop) + dv / push_s / w
+        k2 = w * (xi + 0.5 * h * k1 - cop) + dv / push_s / w
+        xi += h * k2
+    jumped = 0.05 + equivalent_impulse_mps(dv, push_s, w) / w
+    unpushed_end = cop + (jumped - cop) * math.exp(w * push_s)
+    assert unpushed_end == pytest.approx(xi, abs=1e-9)
+    assert equivalent_impulse_mps(dv, 0.0, w) == dv
+
+
+def test_impulse_ceiling_is_the_held_ceiling_in_equivalent_impulse():
+    from mpc.analysis.push_limit import equivalent_impulse_mps
+    from mpc.lipm.model import omega
+
+    held = capturability_ceiling(BASE, PushTrial(0.0))
+    impulse = capturability_ceiling(BASE, PushTrial(0.0, impulse=True))
+    w = omega(BASE.robot.com_height_m)
+    assert impulse == pytest.approx(equivalent_impulse_mps(held, 0.1, w), abs=2 * DV_RESOLUTION_MPS)
+
+
+def test_sweep_cli_impulses_and_push_duration(tmp_path, capsys):
+    base = ["sweep", "--sim", "lipm", "--directions", "1", "--phases", "0.5", "--jobs", "2"]
+    assert main([*base, "--impulse", "--out", str(tmp_path / "i")]) == 0
+    (row,) = [r for r in json.loads((tmp_path / "i" / "sweep.json").read_text())][:1]
+    assert row["push_duration_s"] == 0.0
+    assert row["equivalent_impulse_mps"] == row["max_dv_mps"]
+    assert main([*base, "--push-duration", "0.2", "--out", str(tmp_path / "d")]) == 0
+    rows = json.loads((tmp_path / "d" / "sweep.json").read_text())
+    assert all(r["push_duration_s"] == 0.2 for r in rows)
+    assert all(r["equivalent_impulse_mps"] < r["max_dv_mps"] for r in rows)
+    with pytest.raises(SystemExit) as info:
+        main([*base, "--impulse", "--push-duration", "0.2"])
+    assert info.value.code == 2
+    assert "not allowed with argument" in capsys.readouterr().err

@@ -78,6 +78,13 @@ def test_duplicate_keys_and_empty_files_are_rejected(tmp_path):
         ("robot.reach.forward_m=1.2", "robot.reach"),  # beyond what the leg holds
         ("pushes.0.step=10000", "pushes[0].step"),
         ("pushes=[{t_s: 1000, force_n: [10, 0]}]", "pushes[0].t_s"),
+        ("pushes=[{t_s: 1, force_n: [10, 0], impulse_mps: 0.2}]", "pushes[0].impulse_mps"),
+        (
+            "pushes=[{t_s: 1, direction: inward, magnitude_n: 9, impulse_mps: 0.2}]",
+            "pushes[0].magnitude_n",
+        ),
+        ("pushes=[{t_s: 1, direction: inward}]", "pushes[0].magnitude_n"),
+        ("gait.commands=[{t_s: 1, stop: maybe}]", "gait.commands[0].stop"),
         ("gait.stop_s=2.0", "gait.stop_s"),  # stopped long before the push at step 8
         ("gait.cop_offset_forward_m=0.2", "gait.cop_offset_forward_m"),  # off the sole
         ("name=../x", "name"),

@@ -106,3 +106,38 @@ def test_pushed_ray_before_contact_matches_simulation(contact_s):
     # Without a push the ray is the plain one.
     plain = PushedCpRay(tuple(cop), tuple(cp0), (0.0, 0.0), push_s)
     assert plain.at(contact_s, W) == pytest.approx(CpRay(tuple(cop), tuple(cp0)).at(contact_s, W))
+
+
+def test_a_cp_jump_is_taken_as_an_impulse_not_as_a_force():
+    """A jump bigger than the gate moves the estimate at once and leaves the disturbance
+    alone; the same jump with the gate off is read as a large force."""
+    gate_mps2 = 60.0
+    gated = CpTrajectoryEstimator(W, 4, 0.3, gate_mps2)
+    plain = CpTrajectoryEstimator(W, 4, 0.3)
+    cop, cp0 = (0.0, 0.0), (0.02, 0.0)
+    for est in (gated, plain):
+        est.update(0.0, cp0, cop)
+    # An impulse of 0.3 m/s: the CP jumps by dv / w between two samples.
+    jumped = (true_cp(DT, cop, cp0)[0] + 0.3 / W, 0.0)
+    assert gated.update(DT, jumped, cop) == pytest.approx(jumped, abs=1e-12)
+    assert gated.accel_world == (0.0, 0.0) and gated.jumps == 1
+    plain.update(DT, jumped, cop)
+    # Read as a force: about 30 m/s^2, six times the default push threshold (5 m/s^2).
+    assert plain.accel_world[0] > 20.0 and plain.jumps == 0
+
+
+@pytest.mark.parametrize("accel", [5.0, 30.0])
+def test_a_held_force_below_the_gate_is_never_a_jump(accel):
+    """A push of up to half the gate, held 0.1 s from a sample instant, is filtered as a
+    force: the observer converges on it and no sample is a jump."""
+    from mpc.lipm.model import effective_cop
+
+    est = CpTrajectoryEstimator(W, 4, 0.3, 2.0 * accel)
+    cop, xi = np.zeros(2), np.array([0.02, 0.0])
+    est.update(0.0, tuple(xi), tuple(cop))
+    pushed = effective_cop(cop, np.array([accel, 0.0]), 1.0, W)
+    for k in range(1, round(0.1 / DT) + 1):
+        xi = propagate_cp(xi, pushed, W, DT)
+        est.update(k * DT, tuple(xi), tuple(cop))
+    assert est.jumps == 0
+    assert est.accel_world[0] == pytest.approx(accel, rel=0.05)

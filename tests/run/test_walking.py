@@ -100,6 +100,26 @@ def test_step_in_place_recovers_each_push_and_keeps_stepping():
     assert late and all(abs(td.swing_duration_s - 0.5) < 0.01 for td in late)
 
 
+IMPULSES = (
+    "pushes=[{step: 8, phase: 0.5, direction: forward, impulse_mps: 0.35},"
+    " {step: 16, phase: 0.5, direction: outward, impulse_mps: 0.35}]"
+)
+
+
+def test_impulses_are_recovered_because_the_cp_jump_is_not_read_as_a_force():
+    """Kicks (instantaneous velocity changes) while stepping in place. Read as a force,
+    the CP jump leaves the observer predicting a push that is over, and the robot runs
+    off backward and falls; taken as a jump, both kicks are recovered."""
+    overrides = ["simulator.backend=lipm", IMPULSES, "duration_s=12", "gait.stop_s=null"]
+    result = run_scenario(load_scenario("step_in_place", overrides))
+    assert not result.fell, result.fall_reason
+    assert result.extra["cp_jumps"] == 2
+    as_force = run_scenario(
+        load_scenario("step_in_place", [*overrides, "controller.impulse_accel_mps2=0"])
+    )
+    assert as_force.fell and as_force.extra["cp_jumps"] == 0
+
+
 def test_walks_with_measurement_noise():
     sc = plain_walk()
     sc.simulator.cp_noise_std_m = 0.003

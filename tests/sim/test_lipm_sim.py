@@ -102,3 +102,14 @@ def test_noise_is_seeded():
     a, b, c = make_sim(0.01, 1), make_sim(0.01, 1), make_sim(0.01, 2)
     ma, mb, mc = a.measure(), b.measure(), c.measure()
     assert ma.cp_world == mb.cp_world != mc.cp_world
+
+
+def test_impulse_changes_the_com_velocity_at_once():
+    sim = make_sim()
+    cp0 = sim.true_cp_world
+    com0 = sim.measure().com_world
+    sim.apply_impulse((0.3, -0.2))
+    w = omega(ROBOT.com_height_m)
+    assert sim.true_cp_world == pytest.approx((cp0[0] + 0.3 / w, cp0[1] - 0.2 / w), abs=1e-12)
+    meas = sim.measure()
+    assert meas.com_world == com0 and meas.com_vel_world == pytest.approx((0.3, -0.2))

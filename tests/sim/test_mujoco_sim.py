@@ -23,6 +23,32 @@ def test_measured_cp_is_pinocchio_on_the_joint_state_and_matches_mujoco():
     np.testing.assert_allclose(meas.cp_world, sim.backend.true_cp_world, atol=1e-9)
 
 
+def test_impulse_changes_the_measured_com_velocity_by_dv_and_spins_nothing():
+    sim = build_simulation(load_scenario("walk", [*MUJOCO, "pushes=[]"]))
+    run_simulation(sim, until_s=1.5)
+    backend = sim.backend
+    before = backend.measure()
+    angular = backend.data.qvel[3:6].copy()
+    backend.apply_impulse((0.25, -0.1))
+    after = backend.measure()
+    dv = np.subtract(after.com_vel_world, before.com_vel_world)
+    np.testing.assert_allclose(dv, (0.25, -0.1), atol=1e-9)
+    np.testing.assert_allclose(backend.data.qvel[3:6], angular, atol=0.0)
+
+
+def test_impulses_while_stepping_in_place_are_recovered_and_logged():
+    pushes = (
+        "pushes=[{step: 8, phase: 0.5, direction: forward, impulse_mps: 0.35},"
+        " {step: 16, phase: 0.5, direction: inward, impulse_mps: 0.2}]"
+    )
+    sc = load_scenario("step_in_place", [*MUJOCO, pushes, "duration_s=14", "gait.stop_s=null"])
+    result = run_scenario(sc)
+    assert not result.fell, result.fall_reason
+    assert [p.impulse for p in result.pushes] == [True, True]
+    assert [round(p.dv_mps, 9) for p in result.pushes] == [0.35, 0.2]
+    assert result.extra["cp_jumps"] >= 1  # the 0.35 m/s kick, read as a jump
+
+
 def test_walks_30_steps_at_half_a_metre_per_second():
     sc = load_scenario("walk", [*MUJOCO, "pushes=[]", "gait.stop_s=null", "duration_s=17.0"])
     assert_walks_steadily(sc, 30, 0.5, PELVIS_BAND_M)
