@@ -93,8 +93,8 @@ class RobotConfig:
     mass_kg: float = bounded(60.0, 0.5, 1000.0)  # total mass [kg]
     com_height_m: float = bounded(0.85, 0.05, 5.0)  # constant CoM height z0 [m]
     leg_length_m: float = bounded(1.0, 0.05, 6.0)  # ankle-to-hip at full extension [m]
-    foot_length_m: float = bounded(0.22, 0.0, 1.0, lo_open=True)  # sole length [m]
-    foot_width_m: float = bounded(0.10, 0.0, 0.5, lo_open=True)  # sole width [m]
+    foot_length_m: float = bounded(0.22, 0.0, 1.0)  # sole length (0: point feet) [m]
+    foot_width_m: float = bounded(0.10, 0.0, 0.5)  # sole width (0: point feet) [m]
     reach: ReachConfig = field(default_factory=ReachConfig)
     # Point feet grouped into one planner foot (a trot's diagonal pair): the left foot's
     # feet as [x, y] offsets from its centre in its frame, the right's mirrored; each bears
@@ -107,6 +107,11 @@ class RobotConfig:
     # land in the time left, on a simulator that measures the swing foot (MuJoCo). [m/s^2]
     swing_max_accel_mps2: float = bounded(DEFAULT_SWING_MAX_ACCEL_MPS2, 1.0, 1000.0)
 
+    @property
+    def point_feet(self) -> bool:
+        """Point feet (no sole: the CoP cannot move within a foot)."""
+        return self.foot_length_m == 0.0 and self.foot_width_m == 0.0
+
     def validate(self) -> None:
         check_ranges(self)
         _require(
@@ -114,6 +119,13 @@ class RobotConfig:
             "leg_length_m",
             f"leg_length_m ({self.leg_length_m}) must exceed com_height_m ({self.com_height_m})",
             also=("com_height_m",),
+        )
+        _require(
+            (self.foot_length_m == 0.0) == (self.foot_width_m == 0.0),
+            "foot_width_m",
+            f"a sole has a length and a width, point feet neither: got foot_length_m "
+            f"{self.foot_length_m} and foot_width_m {self.foot_width_m} (both 0: point feet)",
+            also=("foot_length_m",),
         )
         for name in ("foot_length_m", "foot_width_m"):
             _require(
@@ -759,9 +771,8 @@ class Scenario:
         for i, obstacle in enumerate(self.obstacles):
             patch = ConvexPolygon.from_points((v[0], v[1]) for v in obstacle.vertices)
             for sole in soles:
-                both = sole.intersection(patch)
                 _require(
-                    both is None or both.area() <= 0.0,
+                    not sole.overlaps(patch),
                     f"obstacles[{i}].vertices",
                     "covers a foot the robot starts on (it stands at the origin, feet "
                     f"+-{half_width:g} m to the sides); move the patch",

@@ -91,9 +91,7 @@ class KeepOut:
 
     def overlaps_foot(self, robot: RobotConfig, pos_world: Vec2, heading_rad: float) -> bool:
         """Exact test on the sole polygon (the simulator's rule)."""
-        sole = foot_polygon_world(robot, pos_world, heading_rad)
-        both = sole.intersection(self.polygon)
-        return both is not None and both.area() > 0.0
+        return foot_polygon_world(robot, pos_world, heading_rad).overlaps(self.polygon)
 
 
 def keepouts_of(configs: list[ObstacleConfig]) -> list[KeepOut]:

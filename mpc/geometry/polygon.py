@@ -52,7 +52,11 @@ def _closest_on_segment(p: Vec2, a: Vec2, b: Vec2) -> Vec2:
 
 @dataclass(frozen=True, slots=True)
 class ConvexPolygon:
-    """A convex polygon given by its vertices in counter-clockwise order. [m]"""
+    """A convex polygon given by its vertices in counter-clockwise order. [m]
+
+    It may be degenerate, one vertex (a point foot) or two (the segment between two point
+    feet): it then has no area and no edges of its own, and distances are to the set.
+    """
 
     vertices: tuple[Vec2, ...]
 
@@ -65,11 +69,28 @@ class ConvexPolygon:
         return ConvexPolygon(tuple(hull))
 
     @staticmethod
+    def hull_of(points: Iterable[Vec2]) -> ConvexPolygon:
+        """The convex hull of ``points``, degenerate (a point, a segment) if they are."""
+        hull = convex_hull(points)
+        if not hull:
+            raise MpcError("the hull of no points")
+        return ConvexPolygon(tuple(hull))
+
+    @staticmethod
     def rectangle(x_min: float, x_max: float, y_min: float, y_max: float) -> ConvexPolygon:
-        """Axis-aligned rectangle ``[x_min, x_max] x [y_min, y_max]``."""
-        if not (x_max > x_min and y_max > y_min):
+        """Axis-aligned rectangle ``[x_min, x_max] x [y_min, y_max]``; a point or a segment
+        when a side is 0."""
+        if not (x_max >= x_min and y_max >= y_min):
             raise MpcError(f"empty rectangle x[{x_min}, {x_max}] y[{y_min}, {y_max}]")
-        return ConvexPolygon(((x_min, y_min), (x_max, y_min), (x_max, y_max), (x_min, y_max)))
+        corners = ((x_min, y_min), (x_max, y_min), (x_max, y_max), (x_min, y_max))
+        if x_max > x_min and y_max > y_min:
+            return ConvexPolygon(corners)
+        return ConvexPolygon.hull_of(corners)
+
+    @property
+    def is_degenerate(self) -> bool:
+        """A point or a segment: no area."""
+        return len(self.vertices) < 3
 
     def transformed(self, origin_world: Vec2, heading_rad: float) -> ConvexPolygon:
         """This polygon, given in a frame at ``origin_world`` with yaw ``heading_rad``, in world."""
@@ -81,7 +102,11 @@ class ConvexPolygon:
             yield self.vertices[i], self.vertices[(i + 1) % n]
 
     def signed_distance(self, p: Vec2) -> float:
-        """Largest signed distance of ``p`` beyond an edge line: <= 0 inside, > 0 outside. [m]"""
+        """Largest signed distance of ``p`` beyond an edge line: <= 0 inside, > 0 outside
+        (a degenerate polygon: the distance to it, >= 0). [m]"""
+        if self.is_degenerate:
+            q = self._closest_of_degenerate(p)
+            return math.hypot(q[0] - p[0], q[1] - p[1])
         worst = -math.inf
         for a, b in self.edges():
             ex, ey = b[0] - a[0], b[1] - a[1]
@@ -95,8 +120,14 @@ class ConvexPolygon:
         """True when ``p`` is inside or within ``tol_m`` of the polygon."""
         return self.signed_distance(p) <= tol_m
 
+    def _closest_of_degenerate(self, p: Vec2) -> Vec2:
+        v = self.vertices
+        return v[0] if len(v) == 1 else _closest_on_segment(p, v[0], v[1])
+
     def closest_point(self, p: Vec2) -> Vec2:
         """The point of the polygon nearest to ``p`` (``p`` itself when inside)."""
+        if self.is_degenerate:
+            return self._closest_of_degenerate(p)
         if self.contains(p):
             return (float(p[0]), float(p[1]))
         best, best_d2 = p, math.inf
@@ -121,7 +152,15 @@ class ConvexPolygon:
 
     def intersection(self, other: ConvexPolygon) -> ConvexPolygon | None:
         """The intersection with another convex polygon (Sutherland-Hodgman); ``None`` if
-        it has no area."""
+        it has no area (this polygon degenerate: ``None`` if it is empty)."""
+        if self.is_degenerate:
+            inside = [v for v in self.vertices if other.contains(v)]
+            if len(inside) == len(self.vertices):
+                return self
+            if len(self.vertices) == 1:
+                return None
+            # A segment partly inside: its part within every edge's half-plane.
+            return self._clipped_segment(other)
         pts = list(self.vertices)
         for a, b in other.edges():
             if not pts:
@@ -139,6 +178,38 @@ class ConvexPolygon:
         hull = convex_hull(pts)
         return ConvexPolygon(tuple(hull)) if len(hull) >= 3 else None
 
+    def _clipped_segment(self, other: ConvexPolygon) -> ConvexPolygon | None:
+        (ax, ay), (bx, by) = self.vertices
+        lo, hi = 0.0, 1.0
+        for a, b in other.edges():
+            # Inside an edge: cross(a, b, p) >= 0, affine in the segment parameter.
+            f0, f1 = _cross(a, b, (ax, ay)), _cross(a, b, (bx, by))
+            if f1 == f0:
+                if f0 < -EDGE_TOLERANCE_M:
+                    return None
+                continue
+            s = -f0 / (f1 - f0)
+            lo, hi = (max(lo, s), hi) if f1 > f0 else (lo, min(hi, s))
+        if lo > hi:
+            return None
+        ends = (
+            (ax + lo * (bx - ax), ay + lo * (by - ay)),
+            (ax + hi * (bx - ax), ay + hi * (by - ay)),
+        )
+        return ConvexPolygon.hull_of(ends)
+
+    def overlaps(self, other: ConvexPolygon) -> bool:
+        """Whether the two share interior: an intersection with area; for a point or a
+        segment, a point strictly inside ``other``."""
+        if self.is_degenerate:
+            part = self.intersection(other)
+            if part is None:
+                return False
+            mid = part.centroid()
+            return other.signed_distance(mid) < 0.0
+        both = self.intersection(other)
+        return both is not None and both.area() > 0.0
+
     def area(self) -> float:
         """[m^2]"""
         v = self.vertices
@@ -154,5 +225,6 @@ class ConvexPolygon:
 
 
 def polygon_union_hull(polygons: Sequence[ConvexPolygon]) -> ConvexPolygon:
-    """Convex hull of several polygons, e.g. the double-support polygon of two feet."""
-    return ConvexPolygon.from_points(v for poly in polygons for v in poly.vertices)
+    """Convex hull of several polygons, e.g. the double-support polygon of two feet (the
+    segment between two point feet)."""
+    return ConvexPolygon.hull_of(v for poly in polygons for v in poly.vertices)

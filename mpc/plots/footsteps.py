@@ -84,6 +84,13 @@ def plot_footsteps(data: RunData, path: Path) -> None:
             )
         )
     point_feet = bool(robot.get("contact_points_m"))
+    if not point_feet and foot_l == 0.0 and foot_w == 0.0:  # a point-foot biped: a dot each
+        robot, point_feet = {**robot, "contact_points_m": [[0.0, 0.0]]}, True
+        for side, foot in data.initial_feet.items():
+            _draw_point_feet(
+                ax, robot, foot["pos_world"], foot["heading_rad"], side, color=FOOT_COLORS[side],
+                alpha=0.3,
+            )  # fmt: skip
     for i, td in enumerate(touchdowns):
         color = FOOT_COLORS[td["foot"]]
         if point_feet:  # a trot's pair: the legs' feet as dots (the planner foot is tiny)

@@ -31,7 +31,7 @@ def one_step_capture_region(
     e = math.exp(w * max(remaining_s, 0.0))
     if e - 1.0 < DEGENERATE_SCALE:
         return None  # touchdown now: the region shrinks to the CP itself
-    mapped = ConvexPolygon.from_points(
+    mapped = ConvexPolygon.hull_of(
         (c[0] + (cp_world[0] - c[0]) * e, c[1] + (cp_world[1] - c[1]) * e)
         for c in foot_world.vertices
     )

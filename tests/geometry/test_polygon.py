@@ -3,6 +3,7 @@
 import math
 
 import numpy as np
+import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -56,3 +57,25 @@ def test_halfspaces_describe_polygon():
             n[0] * p[0] + n[1] * p[1] <= b + 1e-12 for n, b in zip(normals, offsets, strict=True)
         )
         assert ok == inside
+
+
+def test_degenerate_polygons_point_and_segment():
+    """Point feet: a rectangle with no size is a point, two points' hull a segment;
+    distances are to the set, brute force along the segment."""
+    p = ConvexPolygon.rectangle(0.2, 0.2, -0.1, -0.1)
+    assert p.vertices == ((0.2, -0.1),) and p.is_degenerate and p.area() == 0.0
+    assert p.closest_point((1.0, 1.0)) == (0.2, -0.1)
+    assert p.signed_distance((0.2, 0.9)) == 1.0 and p.contains((0.2, -0.1))
+    seg = ConvexPolygon.hull_of([(0.0, 0.1), (0.0, -0.1), (0.0, 0.0)])
+    assert len(seg.vertices) == 2
+    ts = np.linspace(0.0, 1.0, 20001)
+    for q in [(0.3, 0.05), (-0.2, 0.4), (0.0, -0.5)]:
+        along = np.stack([0.0 * ts, -0.1 + 0.2 * ts], axis=1)
+        brute = np.min(np.hypot(along[:, 0] - q[0], along[:, 1] - q[1]))
+        assert seg.signed_distance(q) == pytest.approx(brute, abs=1e-5)
+    square = ConvexPolygon.rectangle(-0.05, 0.05, -0.05, 0.05)
+    np.testing.assert_allclose(seg.intersection(square).vertices, [(0.0, -0.05), (0.0, 0.05)])
+    assert seg.overlaps(square) and not p.overlaps(square)
+    assert ConvexPolygon.rectangle(0.0, 0.0, 0.0, 0.0).overlaps(square)
+    assert ConvexPolygon.rectangle(0.05, 0.05, 0.0, 0.0).overlaps(square) is False  # on an edge
+    assert p.intersection(square) is None

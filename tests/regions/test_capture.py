@@ -81,3 +81,19 @@ def test_polygon_intersection_matches_sampling():
     for _ in range(500):
         p = (rng.uniform(-1, 4), rng.uniform(-2, 3))
         assert both.contains(p, 1e-9) == (a.contains(p, 1e-9) and b.contains(p, 1e-9))
+
+
+def test_a_point_foot_captures_at_one_point():
+    """With the CoP held on a point foot the CP after t is c + (cp - c) e^{w t}: the one-step
+    capture region is that point (inside reach) or empty (outside)."""
+    point_robot = RobotConfig(foot_length_m=0.0, foot_width_m=0.0)
+    foot = foot_polygon_world(point_robot, STANCE.pos_world, STANCE.heading_rad)
+    cp, t = (0.05, -0.02), 0.3
+    want = propagate_cp(np.array(cp), np.array(STANCE.pos_world), W, t)
+    region = one_step_capture_region(foot, cp, W, t, reach_polygon_world(ROBOT.reach, STANCE))
+    assert region is not None and len(region.vertices) == 1
+    np.testing.assert_allclose(region.vertices[0], want, atol=1e-12)
+    far = (1.0, -0.02)  # the CP runs out past any reachable step
+    assert (
+        one_step_capture_region(foot, far, W, t, reach_polygon_world(ROBOT.reach, STANCE)) is None
+    )

@@ -23,21 +23,20 @@ BASE.validate()
     timing=st.sampled_from(["mechanical", "clock"]),
     noise_m=st.sampled_from([0.0, 0.003]),
     chooser=st.sampled_from(["mpc", "analytic"]),
+    point_feet=st.booleans(),
+    impulse=st.booleans(),
 )
-def test_footsteps_reachable_and_no_nan(direction_deg, dv_mps, phase, timing, noise_m, chooser):
+def test_footsteps_reachable_and_no_nan(
+    direction_deg, dv_mps, phase, timing, noise_m, chooser, point_feet, impulse
+):
     sc = copy.deepcopy(BASE)
     sc.controller.timing = timing
     sc.controller.step_chooser = chooser
     sc.simulator.cp_noise_std_m = noise_m
-    sc.pushes = [
-        PushConfig(
-            step=4,
-            phase=phase,
-            direction_deg=direction_deg,
-            magnitude_n=dv_mps * sc.robot.mass_kg / 0.1,
-            duration_s=0.1,
-        )
-    ]
+    if point_feet:
+        sc.robot.foot_length_m = sc.robot.foot_width_m = 0.0
+    push = {"impulse_mps": dv_mps} if impulse else {"magnitude_n": dv_mps * sc.robot.mass_kg / 0.1}
+    sc.pushes = [PushConfig(step=4, phase=phase, direction_deg=direction_deg, **push)]
     sc.validate()
     result = run_scenario(sc)
     assert np.all(np.isfinite(result.log.data[:, :13]))
