@@ -1,17 +1,21 @@
 """The capturability ceiling of a push: the largest push any controller could survive.
 
 From the state at the push's start (the unpushed run's, at the same step and phase),
-a push of ``dv = F dt / m`` is survivable only if some sequence of footsteps (alternating
-legs, each inside the previous foot's reach range), stance times (>= the minimum swing
-time; the first one also >= what is left of it) and CoPs (inside each foot) brings the
-CP into the last foot's sole. With the stance times fixed that is a linear feasibility
-problem (a constant CoP per stance loses nothing: the CP at the end of a stance depends
-on the CoP only through a weighted average, which lies in the sole). The simulator's
-fall rule (the CoM within ``sqrt(l^2 - z0^2)`` of the stance foot) enters at sampled
-times of each stance as a polygon that contains that disc, so the problem stays linear
-and still over-approximates what is possible. The ceiling is found by bisection on
-``dv``, trying a grid of stance times; the time grid makes it slightly conservative,
-everything else can only put it above what any controller achieves.
+a push of ``dv = F dt / m`` (or an impulse ``dv``) is survivable only if some sequence of
+footsteps (alternating legs, each inside the previous foot's reach range), stance times
+(>= the minimum swing time; the first one also >= what is left of it) and CoPs (inside
+each foot) brings the CP, at the last of ``N`` touchdowns, into the last foot's
+infinite-step capturable box: ``half foot + reach / (e^{w t_min} - 1)`` per direction
+(capture-point note section 6, with the quickest steps and the largest step in either
+lateral direction: a relaxation, so every state a controller can still capture lies in it).
+With the stance times fixed that is a linear feasibility problem (a constant CoP per
+stance loses nothing: the CP at the end of a stance depends on the CoP only through a
+weighted average, which lies in the sole). The simulator's fall rule (the CoM within
+``sqrt(l^2 - z0^2)`` of the stance foot) enters at sampled times of each stance as a
+polygon that contains that disc, so the problem stays linear and still over-approximates
+what is possible. Each ``N`` gives an upper bound, and a larger ``N`` a tighter one: ``N``
+grows until the ceiling falls by less than ``CONVERGED_MPS``. The ceiling is found by
+bisection on ``dv``; stance times come from a grid that holds the quickest ones.
 """
 
 from __future__ import annotations
@@ -32,8 +36,12 @@ from mpc.run.runner import build_simulation
 
 # Bisection bracket of the ceiling: above any controller's (push_limit.DV_MAX_MPS). [m/s]
 CEILING_DV_MAX_MPS = 6.0
-# Steps the ideal controller may take to come to rest.
-CAPTURE_STEPS = 6
+# Capture steps: the ceiling is computed with N = FIRST, FIRST + STEP, ... up to MAX,
+# until it falls by less than CONVERGED_MPS from one N to the next. [-], [m/s]
+CAPTURE_STEPS_FIRST = 4
+CAPTURE_STEPS_STEP = 2
+CAPTURE_STEPS_MAX = 40
+CONVERGED_MPS = 0.5 * DV_RESOLUTION_MPS
 # The fall rule's disc is replaced by the polygon of this many tangent half-planes around it.
 LEAN_POLYGON_SIDES = 16
 # CoM samples per stance for the fall rule (at these fractions of the stance).
@@ -119,13 +127,19 @@ def _push_gain(w: float, seg_start: float, seg_end: float, push_end: float) -> f
 
 
 def capturable(
-    scenario: Scenario, state: PushState, direction_deg: float, dv_mps: float, duration_s: float
+    scenario: Scenario,
+    state: PushState,
+    direction_deg: float,
+    dv_mps: float,
+    duration_s: float,
+    n_steps: int = CAPTURE_STEPS_FIRST,
 ) -> bool:
-    """Whether some footstep/timing/CoP plan captures the pushed state (LP per timing).
-    ``duration_s`` 0: an impulse, the CP jumps by ``dv / w`` at the start."""
+    """Whether some plan of ``n_steps`` footsteps, timings and CoPs takes the pushed state
+    into the last foot's infinite-step capturable box (LP per timing). ``duration_s`` 0:
+    an impulse, the CP jumps by ``dv / w`` at the start."""
     robot = scenario.robot
     w = omega(robot.com_height_m)
-    n = CAPTURE_STEPS
+    n = n_steps
     ang = math.radians(direction_deg) + state.heading_rad
     if duration_s <= 0.0:
         jump = dv_mps / w
@@ -224,8 +238,9 @@ def _feasible(
         )
         side = "right" if side == "left" else "left"
         t += stance_s[j]
-    # Captured: the CP at the last touchdown lies in the last foot's sole.
-    box(M, pick(F(n)), -k, (-hl, -hw), (hl, hw))
+    # Captured: the CP at the last touchdown lies in the last foot's infinite-step box.
+    lo, hi = infinite_step_box(robot, w, side)  # side: the last foot's, after the loop
+    box(M, pick(F(n)), -k, lo, hi)
     res = linprog(
         np.zeros(n_var),
         A_ub=np.array(rows),
@@ -236,22 +251,73 @@ def _feasible(
     return res.status == 0
 
 
+def infinite_step_box(
+    robot, w: float, side: str
+) -> tuple[tuple[float, float], tuple[float, float]]:
+    """Where the CP may be at the touchdown of a foot on ``side``, relative to it in the
+    walking frame, and still be captured by further steps (any number, the quickest ones;
+    the fall rule ignored, so a relaxation) [m].
+
+    Forward and backward, the fixed point of the capture recursion,
+    ``half length + reach / (e^{w t_min} - 1)``. Sideways the legs alternate: with ``E =
+    e^{w t_min}``, the next foot ``u`` in ``[lateral_min, lateral_max]`` toward this foot's
+    inside and the CoP within half the width, the CP's inward offset ``eta`` maps to
+    ``u + c (E - 1) - eta E`` from the next foot; the interval that maps into itself is
+    centred at ``(l_min + l_max) / (2 (E + 1))`` inward with half-width
+    ``(l_max - l_min) / (2 (E - 1)) + half width``.
+    """
+    reach = robot.reach
+    e = math.exp(w * robot.min_swing_s)
+    hl, hw = 0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m
+    x_lo, x_hi = -(hl + reach.backward_m / (e - 1.0)), hl + reach.forward_m / (e - 1.0)
+    centre = (reach.lateral_min_m + reach.lateral_max_m) / (2.0 * (e + 1.0))
+    half = (reach.lateral_max_m - reach.lateral_min_m) / (2.0 * (e - 1.0)) + hw
+    inward = -side_sign(side)  # +y is inward for a right foot
+    y_lo, y_hi = sorted((inward * (centre - half), inward * (centre + half)))
+    return (x_lo, y_lo), (x_hi, y_hi)
+
+
 def capturability_ceiling(
     scenario: Scenario,
     trial: PushTrial,
     dv_max_mps: float = CEILING_DV_MAX_MPS,
     resolution_mps: float = DV_RESOLUTION_MPS,
 ) -> float:
-    """Largest capturable ``dv`` [m/s] for the trial's push (bisection)."""
+    """Largest capturable ``dv`` [m/s] for the trial's push: the ceiling with ``N`` capture
+    steps, ``N`` grown until it falls by less than ``CONVERGED_MPS`` (each ``N`` bounds
+    every controller; the smallest is returned)."""
     state = state_at_push(scenario, trial)
+    best = math.inf
+    for n in range(CAPTURE_STEPS_FIRST, CAPTURE_STEPS_MAX + 1, CAPTURE_STEPS_STEP):
+        ceiling = _ceiling_with(scenario, state, trial, n, min(dv_max_mps, best), resolution_mps)
+        converged = best - ceiling < CONVERGED_MPS
+        best = min(best, ceiling)
+        if converged:
+            break
+    return best
+
+
+def _ceiling_with(
+    scenario: Scenario,
+    state: PushState,
+    trial: PushTrial,
+    n_steps: int,
+    dv_max_mps: float,
+    resolution_mps: float,
+) -> float:
+    """The ceiling with ``n_steps`` capture steps (bisection on ``dv``) [m/s]."""
+
+    def ok(dv: float) -> bool:
+        return capturable(scenario, state, trial.direction_deg, dv, trial.push_s, n_steps)
+
     lo, hi = 0.0, dv_max_mps
-    if capturable(scenario, state, trial.direction_deg, hi, trial.push_s):
+    if ok(hi):
         return hi
-    if not capturable(scenario, state, trial.direction_deg, 0.0, trial.push_s):
+    if not ok(0.0):
         return 0.0
     while hi - lo > resolution_mps:
         mid = 0.5 * (lo + hi)
-        if capturable(scenario, state, trial.direction_deg, mid, trial.push_s):
+        if ok(mid):
             lo = mid
         else:
             hi = mid

@@ -1,0 +1,117 @@
+"""The capturability ceiling is an upper bound: the closed form for a point foot, and no
+controller's measured push limit above it on random robots (hypothesis)."""
+
+import math
+
+import pytest
+from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import strategies as st
+
+from mpc.analysis.ceiling import capturability_ceiling, infinite_step_box, state_at_push
+from mpc.analysis.push_limit import DV_RESOLUTION_MPS, PushTrial, max_survivable_push
+from mpc.config.schema import ReachConfig, RobotConfig, Scenario
+from mpc.errors import ConfigError
+from mpc.geometry.frames import to_frame
+from mpc.lipm.model import omega
+
+# The bisections' resolutions, both ways. [m/s]
+BOUND_TOL_MPS = 2 * DV_RESOLUTION_MPS
+
+
+def point_foot_scenario(leg_length_m: float = 3.0) -> Scenario:
+    """A point-foot biped whose leg is so long that the fall rule never binds."""
+    sc = Scenario(name="point", duration_s=10.0)
+    sc.robot.foot_length_m = sc.robot.foot_width_m = 0.0
+    sc.robot.leg_length_m = leg_length_m
+    sc.validate()
+    return sc
+
+
+def test_point_foot_ceiling_is_the_closed_form_infinite_step_bound():
+    """Forward impulse on a point foot: the CoP is the stance foot, so the CP at the first
+    touchdown (after what is left of the quickest swing) is ``p + (xi + dv / w - p) E_1``;
+    the next foot lands at most ``l`` ahead, and from there the quickest steps capture
+    at most ``l / (E - 1)`` ahead: ``dv <= w (l E / ((E - 1) E_1) - x_0)``."""
+    sc = point_foot_scenario()
+    trial = PushTrial(0.0, impulse=True)
+    state = state_at_push(sc, trial)
+    robot, w = sc.robot, omega(sc.robot.com_height_m)
+    x0 = to_frame(state.cp_world, state.stance.pos_world, state.heading_rad)[0]
+    e = math.exp(w * robot.min_swing_s)
+    e1 = math.exp(w * max(robot.min_swing_s - state.swing_elapsed_s, 0.0))
+    l_fwd = robot.reach.forward_m
+    closed_form = w * (l_fwd * e / ((e - 1.0) * e1) - x0)
+    assert capturability_ceiling(sc, trial) == pytest.approx(closed_form, abs=BOUND_TOL_MPS)
+
+
+def test_infinite_step_box_is_the_fixed_point_of_one_quickest_step():
+    """From each edge of the box, the best next step and CoP just reach the next foot's
+    box (its far edge: the inward offsets flip sign with the foot), so the box maps onto
+    itself; forward and backward likewise."""
+    robot = RobotConfig()
+    w = omega(robot.com_height_m)
+    e = math.exp(w * robot.min_swing_s)
+    (_, y_lo), (_, y_hi) = infinite_step_box(robot, w, "right")  # +y inward for a right foot
+    reach, hw = robot.reach, 0.5 * robot.foot_width_m
+    # Inward offsets map as eta' = u + c (E - 1) - eta E, u in [l_min, l_max], |c| <= hw.
+    from_hi = reach.lateral_max_m + hw * (e - 1.0) - y_hi * e  # the largest eta' from y_hi
+    from_lo = reach.lateral_min_m - hw * (e - 1.0) - y_lo * e  # the least eta' from y_lo
+    assert from_hi == pytest.approx(y_lo, abs=1e-12)  # the best from the inner edge ...
+    assert from_lo == pytest.approx(y_hi, abs=1e-12)  # ... and from the outer one
+    (x_lo, _), (x_hi, _) = infinite_step_box(robot, w, "left")
+    hl = 0.5 * robot.foot_length_m
+    assert x_hi * e - hl * (e - 1.0) - reach.forward_m == pytest.approx(x_hi, abs=1e-12)
+    assert x_lo * e + hl * (e - 1.0) + reach.backward_m == pytest.approx(x_lo, abs=1e-12)
+
+
+@st.composite
+def robots(draw):
+    """Robot settings across the range the issue names: CoM height, reach boxes, swing
+    limits, soles and point feet."""
+    z = draw(st.floats(0.3, 1.0))
+    leg = z * draw(st.floats(1.08, 1.3))
+    l_min = draw(st.floats(0.05, 0.15))
+    reach = ReachConfig(
+        forward_m=draw(st.floats(0.25, 0.5)) * leg / 0.95,
+        backward_m=draw(st.floats(0.15, 0.3)) * leg / 0.95,
+        lateral_min_m=l_min,
+        lateral_max_m=l_min + draw(st.floats(0.2, 0.35)) * leg / 0.95,
+    )
+    t_min = draw(st.floats(0.15, 0.35))
+    point = draw(st.booleans())
+    return RobotConfig(
+        com_height_m=z,
+        leg_length_m=leg,
+        foot_length_m=0.0 if point else draw(st.floats(0.08, 0.22)),
+        foot_width_m=0.0 if point else draw(st.floats(0.04, 0.1)),
+        reach=reach,
+        min_swing_s=t_min,
+        max_swing_s=t_min + draw(st.floats(0.3, 0.6)),
+    )
+
+
+@pytest.mark.slow
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    robot=robots(),
+    direction_deg=st.sampled_from([0.0, 90.0, 180.0, 270.0, 45.0, 225.0]),
+    phase=st.sampled_from([0.25, 0.5]),
+    chooser=st.sampled_from(["mpc", "analytic"]),
+)
+def test_no_controller_beats_the_ceiling_on_random_robots(robot, direction_deg, phase, chooser):
+    sc = Scenario(name="random-robot", duration_s=10.0, robot=robot)
+    sc.gait.swing_period_s = min(max(0.5, robot.min_swing_s + 0.05), robot.max_swing_s - 0.05)
+    sc.gait.speed_mps = 0.3 * robot.reach.forward_m / sc.gait.swing_period_s
+    sc.gait.step_width_m = robot.reach.lateral_min_m + 0.25 * (
+        robot.reach.lateral_max_m - robot.reach.lateral_min_m
+    )
+    sc.controller.step_chooser = chooser
+    try:
+        sc.validate()
+    except ConfigError:
+        assume(False)
+    trial = PushTrial(direction_deg, phase=phase)
+    ceiling = capturability_ceiling(sc, trial)
+    for timing in ("mechanical", "clock"):
+        limit = max_survivable_push(sc, trial, timing)
+        assert limit <= ceiling + BOUND_TOL_MPS, (timing, limit, ceiling)
