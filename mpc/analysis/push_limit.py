@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import copy
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 
 from mpc.config.schema import PushConfig, Scenario
@@ -129,13 +130,27 @@ def max_survivable_push(
     survived one (or from 0) to ``resolution_mps``; ``dv_max_mps`` if no push fells it.
     """
     step = scan_step_mps if scan_step_mps is not None else default_scan_step_mps(base)
-    if not step > 0.0:
-        raise ConfigError(f"must be > 0 m/s, got {step}", field="scan_step_mps")
+    return largest_survived(
+        lambda dv: survives_push(base, trial, dv, timing), step, dv_max_mps, resolution_mps
+    )
+
+
+def largest_survived(
+    survives: Callable[[float], bool],
+    scan_step_mps: float,
+    dv_max_mps: float = DV_MAX_MPS,
+    resolution_mps: float = DV_RESOLUTION_MPS,
+) -> float:
+    """Largest ``dv`` [m/s] that ``survives`` with every smaller grid push surviving too:
+    pushes ``k * scan_step_mps`` upward to ``dv_max_mps``, then bisection from the last
+    survived one (or 0) to the first that was not, to ``resolution_mps``."""
+    if not scan_step_mps > 0.0:
+        raise ConfigError(f"must be > 0 m/s, got {scan_step_mps}", field="scan_step_mps")
     lo, hi = 0.0, None
     k = 1
     while hi is None and lo < dv_max_mps:
-        dv = min(k * step, dv_max_mps)
-        if survives_push(base, trial, dv, timing):
+        dv = min(k * scan_step_mps, dv_max_mps)
+        if survives(dv):
             lo, k = dv, k + 1
         else:
             hi = dv
@@ -143,7 +158,7 @@ def max_survivable_push(
         return lo
     while hi - lo > resolution_mps:
         mid = 0.5 * (lo + hi)
-        if survives_push(base, trial, mid, timing):
+        if survives(mid):
             lo = mid
         else:
             hi = mid

@@ -479,6 +479,10 @@ class ControllerConfig:
     crossing_tolerance_m: float = bounded(0.03, 0.0, 1.0)
     cop_gain_1ps: float = bounded(4.0, 0.0, 100.0)  # sideways CP error decay by CoP [1/s]
     standing_gain_1ps: float = bounded(3.0, 0.0, 100.0, lo_open=True)  # standing [1/s]
+    # standing: a capture step (the timing rule and the step chooser, to a stop footstep)
+    # once the CP comes within standing_step_margin_m of the support polygon's edge
+    standing_steps: bool = True
+    standing_step_margin_m: float = bounded(0.01, 0.0, 0.5)  # [m]
     adjust_candidates: int = bounded(31, 2, 200)  # touchdown times tried by the adjuster
     disturbance_gain: float = bounded(0.3, 0.0, 1.0)  # push observer gain; 0 turns it off
     # push acceleration (F / m) that counts [m/s^2]

@@ -26,7 +26,7 @@ from mpc.control.leg_reach import max_lean_m, within_leg_reach
 from mpc.control.push_detector import PushDetector
 from mpc.control.state_guard import StateGuard
 from mpc.control.timing import Rule, TimingRule, make_timing
-from mpc.geometry.frames import NAN2, Vec2, rotate
+from mpc.geometry.frames import NAN2, Vec2, rotate, to_frame
 from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
 from mpc.geometry.regions import clip_to_foot, support_polygon_world
 from mpc.geometry.swing_reach import SwingReach
@@ -34,7 +34,7 @@ from mpc.lipm.estimator import CpRay, CpTrajectoryEstimator
 from mpc.lipm.model import omega
 from mpc.lipm.nominal import nominal_offsets
 from mpc.lipm.threshold import threshold_recursion
-from mpc.pattern.commands import BodyPose
+from mpc.pattern.commands import BodyPose, VelocityCommand
 from mpc.pattern.footstep import FootSide, Footstep, other_side, side_sign
 from mpc.pattern.planner import FootstepPlanner, PlannedStep
 from mpc.sim.backend import Command, Measurement, TouchdownEvent
@@ -136,6 +136,7 @@ class WalkingController:
         self._liftoff_t = 0.0
         self._stance: Footstep = self._feet[other_side(self._next_swing)]
         self._plan: list[PlannedStep] = []
+        self._capturing = False  # capture steps from standing: they end standing
         self._theta0: Vec2 = NAN2
         self._theta1: Vec2 = NAN2
         self._p0: Vec2 = NAN2
@@ -265,6 +266,7 @@ class WalkingController:
         st.stance_side = event.side
         st.stance_heading_rad = landed.heading_rad
         if landed.is_stop:
+            self._capturing = False
             st.phase = Phase.STANDING
             self._rest = landed.cop_world
             self._hull = self._double_support_hull()
@@ -273,11 +275,14 @@ class WalkingController:
             return
         self._liftoff_t = event.t_s
         st.step_index += 1
-        self._replan(event.t_s)
+        # A capture from standing ends standing, whatever the command.
+        self._replan(event.t_s, [self._stop_after(landed)] if self._capturing else None)
 
     # -- phases -----------------------------------------------------------------------
     def _stand(self, t: float, cp: Vec2) -> Command:
         st = self.status
+        if self._ctrl.standing_steps and self._leaving_support(cp):
+            return self._capture_step(t, cp)
         st.rule = Rule.NONE
         st.threshold_world = NAN2
         st.swing_target_world = NAN2
@@ -289,6 +294,44 @@ class WalkingController:
             if not self._planner.command_at(t, self._planner.body_of(stance)).stop:
                 self._begin_initiation(t, stance)
         return Command(cop_world=cop)
+
+    def _leaving_support(self, cp: Vec2) -> bool:
+        """The CP within the margin of the support polygon's edge, or outside it; between
+        point feet (a segment, no inside) more than the margin off the segment."""
+        margin = self._ctrl.standing_step_margin_m
+        distance = self._hull.signed_distance(cp)
+        return distance > margin if self._hull.is_degenerate else distance > -margin
+
+    def _capture_step(self, t: float, cp: Vec2) -> Command:
+        """Lift a foot now and step to catch the CP: the foot on the side the CP is
+        leaving toward (the other would have to cross), planned to a stop footstep beside
+        the stance foot and moved by the step chooser; the timing rule sets it down, and a
+        stop footstep stands again (another step follows if the CP is still leaving)."""
+        heading = self._feet["left"].heading_rad  # the feet stand side by side
+        toward = to_frame(cp, self._mid_world, heading)
+        swing: FootSide = "left" if toward[1] >= 0.0 else "right"
+        stance = self._feet[other_side(swing)]
+        period = self._sc.gait.swing_period_s
+        # The stance foot gets the gait's CoP target (a stop foot's lies between the feet).
+        body = self._planner.body_of(stance)
+        self._stance = replace(
+            self._planner.footstep_at(body, stance.side, period), pos_world=stance.pos_world
+        )
+        self._set_foot(self._stance)
+        self._next_swing = swing
+        # A step on the spot for the chooser to move, then the other foot alongside it.
+        step = self._planner.footstep_at(body, swing, period)
+        self._capturing = True
+        self._replan(
+            t, [PlannedStep(step, VelocityCommand(0.0, 0.0, 0.0, period)), self._stop_after(step)]
+        )
+        return self._lift_off(t, cp)
+
+    def _stop_after(self, foot: Footstep) -> PlannedStep:
+        """The other foot set down alongside ``foot``: the end of a capture."""
+        period = self._sc.gait.swing_period_s
+        stop = self._planner.stop_footstep(foot, period)
+        return PlannedStep(stop, VelocityCommand(0.0, 0.0, 0.0, period, stop=True))
 
     def _begin_initiation(self, t: float, stance: Footstep) -> None:
         # End the weight shift on a tick, so the CP is exactly at theta_{-1} at lift-off.
@@ -316,7 +359,11 @@ class WalkingController:
         if remaining > self._half_tick:
             cop = self._hull.closest_point(reaching_cop(cp, self._xi_start, self._w, remaining))
             return Command(cop_world=cop)
-        # Lift off: single support on the stance foot from now.
+        return self._lift_off(t, cp)
+
+    def _lift_off(self, t: float, cp: Vec2) -> Command:
+        """Single support on the stance foot from now; ``_next_swing`` lifts."""
+        st = self.status
         st.phase = Phase.WALKING
         self._liftoff_t = t
         st.step_index += 1
@@ -459,9 +506,11 @@ class WalkingController:
             return None
         return SwingReach(foot.pos_world, foot.vel_world, self._robot.swing_max_accel_mps2)
 
-    def _replan(self, t_swing_start: float) -> None:
-        """Plan from the stance foot and run the threshold recursion."""
-        self._plan = self._planner.plan(self._stance, t_swing_start, self._ctrl.horizon_steps)
+    def _replan(self, t_swing_start: float, plan: list[PlannedStep] | None = None) -> None:
+        """Plan from the stance foot (or take ``plan``) and run the threshold recursion."""
+        if plan is None:
+            plan = self._planner.plan(self._stance, t_swing_start, self._ctrl.horizon_steps)
+        self._plan = plan
         cops = [ps.footstep.cop_world for ps in self._plan]
         durations = [ps.footstep.stance_s for ps in self._plan]
         thetas = threshold_recursion(cops, durations, self._terminal_threshold(), self._w)

@@ -55,6 +55,21 @@ class FootstepPlanner:
             stance_s=stance_s,
         )
 
+    def stop_footstep(self, stance: Footstep, period_s: float) -> Footstep:
+        """The other foot set down alongside ``stance`` to stand: a stop footstep, its
+        target CoP midway between the feet."""
+        body = self.body_of(stance)
+        nxt = self.footstep_at(body, other_side(stance.side), period_s)
+        mid_foot = to_frame(
+            (
+                0.5 * (stance.pos_world[0] + nxt.pos_world[0]),
+                0.5 * (stance.pos_world[1] + nxt.pos_world[1]),
+            ),
+            nxt.pos_world,
+            nxt.heading_rad,
+        )
+        return Footstep(nxt.pos_world, nxt.heading_rad, nxt.side, mid_foot, period_s, True)
+
     def command_at(self, t_s: float, body: BodyPose) -> VelocityCommand:
         return self._source.command(t_s, body)
 
@@ -73,21 +88,7 @@ class FootstepPlanner:
             period = cmd.swing_period_s
             side = other_side(foot.side)
             if cmd.stop:
-                nxt = self.footstep_at(body, side, period)
-                mid_foot = to_frame(
-                    (
-                        0.5 * (foot.pos_world[0] + nxt.pos_world[0]),
-                        0.5 * (foot.pos_world[1] + nxt.pos_world[1]),
-                    ),
-                    nxt.pos_world,
-                    nxt.heading_rad,
-                )
-                steps.append(
-                    PlannedStep(
-                        Footstep(nxt.pos_world, nxt.heading_rad, side, mid_foot, period, True),
-                        cmd,
-                    )
-                )
+                steps.append(PlannedStep(self.stop_footstep(foot, period), cmd))
                 break
             dyaw = cmd.yaw_rate_radps * period
             advance = rotate(
