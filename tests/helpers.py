@@ -1,5 +1,6 @@
 """Shared test helpers."""
 
+import numpy as np
 import pytest
 
 from mpc.config.schema import Scenario
@@ -42,3 +43,22 @@ def speed_between(result: RunResult, t0: float, t1: float) -> float:
     """Forward speed over the touchdowns between ``t0`` and ``t1`` [m/s]."""
     tds = [td for td in result.touchdowns if t0 <= td.t <= t1]
     return (tds[-1].actual_xy[0] - tds[0].actual_xy[0]) / (tds[-1].t - tds[0].t)
+
+
+def rk4_lipm(com, vel, cop, w, t, force=(0.0, 0.0), mass=1.0, steps=20000):
+    """Classic RK4 on c'' = w^2 (c - p) + F/m; an independent reference."""
+    com, vel, cop, force = (np.asarray(x, dtype=float) for x in (com, vel, cop, force))
+    h = t / steps
+
+    def f(state):
+        c, v = state[:2], state[2:]
+        return np.concatenate([v, w * w * (c - cop) + force / mass])
+
+    s = np.concatenate([com, vel])
+    for _ in range(steps):
+        k1 = f(s)
+        k2 = f(s + 0.5 * h * k1)
+        k3 = f(s + 0.5 * h * k2)
+        k4 = f(s + h * k3)
+        s = s + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return s[:2], s[2:]

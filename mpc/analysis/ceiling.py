@@ -285,7 +285,10 @@ def capturability_ceiling(
 ) -> float:
     """Largest capturable ``dv`` [m/s] for the trial's push: the ceiling with ``N`` capture
     steps, ``N`` grown until it falls by less than ``CONVERGED_MPS`` (each ``N`` bounds
-    every controller; the smallest is returned)."""
+    every controller; the smallest is returned). NaN for a run (``gait.flight_s > 0``):
+    the capture LP models walking."""
+    if scenario.gait.flight_s > 0.0:
+        return math.nan
     state = state_at_push(scenario, trial)
     best = math.inf
     for n in range(CAPTURE_STEPS_FIRST, CAPTURE_STEPS_MAX + 1, CAPTURE_STEPS_STEP):

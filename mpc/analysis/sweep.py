@@ -12,6 +12,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import math
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -137,7 +138,7 @@ def run_sweep(
                 key[3],
                 dv,
                 ceiling,
-                dv / ceiling if ceiling > 0 else 0.0,
+                dv / ceiling if ceiling > 0 else (math.nan if math.isnan(ceiling) else 0.0),
                 trial.push_s,
                 equivalent_impulse_mps(dv, trial.push_s, w),
             )

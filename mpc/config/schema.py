@@ -232,6 +232,9 @@ class GaitConfig:
     max_yaw_rate_radps: float = bounded(0.8, 0.0, 2 * math.pi, lo_open=True)
     cop_offset_forward_m: float = bounded(0.0, -0.5, 0.5)  # target CoP ahead of the foot centre [m]
     cop_offset_inward_m: float = bounded(0.0, -0.25, 0.25)  # target CoP toward the other foot [m]
+    # running (> 0): a flight of this long between stances, each stance swing_period_s;
+    # the LIPM simulator only, at speed_mps with no command changes [s]
+    flight_s: float = bounded(0.0, 0.0, 1.0)
 
     def validate(self) -> None:
         check_ranges(self)
@@ -674,6 +677,9 @@ class Scenario:
     def _validate_pattern_fits_robot(self) -> None:
         """Every commanded nominal step must lie inside the reach region and swing limits."""
         robot, gait = self.robot, self.gait
+        if gait.flight_s > 0.0:
+            self._validate_running()
+            return
         reach = robot.reach
         for point in gait.command_timeline():
             period, where = point.swing_period_s, point.where
@@ -721,6 +727,53 @@ class Scenario:
                 f"turns up to {turn:.3f} rad per step (x swing period), more than the "
                 f"{MAX_TURN_PER_STEP_RAD:.3f} rad a step may turn",
             )
+
+    def _validate_running(self) -> None:
+        """A run: on the LIPM, one steady command, and a leg long enough to reach the
+        orbit's footsteps from the CoM."""
+        from mpc.lipm.model import omega
+        from mpc.lipm.running import running_orbit
+
+        gait, robot = self.gait, self.robot
+        _require(
+            self.simulator.backend == "lipm",
+            "gait.flight_s",
+            "running (flight_s > 0) runs on the LIPM simulator only; add --sim lipm",
+            also=("simulator.backend",),
+        )
+        for name, given in (
+            ("commands", gait.commands),
+            ("waypoints", gait.waypoints),
+            ("stop_s", gait.stop_s),
+            ("lateral_speed_mps", gait.lateral_speed_mps),
+            ("yaw_rate_radps", gait.yaw_rate_radps),
+        ):
+            _require(
+                not given,
+                f"gait.{name}",
+                "a run (flight_s > 0) takes one steady forward speed (speed_mps): no "
+                "commands, waypoints, stop, sideways speed or turning",
+                also=("gait.flight_s",),
+            )
+        w = omega(robot.com_height_m)
+        orbit = running_orbit(
+            gait.speed_mps, gait.swing_period_s, gait.flight_s, gait.step_width_m, w
+        )
+        com_behind = orbit.forward_touchdown_m - orbit.flight_speed_mps / w
+        com_aside = orbit.lateral_touchdown_m - orbit.lateral_speed_mps / w
+        lean = math.sqrt(robot.leg_length_m**2 - robot.com_height_m**2)
+        _require(
+            math.hypot(com_behind, com_aside) < lean,
+            "gait.speed_mps",
+            f"the run's footsteps land {math.hypot(com_behind, com_aside):.3f} m from the CoM, "
+            f"beyond the leg's reach {lean:.3f} m: run slower, or with shorter stances",
+            also=("gait.swing_period_s", "gait.flight_s", "robot.leg_length_m"),
+        )
+        _require(
+            gait.speed_mps > 0.0,
+            "gait.speed_mps",
+            f"a run goes forward: must be > 0, got {gait.speed_mps}",
+        )
 
     def _validate_cop_offsets(self) -> None:
         gait, robot = self.gait, self.robot

@@ -45,6 +45,7 @@ class Phase(Enum):
     STANDING = "standing"  # both feet down, CP held at a rest point
     INITIATING = "initiating"  # both feet down, weight shift onto the first stance foot
     WALKING = "walking"  # single support, a foot swinging
+    FLIGHT = "flight"  # running: both feet in the air
 
 
 @dataclass(slots=True)

@@ -16,6 +16,7 @@ COM_COLOR = "0.35"
 COP_COLOR = "tab:orange"
 THRESHOLD_COLOR = "tab:purple"
 PUSH_COLOR = "black"
+FLIGHT_COLOR = "tab:cyan"  # running: both feet in the air
 DPI = 120
 
 
@@ -35,6 +36,7 @@ __all__ = [
     "COP_COLOR",
     "CP_COLOR",
     "DPI",
+    "FLIGHT_COLOR",
     "FOOT_COLORS",
     "PUSH_COLOR",
     "THRESHOLD_COLOR",

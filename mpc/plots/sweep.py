@@ -26,13 +26,14 @@ def plot_sweep(rows: list[dict], path: Path, title: str = "") -> None:
         dirs = sorted({r["direction_deg"] for r in sel})
         theta = np.radians([*dirs, dirs[0]])
         ceiling = {r["direction_deg"]: r["ceiling_dv_mps"] for r in sel}
-        ax.plot(
-            theta,
-            [ceiling[d] for d in [*dirs, dirs[0]]],
-            "k--",
-            lw=1.2,
-            label="capturability ceiling",
-        )
+        if all(np.isfinite(list(ceiling.values()))):  # none for a run
+            ax.plot(
+                theta,
+                [ceiling[d] for d in [*dirs, dirs[0]]],
+                "k--",
+                lw=1.2,
+                label="capturability ceiling",
+            )
         for timing in sorted({r["timing"] for r in sel}):
             dv = {r["direction_deg"]: r["max_dv_mps"] for r in sel if r["timing"] == timing}
             ax.plot(

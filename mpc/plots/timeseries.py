@@ -11,11 +11,13 @@ from mpc.plots.style import (
     COP_COLOR,
     CP_COLOR,
     DPI,
+    FLIGHT_COLOR,
     FOOT_COLORS,
     THRESHOLD_COLOR,
     plt,
     save_png,
 )
+from mpc.run.log import FLIGHT_CODE
 from mpc.run.rundir import RunData
 
 
@@ -37,6 +39,7 @@ def plot_timeseries(data: RunData, path: Path) -> None:
         ax.set_ylabel(f"{axis} [m] (world)")
         ax.grid(True, lw=0.3)
         _shade_pushes(ax, data)
+        _shade_flights(ax, t, ts["phase"], label=axis == "x")
     # Legends beside the axes, outside the data.
     axes[0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     axes[0].set_title(
@@ -63,12 +66,28 @@ def plot_timeseries(data: RunData, path: Path) -> None:
                 label="step adjusted",
             )
     ax.set_xlabel("time [s]")
-    ax.set_ylabel("swing duration [s]")
+    running = bool(np.any(ts["phase"] == FLIGHT_CODE))
+    ax.set_ylabel("step (stance + flight) [s]" if running else "swing duration [s]")
     ax.grid(True, lw=0.3)
-    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
+    if tds:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     _shade_pushes(ax, data)
+    _shade_flights(ax, t, ts["phase"], label=False)
     fig.tight_layout()
     save_png(fig, path)
+
+
+def _shade_flights(ax, t: np.ndarray, phase: np.ndarray, label: bool) -> None:
+    """Running: a light band over each flight (both feet in the air)."""
+    flying = phase == FLIGHT_CODE
+    if not flying.any():
+        return
+    edges = np.flatnonzero(np.diff(np.concatenate([[0], flying.astype(int), [0]])))
+    for k, (a, b) in enumerate(zip(edges[::2], edges[1::2], strict=True)):
+        ax.axvspan(
+            t[a], t[min(b, len(t) - 1)], color=FLIGHT_COLOR, alpha=0.25, lw=0,
+            label="flight" if label and k == 0 else None,
+        )  # fmt: skip
 
 
 def _shade_pushes(ax, data: RunData) -> None:

@@ -10,6 +10,9 @@ from pathlib import Path
 
 import numpy as np
 
+# Codes of the ``phase`` column.
+STANDING_CODE, INITIATING_CODE, WALKING_CODE, FLIGHT_CODE = 0.0, 1.0, 2.0, 3.0
+
 # (name, description). Positions are world frame.
 COLUMNS: tuple[tuple[str, str], ...] = (
     ("t_s", "time [s]"),
@@ -32,7 +35,7 @@ COLUMNS: tuple[tuple[str, str], ...] = (
     ("swing_target_x_m", "swing foot target x [m]"),
     ("swing_target_y_m", "swing foot target y [m]"),
     ("time_to_threshold_s", "predicted time until the CP reaches the threshold [s]"),
-    ("phase", "0 standing, 1 initiating, 2 walking"),
+    ("phase", "0 standing, 1 initiating, 2 walking (a running stance), 3 flight"),
     ("stance", "-1 double support, 0 left stance, 1 right stance"),
     ("step_index", "index of the step being swung (-1 before the first)"),
     ("swing_elapsed_s", "time since lift-off [s]"),

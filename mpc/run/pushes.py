@@ -11,6 +11,8 @@ from mpc.geometry.frames import Vec2, rotate
 from mpc.pattern.footstep import side_sign
 from mpc.sim.backend import SimulatorBackend
 
+# Phases in which a step is under way (a push at a step and phase can start).
+STEPPING = (Phase.WALKING, Phase.FLIGHT)
 # Walking-frame angles of the sagittal named directions [deg].
 NAMED_DIRECTION_DEG = {"forward": 0.0, "backward": 180.0}
 
@@ -124,7 +126,7 @@ class PushSchedule:
         if push.t_s is not None:
             return t_s + self._half_tick >= push.t_s
         return (
-            status.phase is Phase.WALKING
+            status.phase in STEPPING
             and status.step_index == push.step
             and status.swing_elapsed_s + self._half_tick
             >= (push.phase or 0.0) * status.nominal_swing_s

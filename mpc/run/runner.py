@@ -16,9 +16,15 @@ from mpc.control.controller import Phase, WalkingController, initial_feet
 from mpc.control.timing import Rule
 from mpc.geometry.keepout import keepouts_of
 from mpc.pattern.commands import BodyPose, command_source
-from mpc.pattern.footstep import Footstep
+from mpc.pattern.footstep import Footstep, side_sign
 from mpc.pattern.planner import FootstepPlanner
-from mpc.run.log import TimeSeriesLog
+from mpc.run.log import (
+    FLIGHT_CODE,
+    INITIATING_CODE,
+    STANDING_CODE,
+    WALKING_CODE,
+    TimeSeriesLog,
+)
 from mpc.run.pushes import AppliedPush, PushSchedule, push_when, start_push
 from mpc.sim.backend import SimulatorBackend, TouchdownEvent, percentiles_us
 from mpc.sim.faults import SensorFaults, plant_faults
@@ -31,7 +37,14 @@ from mpc.stepping.region import RegionRecorder, RegionSnapshot
 START_POSE = BodyPose(START_POS_WORLD_M, START_HEADING_RAD)
 # Progress callbacks every this many ticks (keeps the loop cheap).
 PROGRESS_EVERY_TICKS = 500
-PHASE_CODE = {Phase.STANDING: 0.0, Phase.INITIATING: 1.0, Phase.WALKING: 2.0}
+# The foot a run starts on.
+RUNNING_START_SIDE = "right"
+PHASE_CODE = {
+    Phase.STANDING: STANDING_CODE,
+    Phase.INITIATING: INITIATING_CODE,
+    Phase.WALKING: WALKING_CODE,
+    Phase.FLIGHT: FLIGHT_CODE,
+}
 STANCE_CODE = {None: -1.0, "left": 0.0, "right": 1.0}
 RULE_CODE = {Rule.NONE: 0.0, Rule.CROSSING: 1.0, Rule.ADJUST: 2.0, Rule.CLOCK: 3.0}
 NS_TO_US = 1e-3
@@ -132,6 +145,8 @@ def build_simulation(scenario: Scenario) -> Simulation:
     latency) is the model's (:func:`~mpc.multibody.body.bind_model_body`; a scenario value
     that disagrees with the model is a ConfigError).
     """
+    if scenario.gait.flight_s > 0.0:
+        return _build_running(scenario)
     if scenario.simulator.backend == "mujoco":
         from mpc.multibody.body import bind_model_body
 
@@ -145,6 +160,47 @@ def build_simulation(scenario: Scenario) -> Simulation:
     sensors = SensorFaults(scenario.faults, scenario.seed)
     regions = RegionRecorder(scenario.robot, controller.timing)
     return Simulation(scenario, controller, backend, (left, right), sensors, regions)
+
+
+def _build_running(scenario: Scenario) -> Simulation:
+    """A run on the LIPM running simulator, started on its periodic orbit: touchdown of
+    the right foot at the origin, the left foot a step behind."""
+    from mpc.control.running import RunningController
+    from mpc.sim.running_sim import RunningLipmSimulator
+
+    left, right = _running_start_feet(scenario)
+    controller = RunningController(scenario, left, right, stance=RUNNING_START_SIDE)
+    orbit, w = controller.orbit, controller.w
+    stance = controller.stance
+    inward = -side_sign(RUNNING_START_SIDE)  # toward the other foot's side
+    com = (
+        stance.pos_world[0] + orbit.forward_touchdown_m - orbit.flight_speed_mps / w,
+        stance.pos_world[1] + inward * (orbit.lateral_touchdown_m - orbit.lateral_speed_mps / w),
+    )
+    vel = (orbit.flight_speed_mps, inward * orbit.lateral_speed_mps)
+    backend = RunningLipmSimulator(
+        scenario.robot,
+        scenario.simulator,
+        scenario.controller.rate_hz,
+        left,
+        right,
+        RUNNING_START_SIDE,
+        com,
+        vel,
+        scenario.gait.flight_s,
+        scenario.seed,
+    )
+    sensors = SensorFaults(scenario.faults, scenario.seed)
+    return Simulation(scenario, controller, backend, (left, right), sensors, None)
+
+
+def _running_start_feet(scenario: Scenario) -> tuple[Footstep, Footstep]:
+    """The run's first stance foot (right) at the origin, the left one step behind."""
+    gait = scenario.gait
+    stride = gait.speed_mps * (gait.swing_period_s + gait.flight_s)
+    right = Footstep((0.0, 0.0), 0.0, "right", (0.0, 0.0), gait.swing_period_s)
+    left = Footstep((-stride, gait.step_width_m), 0.0, "left", (0.0, 0.0), gait.swing_period_s)
+    return left, right
 
 
 def run_simulation(
@@ -222,6 +278,8 @@ def run_simulation(
 def _chooser_stats(ctrl: WalkingController) -> dict[str, Any]:
     """Step-chooser figures for the summary: fallbacks and MPC timing."""
     chooser = ctrl.chooser
+    if chooser is None:  # running: the landing place is the orbit's
+        return {"fallbacks": 0, "deadline_hits": 0}
     stats: dict[str, Any] = {
         "fallbacks": ctrl.status.fallbacks,
         "deadline_hits": chooser.deadline_hits,

@@ -14,27 +14,9 @@ from mpc.lipm.model import (
     propagate_com,
     propagate_cp,
 )
+from tests.helpers import rk4_lipm
 
 CLOSED_FORM_TOL = 1e-9
-
-
-def rk4_lipm(com, vel, cop, w, t, force=(0.0, 0.0), mass=1.0, steps=20000):
-    """Classic RK4 on c'' = w^2 (c - p) + F/m; an independent reference."""
-    com, vel, cop, force = (np.asarray(x, dtype=float) for x in (com, vel, cop, force))
-    h = t / steps
-
-    def f(state):
-        c, v = state[:2], state[2:]
-        return np.concatenate([v, w * w * (c - cop) + force / mass])
-
-    s = np.concatenate([com, vel])
-    for _ in range(steps):
-        k1 = f(s)
-        k2 = f(s + 0.5 * h * k1)
-        k3 = f(s + 0.5 * h * k2)
-        k4 = f(s + h * k3)
-        s = s + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
-    return s[:2], s[2:]
 
 
 def test_omega_from_height():
