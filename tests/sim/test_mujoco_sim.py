@@ -78,7 +78,14 @@ RUN_ELSEWHERE = {
 }  # fmt: skip
 
 
-@pytest.mark.parametrize("name", [n for n in list_scenarios() if n not in RUN_ELSEWHERE])
+# Running has no MuJoCo backend (docs/math.md): its scenarios run on the LIPM only
+# (tests/run/test_running.py).
+LIPM_ONLY = {"run", "run_push"}
+
+
+@pytest.mark.parametrize(
+    "name", [n for n in list_scenarios() if n not in RUN_ELSEWHERE | LIPM_ONLY]
+)
 def test_every_shipped_scenario_runs_without_nan_or_simulator_warnings(name):
     sc = load_scenario(name, MUJOCO)
     result = run_scenario(sc)
