@@ -107,11 +107,6 @@ class RobotConfig:
     # land in the time left, on a simulator that measures the swing foot (MuJoCo). [m/s^2]
     swing_max_accel_mps2: float = bounded(DEFAULT_SWING_MAX_ACCEL_MPS2, 1.0, 1000.0)
 
-    @property
-    def point_feet(self) -> bool:
-        """Point feet (no sole: the CoP cannot move within a foot)."""
-        return self.foot_length_m == 0.0 and self.foot_width_m == 0.0
-
     def validate(self) -> None:
         check_ranges(self)
         _require(

@@ -305,9 +305,10 @@ class WalkingController:
 
     def _capture_step(self, t: float, cp: Vec2) -> Command:
         """Lift a foot now and step to catch the CP: the foot on the side the CP is
-        leaving toward (the other would have to cross), planned to a stop footstep beside
-        the stance foot and moved by the step chooser; the timing rule sets it down, and a
-        stop footstep stands again (another step follows if the CP is still leaving)."""
+        leaving toward (the other would have to cross), planned on the spot and moved by
+        the step chooser, set down by the timing rule; then the other foot comes alongside
+        (a stop footstep) and the robot stands (another capture follows if the CP is still
+        leaving)."""
         heading = self._feet["left"].heading_rad  # the feet stand side by side
         toward = to_frame(cp, self._mid_world, heading)
         swing: FootSide = "left" if toward[1] >= 0.0 else "right"

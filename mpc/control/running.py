@@ -15,7 +15,6 @@ import math
 
 from mpc.config.schema import Scenario
 from mpc.control.controller import ControllerStatus, Phase, TouchdownIntent
-from mpc.control.timing import TimingRule, make_timing
 from mpc.geometry.frames import NAN2, Vec2, from_frame, to_frame
 from mpc.lipm.model import omega, propagate_com
 from mpc.lipm.running import RunningOrbit, cp_after_flight, running_orbit
@@ -54,9 +53,7 @@ class RunningController:
             gait.speed_mps, self._stance_s, self._flight_s, gait.step_width_m, self._w
         )
         self._mechanical = scenario.controller.timing == "mechanical"
-        self._timing = make_timing(scenario.controller, scenario.robot)
-        self._feet: dict[FootSide, Footstep] = {"left": left, "right": right}
-        self._stance = self._feet[stance]
+        self._set_stance(left if stance == "left" else right)
         self._touchdown_t = 0.0
         self._flying = False
         self._lift_elapsed = 0.0  # when in the step the flight began [s]
@@ -79,23 +76,26 @@ class RunningController:
         return self._w
 
     @property
-    def timing(self) -> TimingRule:
-        return self._timing
-
-    @property
     def stance(self) -> Footstep:
         return self._stance
 
     @property
     def plan(self) -> list[PlannedStep]:
         """The next footstep of the run."""
-        return [PlannedStep(self._next_planned(), NO_COMMAND)]
+        return [PlannedStep(self._planned, NO_COMMAND)]
 
     def pop_intent(self) -> TouchdownIntent | None:
         intent, self._intent = self._intent, None
         return intent
 
     # -- the pattern ----------------------------------------------------------------------
+    def _set_stance(self, foot: Footstep) -> None:
+        """Stand on ``foot``: the run's next footstep and the orbit's CP offset at its
+        touchdown follow from it alone, so they are found here once per stance."""
+        self._stance = foot
+        self._planned = self._next_planned()
+        self._touchdown_offset = self._touchdown_offset_world(self._planned)
+
     def _next_planned(self) -> Footstep:
         """The next footstep of the periodic run from the stance foot."""
         s, o = self._stance, self.orbit
@@ -118,8 +118,7 @@ class RunningController:
     def _landing(self, cp_touchdown: Vec2) -> Footstep:
         """The next foot where the CP at touchdown has the orbit's offset from it; never
         across the stance foot (at least ``lateral_min_m`` to its own side)."""
-        planned = self._next_planned()
-        dx, dy = self._touchdown_offset_world(planned)
+        planned, (dx, dy) = self._planned, self._touchdown_offset
         pos = (cp_touchdown[0] - dx, cp_touchdown[1] - dy)
         s = self._stance
         local = to_frame(pos, s.pos_world, s.heading_rad)
@@ -139,8 +138,7 @@ class RunningController:
             left = max(self._flight_s - (elapsed - self._lift_elapsed), 0.0)
             self._target = self._landing(self._after(cp, com, left))
             return Command(cop_world=self._stance.cop_world, swing_target=self._target)
-        planned = self._next_planned()
-        dx, dy = self._touchdown_offset_world(planned)
+        planned, (dx, dy) = self._planned, self._touchdown_offset
         threshold = (planned.pos_world[0] + dx, planned.pos_world[1] + dy)
         st.threshold_world = threshold
         st.pattern_threshold_world = threshold
@@ -214,8 +212,7 @@ class RunningController:
         """How far the foot that captures ``cp_td`` lies outside what the legs can make,
         squared [m^2]: beyond the leg's reach of the CoM at touchdown, or across the
         stance foot."""
-        planned = self._next_planned()
-        dx, dy = self._touchdown_offset_world(planned)
+        planned, (dx, dy) = self._planned, self._touchdown_offset
         foot = (cp_td[0] - dx, cp_td[1] - dy)
         beyond = max(math.dist(foot, com_td) - LANDING_MARGIN * self._lean_m, 0.0)
         s = self._stance
@@ -225,8 +222,7 @@ class RunningController:
 
     def on_touchdown(self, event: TouchdownEvent) -> None:
         landed = event.footstep
-        self._feet[landed.side] = landed
-        self._stance = landed
+        self._set_stance(landed)
         self._touchdown_t = event.t_s
         self._flying = False
         st = self.status

@@ -62,10 +62,3 @@ def cp_after_flight(cp: float, com: float, w: float, flight_s: float) -> float:
     """The CP at touchdown after a flight of ``flight_s`` [s] from lift-off now, per axis:
     ``xi + v T_f`` with the CoM velocity ``v = w (xi - c)`` [m]."""
     return cp + w * (cp - com) * flight_s
-
-
-def takeoff_speed_mps(flight_s: float, gravity_mps2: float) -> float:
-    """The vertical CoM speed a stance must give at lift-off for a flight of ``flight_s``
-    [s] between equal heights: ``g T_f / 2`` [m/s] (the LIPM keeps the height fixed and
-    takes the flight time from the pattern)."""
-    return 0.5 * gravity_mps2 * flight_s

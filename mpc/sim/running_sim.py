@@ -55,7 +55,6 @@ class RunningLipmSimulator(LipmSimulator):
         self._land_at: float | None = None  # end of the flight under way [s]
         self._landing: FootSide | None = None
         self._cop = self._feet[stance].cop_world
-        self.flight_time_s = 0.0  # time spent in flight [s]
 
     @property
     def in_flight(self) -> bool:
@@ -107,7 +106,6 @@ class RunningLipmSimulator(LipmSimulator):
         self._vx += ax * dt
         self._vy += ay * dt
         self._t += dt
-        self.flight_time_s += dt
 
     def _touch_down(self) -> TouchdownEvent:
         side = self._landing
