@@ -17,8 +17,10 @@ from mpc.config.schema import PushConfig, Scenario
 from mpc.errors import ConfigError
 from mpc.run.runner import run_scenario
 
-# Largest push tried, and the resolution of the final bisection. [m/s]
-DV_MAX_MPS = 3.0
+# Largest push tried (above every ceiling of the shipped scenarios: the largest, the
+# LIPM's mid-swing pushes fore and aft, is 3.06 m/s; a limit capped below its ceiling
+# would understate the ratio), and the resolution of the final bisection. [m/s]
+DV_MAX_MPS = 5.0
 DV_RESOLUTION_MPS = 0.01
 # Grid of the upward scan: fine on a multibody robot, coarse on the LIPM, whose survival
 # is monotone in dv (its bisection then finds the same limit with fewer runs). [m/s]

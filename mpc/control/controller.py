@@ -27,6 +27,7 @@ from mpc.control.push_detector import PushDetector
 from mpc.control.state_guard import StateGuard
 from mpc.control.timing import Rule, TimingRule, make_timing
 from mpc.geometry.frames import NAN2, Vec2, rotate, to_frame
+from mpc.geometry.leg_reach import LegReach
 from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
 from mpc.geometry.regions import clip_to_foot, support_polygon_world
 from mpc.geometry.swing_reach import SwingReach
@@ -416,6 +417,7 @@ class WalkingController:
                         elapsed, nominal, self._ctrl.adjust_candidates
                     )
                 ray = self._push.pushed_ray(cop, t, self._stance) if pushed else CpRay(cop, cp)
+                held = self._cop_override if self._cop_override is not None else cop
                 request = StepRequest(
                     ray=ray,
                     w=w,
@@ -427,6 +429,7 @@ class WalkingController:
                     plan=self._plan_feet,
                     b_world=self._b_all,
                     swing=self._swing_reach,
+                    leg=LegReach(self._com_world, self._com_vel_world, held, w, self._max_lean_m),
                 )
                 choice = chooser.choose(request)
                 target, adjusted = choice.footstep, choice.adjusted
@@ -450,17 +453,10 @@ class WalkingController:
             st.adjusted = adjusted
             delay = self._timing.touchdown_delay(elapsed, nominal, tau)
             if delay is not None:
-                target = within_leg_reach(
-                    target,
-                    self._stance,
-                    self._robot.reach,
-                    self._com_world,
-                    self._com_vel_world,
-                    ray_origin,
-                    w,
-                    delay,
-                    self._max_lean_m,
+                leg = LegReach(
+                    self._com_world, self._com_vel_world, ray_origin, w, self._max_lean_m
                 )
+                target = within_leg_reach(target, self._stance, self._robot.reach, leg, delay)
                 self._fired_target = target
                 self._intent = TouchdownIntent(
                     planned_world=planned.pos_world,

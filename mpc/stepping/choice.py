@@ -13,6 +13,7 @@ from dataclasses import dataclass
 from mpc.config.schema import ReachConfig
 from mpc.geometry.frames import Vec2
 from mpc.geometry.keepout import KeepOut, push_out
+from mpc.geometry.leg_reach import LegReach
 from mpc.geometry.regions import FrameBox, clip_to_reach
 from mpc.geometry.swing_reach import SwingReach
 from mpc.lipm.estimator import CpRay
@@ -59,6 +60,7 @@ class StepRequest:
     plan: Sequence[Footstep] = ()  # the pattern's next footsteps, ``planned`` first
     b_world: Sequence[Vec2] = ()  # per planned footstep: its threshold minus its CoP [m]
     swing: SwingReach | None = None  # where the swing foot can get to (None: anywhere)
+    leg: LegReach | None = None  # where the new stance leg can hold the CoM (None: anywhere)
 
 
 @dataclass(frozen=True)
@@ -100,11 +102,14 @@ NO_TERRAIN = Terrain()
 def reachable_footstep(
     reach: FrameBox, request: StepRequest, foot_world: Vec2, remaining_s: float
 ) -> Vec2:
-    """``foot_world`` moved where the swing foot can still get to in ``remaining_s`` (if
-    the request says), then into the reach range ``reach`` (:func:`reach_box` of the
-    request's stance foot): the hard limit, so last."""
+    """``foot_world`` moved where the swing foot can still get to in ``remaining_s`` and
+    within the new stance leg's reach of the CoM then (if the request says), then into the
+    reach range ``reach`` (:func:`reach_box` of the request's stance foot): the hard
+    limit, so last."""
     if request.swing is not None:
         foot_world = request.swing.clip(foot_world, remaining_s)
+    if request.leg is not None:
+        foot_world = request.leg.clip(foot_world, remaining_s)
     return reach.clip(foot_world)[0]
 
 

@@ -22,7 +22,12 @@ from mpc.lipm.model import omega
 from mpc.pattern.footstep import Footstep, side_sign
 from mpc.qp.solvers import BackedUpSolver, QpSolver, make_solver
 from mpc.stepping.choice import StepRequest, reachable_footstep
-from mpc.stepping.formulation import INFINITE_BOUND, QpStructure, build_structure
+from mpc.stepping.formulation import (
+    INFINITE_BOUND,
+    QpStructure,
+    build_structure,
+    leg_polygon_radius,
+)
 
 # Free-region half-planes per footstep in the QP (unused rows are inactive).
 FREE_HALFSPACES = 4
@@ -135,6 +140,7 @@ class FootstepMpc:
         )
         p["free_a"][:] = 0.0
         p["free_b"][:] = INACTIVE_B
+        p["leg_radius"][:] = INFINITE_BOUND
         reach = self._robot.reach
         exp_min = math.exp(self._w * self._robot.min_swing_s) - 1.0
         half_l, half_w = 0.5 * self._robot.foot_length_m, 0.5 * self._robot.foot_width_m
@@ -212,6 +218,7 @@ class FootstepMpc:
             p["push_d"][0, :] = ray.after_contact(remaining_s, first.stance_s, self._w)
         else:
             p["push_d"][0, :] = (0.0, 0.0)
+        self._fill_leg(request, remaining_s)
         if request.swing is not None:
             lo, hi = request.swing.box(remaining_s)
             # Widened to the reachable point nearest its centre if it misses the reach
@@ -225,6 +232,24 @@ class FootstepMpc:
             p["swing_lo"][0, :] = (-INFINITE_BOUND, -INFINITE_BOUND)
             p["swing_hi"][0, :] = (INFINITE_BOUND, INFINITE_BOUND)
         return new_plan
+
+    def _fill_leg(self, request: StepRequest, remaining_s: float) -> None:
+        """The first footstep within its leg's reach of the CoM at contact; no such bound
+        where the reach box has no point there (the robot is past saving by this step: the
+        controller's own pull toward the CoM at touchdown stands, and the QP stays
+        feasible)."""
+        p = self._p
+        leg = request.leg
+        if leg is not None:
+            com = leg.com_at(remaining_s)
+            radius = leg_polygon_radius(leg.max_lean_m)
+            nearest, _ = self._reach_box.clip(com)
+            if math.dist(nearest, com) < radius:
+                p["leg_com"][0, :] = com
+                p["leg_radius"][0, 0] = radius
+                return
+        p["leg_com"][0, :] = (0.0, 0.0)
+        p["leg_radius"][0, 0] = INFINITE_BOUND
 
     def _fill_plan(self, request: StepRequest) -> None:
         p, n = self._p, self.n_steps

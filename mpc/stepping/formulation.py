@@ -25,9 +25,10 @@ shift it causes (``|xi_1 - xi_1^ref|``, ``xi_1^ref`` the CP at touchdown with th
 target); smooth footstep changes between ticks; penalise the slack. Constraints: each
 footstep in the reach box of the previous footstep's frame (rotated with its heading),
 the first one also where the swing foot can still get to by contact (a world box that
-depends on ``r``: bounds only), each CoP inside its foot (rotated), each footstep inside a
-convex free region (``M`` half-planes, unused rows inactive), and the final CP offset
-inside the capturable box (soft).
+depends on ``r``: bounds only) and within its leg's reach of the CoM at contact (a
+polygon inscribed in that disc: bounds only), each CoP inside its foot (rotated), each
+footstep inside a convex free region (``M`` half-planes, unused rows inactive), and the
+final CP offset inside the capturable box (soft).
 
 The problem's sparsity never changes. CasADi evaluates ``q``, the values of ``P``
 (upper triangle) and ``A``, and ``l``, ``u`` into numpy buffers.
@@ -35,6 +36,7 @@ The problem's sparsity never changes. CasADi evaluates ``q``, the values of ``P`
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import casadi as ca
@@ -45,6 +47,24 @@ from mpc.stepping.layout import Layout
 
 # Bound used for "no bound" in l/u (OSQP treats >= 1e20 as infinite).
 INFINITE_BOUND = 1e20
+# Sides of the polygon that stands for the leg's reach disc around the CoM at contact.
+LEG_POLYGON_SIDES = 16
+
+
+def leg_polygon_normals() -> list[tuple[float, float]]:
+    """Outward unit normals of the leg-reach polygon's sides (evenly around the circle)."""
+    return [
+        (
+            math.cos(2.0 * math.pi * k / LEG_POLYGON_SIDES),
+            math.sin(2.0 * math.pi * k / LEG_POLYGON_SIDES),
+        )
+        for k in range(LEG_POLYGON_SIDES)
+    ]
+
+
+def leg_polygon_radius(disc_radius_m: float) -> float:
+    """The polygon's inradius that keeps it inside a disc of ``disc_radius_m`` [m]."""
+    return disc_radius_m * math.cos(math.pi / LEG_POLYGON_SIDES)
 
 
 @dataclass
@@ -102,6 +122,8 @@ def build_structure(horizon: int, free_halfspaces: int) -> QpStructure:
     par.add("term_half", 2)  # capturable box half-sizes in the last footstep's frame
     par.add("weights", 5)  # track, cp, cop, smooth, slack
     par.add("push_d", 2)  # CP added by a push still acting after the first contact
+    par.add("leg_com", 2)  # CoM at the first contact, world [m]
+    par.add("leg_radius", 1)  # the first footstep within this of leg_com [m]
     par.add("swing_lo", 2)  # where the swing foot can still land, world box [m]
     par.add("swing_hi", 2)
 
@@ -148,6 +170,13 @@ def build_structure(horizon: int, free_halfspaces: int) -> QpStructure:
     g.append(f[:, 0])
     lo.append(q["swing_lo"])
     hi.append(q["swing_hi"])
+    # The first footstep where its leg can hold the CoM at contact: inside the polygon of
+    # LEG_POLYGON_SIDES half-planes n_k . (f_1 - c) <= radius around the CoM c (constant
+    # normals, so only u changes with c and the radius).
+    for normal in leg_polygon_normals():
+        g.append(normal[0] * f[0, 0] + normal[1] * f[1, 0])
+        lo.append(ca.SX(-INFINITE_BOUND))
+        hi.append(q["leg_radius"] + normal[0] * q["leg_com"][0] + normal[1] * q["leg_com"][1])
     for j in range(n_steps):
         g.append(_rot_t(q["heading"][:, j + 1], d[:, j]))
         lo.append(-q["foot_half"][:, j + 1])

@@ -10,6 +10,7 @@ from scipy.integrate import solve_ivp
 
 from mpc.config.schema import RobotConfig
 from mpc.control.leg_reach import LEG_REACH_MARGIN_M, max_lean_m, within_leg_reach
+from mpc.geometry.leg_reach import LegReach
 from mpc.pattern.footstep import Footstep
 
 
@@ -35,7 +36,8 @@ def test_a_footstep_too_far_is_pulled_to_the_legs_reach_of_the_com_at_contact():
     target = Footstep((0.4, 0.35), 0.0, "left")  # diagonal, inside the reach box
     com, vel, cop = (0.05, 0.0), (0.6, 0.3), (0.0, -0.1)
     lean = 0.3
-    got = within_leg_reach(target, stance, robot.reach, com, vel, cop, w, 0.1, lean)
+    leg = LegReach(com, vel, cop, w, lean)
+    got = within_leg_reach(target, stance, robot.reach, leg, 0.1)
     c = com_after(com, vel, cop, w, 0.1)
     assert math.dist(target.pos_world, c) > lean
     assert math.dist(got.pos_world, c) == pytest.approx(lean, abs=1e-6)
@@ -44,4 +46,18 @@ def test_a_footstep_too_far_is_pulled_to_the_legs_reach_of_the_com_at_contact():
     d1 = np.subtract(got.pos_world, c)
     assert d0[0] * d1[1] - d0[1] * d1[0] == pytest.approx(0.0, abs=1e-9)
     near = Footstep((0.2, 0.05), 0.0, "left")
-    assert within_leg_reach(near, stance, robot.reach, com, vel, cop, w, 0.1, lean) == near
+    assert within_leg_reach(near, stance, robot.reach, leg, 0.1) == near
+    # The predicted CoM is the integrated one.
+    assert leg.com_at(0.1) == pytest.approx(tuple(c), abs=1e-9)
+
+
+def test_a_pulled_footstep_stays_in_the_reach_box():
+    robot = RobotConfig()
+    w = math.sqrt(9.81 / robot.com_height_m)
+    stance = Footstep((0.0, -0.1), 0.0, "right")
+    # The CoM runs far behind: pulling toward it would leave the reach box backward.
+    leg = LegReach((-0.2, -0.1), (-1.5, 0.0), (0.0, -0.1), w, 0.3)
+    got = within_leg_reach(Footstep((0.4, 0.2), 0.0, "left"), stance, robot.reach, leg, 0.3)
+    rel = np.subtract(got.pos_world, stance.pos_world)
+    assert -robot.reach.backward_m - 1e-9 <= rel[0] <= robot.reach.forward_m + 1e-9
+    assert robot.reach.lateral_min_m - 1e-9 <= rel[1] <= robot.reach.lateral_max_m + 1e-9

@@ -332,3 +332,39 @@ def test_solvers_are_set_up_before_the_first_tick(solver, monkeypatch):
         np.testing.assert_array_equal(a.x, b.x)
     else:
         np.testing.assert_allclose(a.x, b.x, atol=FOOTSTEP_TOL_M)
+
+
+def test_first_footstep_stays_within_its_legs_reach_of_the_com_at_contact():
+    from mpc.geometry.leg_reach import LegReach
+    from mpc.stepping.formulation import LEG_POLYGON_SIDES, leg_polygon_radius
+
+    sim = build_simulation(pushed(0.6, 45.0))
+    chooser = sim.controller.chooser
+    seen = []
+    choose = chooser.choose
+    chooser.choose = lambda req: (seen.append(req), choose(req))[1]
+    run_simulation(sim, until_s=2.62)
+    req = seen[-1]
+    r = 0.05
+    # The CoM 0.35 m behind the stance foot, a leg that reaches 0.3 m: the footstep the QP
+    # takes without the constraint is out of reach at contact.
+    lean = 0.3
+    sx, sy = req.stance.pos_world
+    leg = LegReach((sx - 0.35, sy), (0.0, 0.0), req.stance.cop_world, req.w, lean)
+    com = leg.com_at(r)
+    free = chooser.mpc.solve(replace(req, leg=None, remaining_s=(r,)), r)
+    assert math.dist(free.feet_world[0], com) > lean + 0.05
+    request = replace(req, leg=leg, remaining_s=(r,))
+    sol = chooser.mpc.solve(request, r)
+    # The QP's own footstep lies in the polygon (inside the disc), not only after a clip.
+    circumradius = leg_polygon_radius(lean) / math.cos(math.pi / LEG_POLYGON_SIDES)
+    assert math.dist(sol.feet_world[0], com) <= circumradius + VIOLATION_TOL
+    analytic = AnalyticStepChooser(sim.scenario.robot.reach).choose(request)
+    reach = reach_polygon_world(sim.scenario.robot.reach, req.stance)
+    for foot in (sol.footstep.pos_world, analytic.footstep.pos_world):
+        assert math.dist(foot, com) <= lean + VIOLATION_TOL
+        assert reach.contains(foot, tol_m=1e-9)
+    # Same problem, a second solver (scipy's SLSQP) agrees.
+    P, q, A, l, u = dense_qp(chooser.mpc)
+    x_ref = slsqp(P, q, A, l, u, np.zeros(chooser.mpc.qp.n))
+    np.testing.assert_allclose(sol.x[:2], x_ref[:2], atol=FOOTSTEP_TOL_M)
