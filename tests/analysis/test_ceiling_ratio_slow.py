@@ -1,0 +1,62 @@
+"""How close mechanical timing comes to the capturability ceiling on the LIPM (issue 15
+item 5; marked slow: `pytest -m slow`): the default walk, 8 directions, pushes at 25 and
+50% of the swing.
+
+A kick (an impulse) is known whole from the first sample after it: there the controller
+reaches 0.987-1.000 of the ceiling (measured 2026-12-17). A 0.1 s push is not: the ceiling
+knows it will go on for 0.1 s and steps 1 ms after it starts, while a controller learns
+only what it has seen so far (0.88-0.99; the same controller told the push's force and
+duration when it starts reaches 0.985-0.996, a throwaway experiment described in the
+issue-15 note). The 0.99 goal for held pushes is kept as a strict expected failure, so
+that a fix shows."""
+
+import pytest
+
+from mpc.analysis.ceiling import capturability_ceiling
+from mpc.analysis.push_limit import PushTrial, max_survivable_push
+from mpc.config.loader import load_scenario
+
+pytestmark = pytest.mark.slow
+
+DIRECTIONS_DEG = tuple(45.0 * i for i in range(8))
+PHASES = (0.25, 0.5)
+# Least mechanical limit / ceiling for kicks (measured lowest 0.987; the limit's bisection
+# resolves 0.01 m/s, 0.4% of the smallest mid-swing ceiling). [-]
+IMPULSE_RATIO_MIN = 0.985
+# The issue's goal for held pushes. [-]
+HELD_RATIO_GOAL = 0.99
+HELD_GOAL_UNMET = pytest.mark.xfail(
+    strict=True,
+    reason="held pushes: the ceiling knows the push's duration, the controller does not",
+)
+
+
+def ratios(impulse: bool, phase: float) -> list[tuple[float, float, float]]:
+    base = load_scenario("walk", ["simulator.backend=lipm"])
+    rows = []
+    for d in DIRECTIONS_DEG:
+        trial = PushTrial(direction_deg=d, phase=phase, impulse=impulse)
+        limit = max_survivable_push(base, trial, "mechanical")
+        rows.append((d, limit, capturability_ceiling(base, trial)))
+    return rows
+
+
+def check(rows, least: float, what: str, capsys) -> None:
+    with capsys.disabled():
+        print(f"\n{what}: direction_deg mechanical_dv_mps ceiling_dv_mps ratio")
+        for d, m, c in rows:
+            print(f"  {d:5.1f}  {m:5.2f}  {c:5.2f}  {m / c:.3f}")
+    for d, m, c in rows:
+        assert m <= c + 1e-9, f"{what}, {d} deg: limit {m} above the ceiling {c}"
+        assert m / c >= least, f"{what}, {d} deg: {m} / {c} = {m / c:.3f} < {least}"
+
+
+@pytest.mark.parametrize("phase", PHASES)
+def test_kicks_reach_the_ceiling(phase, capsys):
+    check(ratios(True, phase), IMPULSE_RATIO_MIN, f"impulse at phase {phase}", capsys)
+
+
+@pytest.mark.parametrize("phase", PHASES)
+@HELD_GOAL_UNMET
+def test_held_pushes_reach_the_ceiling(phase, capsys):
+    check(ratios(False, phase), HELD_RATIO_GOAL, f"0.1 s push at phase {phase}", capsys)
