@@ -240,7 +240,8 @@ class WalkingController:
 
     def _tick(self, meas: Measurement) -> Command:
         cp = self._estimator.update(meas.t_s, meas.cp_world, self._cop_applied)
-        cp = self._push.update(meas.t_s, cp, self._estimator.accel_world)
+        est = self._estimator
+        cp = self._push.update(meas.t_s, cp, est.accel_world, est.sample_accel_world)
         self._com_world, self._com_vel_world = meas.com_world, meas.com_vel_world
         self._swing_reach = self._measured_swing(meas)
         st = self.status

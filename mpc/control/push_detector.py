@@ -1,10 +1,13 @@
 """Push detection: when the CP-trajectory estimator's disturbance (the push's ``F / m``)
 counts as a push, where it is taking the CP, and the part of it the legs cannot follow.
 
-A push counts from ``controller.disturbance_threshold_mps2``; while it is on the
-controller plans with the CP it is heading for (``push_lookahead_s`` ahead) and a step
-chooser sees its sideways part toward the swing side as a force that goes on after
-contact (:class:`~mpc.lipm.estimator.PushedCpRay`).
+A push counts from ``controller.disturbance_threshold_mps2`` (on the filtered estimate,
+which ignores a noisy sample); while it is on the controller plans with the force the
+newest sample implies (``controller.push_from_latest_sample``: the filtered estimate
+lags a held push by several samples) and with the CP it is heading for
+(``push_lookahead_s`` ahead), and a step chooser sees its sideways part toward the
+swing side as a force that goes on after contact
+(:class:`~mpc.lipm.estimator.PushedCpRay`).
 """
 
 from __future__ import annotations
@@ -27,19 +30,23 @@ class PushDetector:
     def __init__(self, config: ControllerConfig, w: float) -> None:
         self._threshold2 = config.disturbance_threshold_mps2**2
         self._lookahead = config.push_lookahead_s / w  # CP gain per unit F / m [s^2]
+        self._from_sample = config.push_from_latest_sample
         self.pushed = False  # a push is on this tick
         self._seen_t = 0.0
         self._accel: Vec2 = (0.0, 0.0)
         self._cp_unshifted: Vec2 = NAN2
 
-    def update(self, t_s: float, cp: Vec2, accel_world: Vec2) -> Vec2:
-        """This tick's estimate ``cp`` [m] and disturbance ``accel_world`` [m/s^2]; returns
-        the CP to plan with: ``cp`` itself, or where a push is taking it [m, world]."""
+    def update(self, t_s: float, cp: Vec2, accel_world: Vec2, sample_accel_world: Vec2) -> Vec2:
+        """This tick's estimate ``cp`` [m], filtered disturbance ``accel_world`` and the
+        newest sample's ``sample_accel_world`` [m/s^2]; returns the CP to plan with:
+        ``cp`` itself, or where a push is taking it [m, world]."""
         ax, ay = accel_world
         pushed = ax * ax + ay * ay > self._threshold2
         if pushed and not self.pushed:
             self._seen_t = t_s
         self.pushed = pushed
+        if pushed and self._from_sample:
+            accel_world = ax, ay = sample_accel_world
         self._accel = accel_world
         self._cp_unshifted = cp
         if pushed:

@@ -84,6 +84,11 @@ class CpTrajectoryEstimator:
     interval (``a (e^{w dt} - 1) / w^2``) is taken as a jump: the estimate moves to it and
     the disturbance estimate is left as it was (counted in ``jumps``).
 
+    The filtered estimate lags a held push (gain 0.3: it takes several samples to reach
+    the force), so the observer also keeps what the newest sample implies alone
+    (:attr:`sample_accel_world`, the same correction with gain 1): noisier, and while
+    the windowed CP lags the samples it reads more than the force, but it is current.
+
     Args:
         w: pendulum frequency [1/s].
         window_samples: effective window length ``N`` (>= 1); the weight of a new
@@ -113,11 +118,21 @@ class CpTrajectoryEstimator:
         self._y = 0.0
         self._ax = 0.0
         self._ay = 0.0
+        self._sample_accel: Vec2 = (0.0, 0.0)
 
     @property
     def accel_world(self) -> Vec2:
         """Estimated external force / mass [m/s^2, world] (0 without the observer)."""
         return (self._ax, self._ay)
+
+    @property
+    def sample_accel_world(self) -> Vec2:
+        """The force / mass the newest sample implies alone [m/s^2, world]: the previous
+        estimate corrected by the whole innovation against the windowed prediction,
+        ``a + e w^2 / (e^{w dt} - 1)`` (exact noise-free with a one-sample window, or at a
+        push's first sample). Equal to :attr:`accel_world` after a jump, and 0 without
+        the observer."""
+        return self._sample_accel
 
     @property
     def has_estimate(self) -> bool:
@@ -128,6 +143,7 @@ class CpTrajectoryEstimator:
         """Forget the estimate and the disturbance: the next sample starts afresh."""
         self._t = None
         self._ax = self._ay = 0.0
+        self._sample_accel = (0.0, 0.0)
 
     def propagate(self, t_s: float, cop_applied: Vec2) -> None:
         """Carry the estimate to ``t_s`` without a sample (e.g. to a CoP switch)."""
@@ -162,8 +178,11 @@ class CpTrajectoryEstimator:
             if gate > 0.0 and ex * ex + ey * ey > gate * gate:
                 self._x, self._y = float(cp_measured[0]), float(cp_measured[1])
                 self.jumps += 1
+                self._sample_accel = (self._ax, self._ay)
             else:
                 if self._gain > 0.0 and dt > 0.0:
+                    k1 = self._w * self._w / growth  # the whole innovation as F / m
+                    self._sample_accel = (self._ax + k1 * ex, self._ay + k1 * ey)
                     k = self._gain * self._w * self._w / growth
                     self._ax += k * ex
                     self._ay += k * ey

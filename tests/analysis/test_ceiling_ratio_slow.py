@@ -20,8 +20,10 @@ pytestmark = pytest.mark.slow
 
 DIRECTIONS_DEG = tuple(45.0 * i for i in range(8))
 PHASES = (0.25, 0.5)
-# Least mechanical limit / ceiling for kicks (measured lowest 0.987; the limit's bisection
-# resolves 0.01 m/s, 0.4% of the smallest mid-swing ceiling). [-]
+# Both bisections resolve this finely (the sweeps' 0.01 m/s is 1.5% of the smallest
+# ceiling here, 0.69 m/s). [m/s]
+RESOLUTION_MPS = 0.002
+# Least mechanical limit / ceiling for kicks. [-]
 IMPULSE_RATIO_MIN = 0.985
 # The issue's goal for held pushes. [-]
 HELD_RATIO_GOAL = 0.99
@@ -36,8 +38,9 @@ def ratios(impulse: bool, phase: float) -> list[tuple[float, float, float]]:
     rows = []
     for d in DIRECTIONS_DEG:
         trial = PushTrial(direction_deg=d, phase=phase, impulse=impulse)
-        limit = max_survivable_push(base, trial, "mechanical")
-        rows.append((d, limit, capturability_ceiling(base, trial)))
+        limit = max_survivable_push(base, trial, "mechanical", resolution_mps=RESOLUTION_MPS)
+        ceiling = capturability_ceiling(base, trial, resolution_mps=RESOLUTION_MPS)
+        rows.append((d, limit, ceiling))
     return rows
 
 
@@ -45,7 +48,7 @@ def check(rows, least: float, what: str, capsys) -> None:
     with capsys.disabled():
         print(f"\n{what}: direction_deg mechanical_dv_mps ceiling_dv_mps ratio")
         for d, m, c in rows:
-            print(f"  {d:5.1f}  {m:5.2f}  {c:5.2f}  {m / c:.3f}")
+            print(f"  {d:5.1f}  {m:6.3f}  {c:6.3f}  {m / c:.3f}")
     for d, m, c in rows:
         assert m <= c + 1e-9, f"{what}, {d} deg: limit {m} above the ceiling {c}"
         assert m / c >= least, f"{what}, {d} deg: {m} / {c} = {m / c:.3f} < {least}"

@@ -141,3 +141,38 @@ def test_a_held_force_below_the_gate_is_never_a_jump(accel):
         est.update(k * DT, tuple(xi), tuple(cop))
     assert est.jumps == 0
     assert est.accel_world[0] == pytest.approx(accel, rel=0.05)
+
+
+@pytest.mark.parametrize("window", [1, 4])
+def test_the_newest_sample_alone_reads_a_held_force_at_once(window):
+    """Noise-free, the first sample under a held force implies the whole force, and so
+    does every later one with a one-sample window (the filtered estimate reaches only the
+    gain's share after one sample; with a longer window the CP estimate lags and the
+    sample reads more). The CP is integrated numerically here, ``xi' = w (xi - p) + a /
+    w``, independently of the estimator's closed form."""
+    from scipy.integrate import solve_ivp
+
+    accel = np.array([7.0, -3.0])  # [m/s^2]
+    cop, xi = np.zeros(2), np.array([0.02, 0.01])
+    est = CpTrajectoryEstimator(W, window, 0.3, 60.0)
+    est.update(0.0, tuple(xi), tuple(cop))
+    for k in range(1, 6):
+        sol = solve_ivp(
+            lambda _t, x: W * (x - cop) + accel / W, (0.0, DT), xi, rtol=1e-12, atol=1e-14
+        )
+        xi = sol.y[:, -1]
+        est.update(k * DT, tuple(xi), tuple(cop))
+        if k == 1:
+            assert est.accel_world == pytest.approx(tuple(0.3 * accel), abs=1e-5)
+        if k == 1 or window == 1:
+            assert est.sample_accel_world == pytest.approx(tuple(accel), abs=1e-5)
+        else:  # the lagging CP estimate adds to the innovation, in the force's direction
+            assert np.dot(est.sample_accel_world, accel) > np.dot(accel, accel)
+    assert est.jumps == 0
+
+
+def test_without_the_observer_the_sample_reads_no_force():
+    est = CpTrajectoryEstimator(W, 4)
+    est.update(0.0, (0.0, 0.0), (0.0, 0.0))
+    est.update(DT, (0.05, 0.0), (0.0, 0.0))
+    assert est.sample_accel_world == (0.0, 0.0) == est.accel_world
