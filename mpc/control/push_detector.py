@@ -22,6 +22,13 @@ from mpc.pattern.footstep import Footstep, side_sign
 # A detected push is assumed to last this long from when it was seen (for its part that
 # acts after contact). [s]
 ASSUMED_PUSH_S = 0.08
+# Time constant of the running mean of the newest sample's scatter about the filtered
+# estimate while no push is on (the measurement noise, as force / mass). [s]
+SAMPLE_SCATTER_TIME_S = 1.0
+# While a push is on, the newest sample's departure from the filtered estimate is trusted
+# in full only where it exceeds this many standard deviations of that scatter: the
+# planned force is ``filtered + k d`` with ``k = max(0, 1 - (n sigma)^2 / |d|^2)``. [-]
+SAMPLE_TRUST_SIGMAS = 2.0
 
 
 class PushDetector:
@@ -35,6 +42,14 @@ class PushDetector:
         self._seen_t = 0.0
         self._accel: Vec2 = (0.0, 0.0)
         self._cp_unshifted: Vec2 = NAN2
+        self._scatter2 = 0.0  # mean |sample - filtered|^2 while unpushed [m^2/s^4]
+        self._t_prev: float | None = None
+
+    @property
+    def sample_scatter_mps2(self) -> float:
+        """RMS of the newest sample's departure from the filtered estimate while no push
+        is on [m/s^2]: the measurement noise as the observer sees it."""
+        return math.sqrt(self._scatter2)
 
     def update(self, t_s: float, cp: Vec2, accel_world: Vec2, sample_accel_world: Vec2) -> Vec2:
         """This tick's estimate ``cp`` [m], filtered disturbance ``accel_world`` and the
@@ -45,8 +60,17 @@ class PushDetector:
         if pushed and not self.pushed:
             self._seen_t = t_s
         self.pushed = pushed
-        if pushed and self._from_sample:
-            accel_world = ax, ay = sample_accel_world
+        dx, dy = sample_accel_world[0] - ax, sample_accel_world[1] - ay
+        d2 = dx * dx + dy * dy
+        if not pushed and self._t_prev is not None:
+            blend = min((t_s - self._t_prev) / SAMPLE_SCATTER_TIME_S, 1.0)
+            self._scatter2 += blend * (d2 - self._scatter2)
+        self._t_prev = t_s
+        if pushed and self._from_sample and d2 > 0.0:
+            # Noise-free the sample is the force at once; in noise, only what stands
+            # out of the unpushed scatter counts.
+            k = max(0.0, 1.0 - SAMPLE_TRUST_SIGMAS**2 * self._scatter2 / d2)
+            accel_world = ax, ay = (ax + k * dx, ay + k * dy)
         self._accel = accel_world
         self._cp_unshifted = cp
         if pushed:

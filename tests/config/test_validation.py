@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 
+from mpc.analysis.push_limit import DV_MAX_MPS
 from mpc.cli import main
 from mpc.config import schema
 from mpc.config.loader import load_scenario
@@ -170,7 +171,7 @@ def test_physics_rate_is_honoured_on_mujoco():
         (["sweep", "--directions", "abc"], "must be a whole number, got 'abc'"),
         (["sweep", "--step", "-1"], "must be in [0, 200], got -1"),
         (["sweep", "--step", "10000"], "must be in [0, 200], got 10000"),
-        (["sweep", "--scan-step", "1e-9"], "must be in [0.01, 3] m/s"),
+        (["sweep", "--scan-step", "1e-9"], f"must be in [0.01, {DV_MAX_MPS:g}] m/s"),
         (["run", "--seed", "x"], "must be a whole number"),
     ],
 )

@@ -5,10 +5,16 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
 from mpc.config.schema import ControllerConfig
-from mpc.control.push_detector import ASSUMED_PUSH_S, PushDetector
+from mpc.control.push_detector import (
+    ASSUMED_PUSH_S,
+    SAMPLE_SCATTER_TIME_S,
+    SAMPLE_TRUST_SIGMAS,
+    PushDetector,
+)
 from mpc.pattern.footstep import Footstep
 
 W = math.sqrt(9.81 / 0.85)  # [1/s]
@@ -84,3 +90,33 @@ def test_the_filtered_estimate_gates_and_the_newest_sample_plans():
     off = detector(from_sample=False)
     got = off.update(1.003, CP, filtered, sample)
     assert got == pytest.approx((CP[0] + filtered[0] * dt / W, CP[1]), abs=1e-12)
+
+
+def test_in_noise_only_what_stands_out_of_the_scatter_plans():
+    """The newest sample's scatter about the filtered estimate is learned while no push
+    is on; on a push, a departure within SAMPLE_TRUST_SIGMAS of it is ignored and a large
+    one is taken nearly whole."""
+    rng = np.random.default_rng(3)
+    d = detector()
+    dt = 0.003  # [s]
+    t = 0.0
+    noise = rng.normal(0.0, 2.0, size=(round(20 * SAMPLE_SCATTER_TIME_S / dt), 2))
+    for n in noise:  # 2 m/s^2 per axis: |d| has RMS 2 sqrt(2)
+        d.update(t, CP, (0.0, 0.0), (float(n[0]), float(n[1])))
+        t += dt
+    assert d.sample_scatter_mps2 == pytest.approx(2.0 * math.sqrt(2.0), rel=0.1)
+    sigma = d.sample_scatter_mps2
+    filtered = (6.0, 0.0)  # a push is on
+    dt_look = 0.05  # push_lookahead_s [s]
+    small = (filtered[0] + 0.9 * SAMPLE_TRUST_SIGMAS * sigma, 0.0)
+    assert d.update(t, CP, filtered, small) == pytest.approx(
+        (CP[0] + filtered[0] * dt_look / W, CP[1]), abs=1e-12
+    )
+    big_d = 10.0 * SAMPLE_TRUST_SIGMAS * sigma
+    k = 1.0 - (SAMPLE_TRUST_SIGMAS * sigma / big_d) ** 2  # 0.99
+    got = d.update(t + dt, CP, filtered, (filtered[0], big_d))
+    assert got == pytest.approx(
+        (CP[0] + filtered[0] * dt_look / W, CP[1] + k * big_d * dt_look / W), abs=1e-12
+    )
+    # Pushed ticks do not teach the scatter.
+    assert d.sample_scatter_mps2 == sigma
