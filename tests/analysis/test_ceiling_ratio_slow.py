@@ -1,14 +1,14 @@
 """How close mechanical timing comes to the capturability ceiling on the LIPM (issue 15
 item 5; marked slow: `pytest -m slow`): the default walk, 8 directions, pushes at 25 and
-50% of the swing.
+50% of the swing, both bisections to 0.002 m/s.
 
 A kick (an impulse) is known whole from the first sample after it: there the controller
-reaches 0.987-1.000 of the ceiling (measured 2026-12-17). A 0.1 s push is not: the ceiling
+reaches 0.989-0.997 of the ceiling (measured 2026-12-17). A 0.1 s push is not: the ceiling
 knows it will go on for 0.1 s and steps 1 ms after it starts, while a controller learns
-only what it has seen so far (0.88-0.99; the same controller told the push's force and
-duration when it starts reaches 0.985-0.996, a throwaway experiment described in the
-issue-15 note). The 0.99 goal for held pushes is kept as a strict expected failure, so
-that a fix shows."""
+only what it has seen so far (0.986-0.991 at 25%, 0.976-0.983 at 50%; the same controller
+told the push's force and duration when it starts reached 0.985-0.996, a throwaway
+experiment described in the issue-15 note). The 0.99 goal for held pushes is kept as a
+strict expected failure, so that a fix shows."""
 
 import pytest
 

@@ -40,8 +40,12 @@ def dense_qp(mpc: FootstepMpc):
 
 def slsqp(P, q, A, l, u, x0):
     """An independent solve of the same QP (scipy's SLSQP, exact active set)."""
-    finite_u, finite_l = u < 1e19, l > -1e19
+    # Rows with l == u are equalities: as two opposed inequalities they leave SLSQP's
+    # line search no interior direction ("positive directional derivative").
+    eq = np.abs(u - l) <= 1e-12
+    finite_u, finite_l = (u < 1e19) & ~eq, (l > -1e19) & ~eq
     cons = [
+        {"type": "eq", "fun": lambda x: (A @ x - l)[eq], "jac": lambda x: A[eq]},
         {"type": "ineq", "fun": lambda x: (u - A @ x)[finite_u], "jac": lambda x: -A[finite_u]},
         {"type": "ineq", "fun": lambda x: (A @ x - l)[finite_l], "jac": lambda x: A[finite_l]},
     ]
