@@ -240,13 +240,14 @@ class WalkingController:
 
     def _tick(self, meas: Measurement) -> Command:
         cp = self._estimator.update(meas.t_s, meas.cp_world, self._cop_applied)
-        est = self._estimator
-        cp = self._push.update(meas.t_s, cp, est.accel_world, est.sample_accel_world)
+        est, st = self._estimator, self.status
+        phase = st.phase
+        # Walking, not standing or stepping to catch itself from standing.
+        walking = phase is Phase.WALKING and not self._capturing
+        cp = self._push.update(meas.t_s, cp, est.accel_world, est.sample_accel_world, walking)
         self._com_world, self._com_vel_world = meas.com_world, meas.com_vel_world
         self._swing_reach = self._measured_swing(meas)
-        st = self.status
         st.cp_est_world = cp
-        phase = st.phase
         if phase is Phase.WALKING:
             cmd = self._walk(meas.t_s, cp)
         elif phase is Phase.INITIATING:

@@ -51,10 +51,19 @@ class PushDetector:
         is on [m/s^2]: the measurement noise as the observer sees it."""
         return math.sqrt(self._scatter2)
 
-    def update(self, t_s: float, cp: Vec2, accel_world: Vec2, sample_accel_world: Vec2) -> Vec2:
+    def update(
+        self,
+        t_s: float,
+        cp: Vec2,
+        accel_world: Vec2,
+        sample_accel_world: Vec2,
+        walking: bool = True,
+    ) -> Vec2:
         """This tick's estimate ``cp`` [m], filtered disturbance ``accel_world`` and the
         newest sample's ``sample_accel_world`` [m/s^2]; returns the CP to plan with:
-        ``cp`` itself, or where a push is taking it [m, world]."""
+        ``cp`` itself, or where a push is taking it [m, world]. The newest sample plans
+        only while ``walking``: a standing robot's capture steps did better with the
+        filtered estimate (docs/math.md)."""
         ax, ay = accel_world
         pushed = ax * ax + ay * ay > self._threshold2
         if pushed and not self.pushed:
@@ -66,7 +75,7 @@ class PushDetector:
             blend = min((t_s - self._t_prev) / SAMPLE_SCATTER_TIME_S, 1.0)
             self._scatter2 += blend * (d2 - self._scatter2)
         self._t_prev = t_s
-        if pushed and self._from_sample and d2 > 0.0:
+        if pushed and walking and self._from_sample and d2 > 0.0:
             # Noise-free the sample is the force at once; in noise, only what stands
             # out of the unpushed scatter counts.
             k = max(0.0, 1.0 - SAMPLE_TRUST_SIGMAS**2 * self._scatter2 / d2)
