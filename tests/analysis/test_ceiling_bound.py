@@ -115,3 +115,43 @@ def test_no_controller_beats_the_ceiling_on_random_robots(robot, direction_deg, 
     for timing in ("mechanical", "clock"):
         limit = max_survivable_push(sc, trial, timing)
         assert limit <= ceiling + BOUND_TOL_MPS, (timing, limit, ceiling)
+
+
+# Fine bisections for the counterexample below. [m/s]
+FINE_RESOLUTION_MPS = 0.002
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(
+    strict=True,
+    reason="found 2026-12-17: the controller survives 0.914 m/s, the ceiling says 0.908",
+)
+def test_ceiling_bounds_a_short_robot_pushed_inward():
+    """A robot from the ranges above (seeded numpy draw, not hypothesis): short legs
+    (0.35 m, CoM 0.32 m: 0.14 m of lean), wide soles, slow quickest step (0.35 s). A 0.1 s
+    inward push at mid-swing is survived past the ceiling by more than both bisections'
+    resolution, so here the ceiling is not an upper bound; kept as a strict expected
+    failure until the capture LP is corrected."""
+    robot = RobotConfig(
+        com_height_m=0.3198237698018241,
+        leg_length_m=0.35415439550892086,
+        foot_length_m=0.1759758778272973,
+        foot_width_m=0.07902755657606898,
+        reach=ReachConfig(
+            forward_m=0.15351563309479294,
+            backward_m=0.09033090594801382,
+            lateral_min_m=0.11706244146936302,
+            lateral_max_m=0.21307617088702402,
+        ),
+        min_swing_s=0.3494419871578422,
+        max_swing_s=0.8559760063291242,
+    )
+    sc = Scenario(name="short-robot", duration_s=10.0, robot=robot)
+    sc.gait.swing_period_s = 0.5
+    sc.gait.speed_mps = 0.09210937985687576
+    sc.gait.step_width_m = 0.14106587382377828
+    sc.validate()
+    trial = PushTrial(90.0, phase=0.5)
+    ceiling = capturability_ceiling(sc, trial, resolution_mps=FINE_RESOLUTION_MPS)
+    limit = max_survivable_push(sc, trial, "mechanical", resolution_mps=FINE_RESOLUTION_MPS)
+    assert limit <= ceiling + FINE_RESOLUTION_MPS, (limit, ceiling)
