@@ -487,7 +487,8 @@ class ControllerConfig:
     disturbance_threshold_mps2: float = bounded(5.0, 0.0, 1000.0)
     push_lookahead_s: float = bounded(0.05, 0.0, 1.0)  # a push is assumed to go on this long [s]
     # while a push is on, plan with the force the newest CP sample implies (the filtered
-    # estimate that detects it lags a held push by several samples); false: the filtered
+    # estimate that detects it lags a held push by several samples); false: plan with the
+    # filtered estimate
     push_from_latest_sample: bool = True
     # a CP jump larger than a push of this F / m could cause in one sample is an impulse:
     # the CP estimate jumps with it (0: every sample filtered) [m/s^2]

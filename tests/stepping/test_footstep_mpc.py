@@ -68,6 +68,17 @@ def walk_until(sc: Scenario, t_s: float):
     return sim
 
 
+def last_request(sc: Scenario, t_s: float):
+    """A simulation advanced to ``t_s`` and the last request its step chooser saw."""
+    sim = build_simulation(sc)
+    chooser = sim.controller.chooser
+    seen = []
+    choose = chooser.choose
+    chooser.choose = lambda req: (seen.append(req), choose(req))[1]
+    run_simulation(sim, until_s=t_s)
+    return sim, seen[-1]
+
+
 def pushed(dv_mps, direction_deg, phase=0.5, step=3, duration_s=5.0):
     sc = Scenario(name="mpc-test", duration_s=duration_s)
     sc.pushes = [
@@ -259,13 +270,8 @@ def test_touchdown_time_search_keeps_the_cheapest_candidate():
 
 
 def test_first_footstep_stays_where_the_swing_foot_can_get_to():
-    sim = build_simulation(pushed(0.6, 0.0))
+    sim, req = last_request(pushed(0.6, 0.0), 2.62)
     chooser = sim.controller.chooser
-    seen = []
-    choose = chooser.choose
-    chooser.choose = lambda req: (seen.append(req), choose(req))[1]
-    run_simulation(sim, until_s=2.62)
-    req = seen[-1]
     r = 0.12
     # A swing foot 15 cm short of the pattern's footstep, moving at 1 m/s: in 0.12 s it
     # reaches only 4-12 cm short of it.
@@ -342,13 +348,8 @@ def test_first_footstep_stays_within_its_legs_reach_of_the_com_at_contact():
     from mpc.geometry.leg_reach import LegReach
     from mpc.stepping.formulation import LEG_POLYGON_SIDES, leg_polygon_radius
 
-    sim = build_simulation(pushed(0.6, 45.0))
+    sim, req = last_request(pushed(0.6, 45.0), 2.62)
     chooser = sim.controller.chooser
-    seen = []
-    choose = chooser.choose
-    chooser.choose = lambda req: (seen.append(req), choose(req))[1]
-    run_simulation(sim, until_s=2.62)
-    req = seen[-1]
     r = 0.05
     # The CoM 0.35 m behind the stance foot, a leg that reaches 0.3 m: the footstep the QP
     # takes without the constraint is out of reach at contact.
