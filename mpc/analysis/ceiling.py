@@ -3,32 +3,34 @@
 From the state at the push's start (the unpushed run's, at the same step and phase),
 a push of ``dv = F dt / m`` (or an impulse ``dv``) is survivable only if some sequence of
 footsteps (alternating legs, each inside the previous foot's reach range), stance times
-(>= the minimum swing time; the first one also >= what is left of it) and CoPs (inside
-each foot) brings the CP, at the last of ``N`` touchdowns, into the last foot's
-infinite-step capturable box: ``half foot + reach / (e^{w t_min} - 1)`` per direction
-(capture-point note section 6, with the quickest steps and the largest step in either
-lateral direction: a relaxation, so every state a controller can still capture lies in it).
-With the stance times fixed that is a linear feasibility problem (a constant CoP per
-stance loses nothing: the CP at the end of a stance depends on the CoP only through a
-weighted average, which lies in the sole). The simulator's fall rule (the CoM within
-``sqrt(l^2 - z0^2)`` of the stance foot) enters at sampled times of each stance as a
-polygon that contains that disc, so the problem stays linear and still over-approximates
-what is possible. Each ``N`` gives an upper bound, and a larger ``N`` a tighter one: ``N``
-grows until the ceiling falls by less than ``CONVERGED_MPS``. The ceiling is found by
-bisection on ``dv``; stance times come from a grid that holds the quickest ones.
+(each a swing of the other leg, between the minimum and maximum swing time; the first
+what is left of the current swing) and CoPs (inside each foot) brings the CP, at the
+last of ``N`` touchdowns, into the last foot's infinite-step capturable box:
+``half foot + reach / (e^{w t_min} - 1)`` per direction (capture-point note section 6,
+with the quickest steps and the largest step in either lateral direction: a relaxation,
+so every state a controller can still capture lies in it). With the stance times fixed
+that is a linear program in the CoPs, the feet and ``dv``, whose optimum is the largest
+``dv`` (one CoP per stance: the CP at the end of a stance depends on the CoP only
+through a weighted average, which lies in the sole). The simulator's fall rule (the CoM
+within ``sqrt(l^2 - z0^2)`` of the stance foot) enters at sampled times of each stance
+as a polygon that contains that disc, so the problem stays linear. The stance times are
+searched (``box_search``): the first four one by one, the rest as one. Each ``N`` gives
+an upper bound, and a larger ``N`` a tighter one: ``N`` grows until the ceiling falls by
+less than ``CONVERGED_MPS``.
 """
 
 from __future__ import annotations
 
 import copy
 import math
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import linprog
 
+from mpc.analysis.box_search import maximise_in_box
 from mpc.analysis.push_limit import DV_RESOLUTION_MPS, PushTrial
-from mpc.config.schema import Scenario
+from mpc.config.schema import RobotConfig, Scenario
 from mpc.control.controller import Phase
 from mpc.lipm.model import omega
 from mpc.pattern.footstep import Footstep, side_sign
@@ -44,13 +46,20 @@ CAPTURE_STEPS_MAX = 40
 CONVERGED_MPS = 0.5 * DV_RESOLUTION_MPS
 # The fall rule's disc is replaced by the polygon of this many tangent half-planes around it.
 LEAN_POLYGON_SIDES = 16
+_LEAN_ANGLES = 2 * np.pi * np.arange(LEAN_POLYGON_SIDES) / LEAN_POLYGON_SIDES
+LEAN_NORMALS = np.column_stack((np.cos(_LEAN_ANGLES), np.sin(_LEAN_ANGLES)))
 # CoM samples per stance for the fall rule (at these fractions of the stance).
 LEAN_SAMPLE_FRACTIONS = (0.5, 1.0)
 # Pieces the push interval is cut into for the CoM's evolution.
 PUSH_PIECES = 20
-# Candidate first-step times (from push start) and later stance times per LP.
+# Stance times: the first (what is left of the current swing) and this many more are
+# searched one by one; the rest share one time. [-]
+FREE_LATER_STANCES = 3
+# Seeds of the stance-time search: first-step times, and later times shared by all. [-]
 FIRST_STEP_CANDIDATES = 8
-LATER_STEP_FRACTIONS = (0.0, 0.5, 1.0)  # between the minimum swing time and nominal
+LATER_SEEDS = 5
+# The stance-time search refines each time to this. [s]
+TIMING_RESOLUTION_S = 0.002
 
 
 @dataclass(frozen=True)
@@ -92,28 +101,25 @@ def state_at_push(scenario: Scenario, trial: PushTrial) -> PushState:
     raise ValueError(f"the scenario never reaches step {trial.step} phase {trial.phase}")
 
 
-def _com_after(w, tau, M, k, Mc, kc, pj, t0, push_s, shift):
-    """CoM after ``tau`` into a stance that starts at ``t0`` (affine in the variables).
+def _com_after(w, tau, M, k, Mc, kc, pj, t0, push_s, S):
+    """CoM after ``tau`` into a stance that starts at ``t0``: ``(Mc, kc)`` of ``Mc x + kc``.
 
-    With the CoP held at ``p``: ``c(t) = p + (c0 - p) e^{-wt} + (xi0 - p) sinh(wt)``; the
-    push is a shifted CoP over its part of the interval, integrated in small pieces.
+    ``M x + k`` and ``Mc x + kc`` are the CP and CoM at the stance's start, ``pj`` picks its
+    CoP and ``S`` the push's CoP shift per unit ``dv`` (the push is a CoP shifted by
+    ``-S dv`` over its part of the interval, integrated in small pieces). With the CoP held
+    at ``p``: ``c(t) = p + (c0 - p) e^{-wt} + (xi0 - p) sinh(wt)``.
     """
     pieces = PUSH_PIECES if t0 < push_s else 1
     dt = tau / pieces
     for i in range(pieces):
         a = t0 + i * dt
         on = 1.0 if a + 0.5 * dt < push_s else 0.0
-        em, sh = math.exp(-w * dt), math.sinh(w * dt)
-        ep = math.exp(w * dt)
-        # Effective CoP p_eff = p - on * shift.
-        Mc = pj + (Mc - pj) * em + (M - pj) * sh
-        kc = (
-            -on * np.array(shift)
-            + (kc + on * np.array(shift)) * em
-            + (k + on * np.array(shift)) * sh
-        )
-        M = ep * M + (1.0 - ep) * pj
-        k = ep * k - on * (1.0 - ep) * np.array(shift)
+        em, sh, ep = math.exp(-w * dt), math.sinh(w * dt), math.exp(w * dt)
+        p_eff = pj - on * S
+        Mc = p_eff + (Mc - p_eff) * em + (M - p_eff) * sh
+        kc = kc * em + k * sh
+        M = ep * M + (1.0 - ep) * p_eff
+        k = ep * k
     return Mc, kc
 
 
@@ -134,58 +140,114 @@ def capturable(
     duration_s: float,
     n_steps: int = CAPTURE_STEPS_FIRST,
 ) -> bool:
-    """Whether some plan of ``n_steps`` footsteps, timings and CoPs takes the pushed state
-    into the last foot's infinite-step capturable box (LP per timing). ``duration_s`` 0:
-    an impulse, the CP jumps by ``dv / w`` at the start."""
+    """Whether some plan of ``n_steps`` footsteps, stance times and CoPs takes the state,
+    pushed by ``dv_mps``, into the last foot's infinite-step capturable box."""
+    return dv_mps <= max_capturable_dv(scenario, state, direction_deg, duration_s, n_steps)
+
+
+def max_capturable_dv(
+    scenario: Scenario,
+    state: PushState,
+    direction_deg: float,
+    duration_s: float,
+    n_steps: int = CAPTURE_STEPS_FIRST,
+    dv_max_mps: float = CEILING_DV_MAX_MPS,
+) -> float:
+    """Largest push [m/s] (``dv``; ``duration_s`` 0: an impulse, the CP jumps by ``dv / w``)
+    after which some plan of ``n_steps`` footsteps, stance times and CoPs reaches the last
+    foot's infinite-step box: an LP per set of stance times (``dv`` one of its variables),
+    maximised over the stance times (``stance_time_box``, by ``maximise_in_box``); 0 if
+    even no push can be captured."""
     robot = scenario.robot
-    w = omega(robot.com_height_m)
-    n = n_steps
-    ang = math.radians(direction_deg) + state.heading_rad
-    if duration_s <= 0.0:
-        jump = dv_mps / w
-        cp = (state.cp_world[0] + jump * math.cos(ang), state.cp_world[1] + jump * math.sin(ang))
-        state = replace(state, cp_world=cp)
-        shift = (0.0, 0.0)
-    else:
-        force_over_m = dv_mps / duration_s  # F / m [m/s^2]
-        shift = (force_over_m / (w * w) * math.cos(ang), force_over_m / (w * w) * math.sin(ang))
+    lower, upper = stance_time_box(scenario, state, n_steps)
+    seeds = stance_time_seeds(scenario, lower, upper)
+
+    def best_dv(free: tuple[float, ...]) -> float:
+        stance_s = expand_stance_times(free, n_steps)
+        return capture_plan(robot, state, direction_deg, duration_s, stance_s, dv_max_mps).dv_mps
+
+    return maximise_in_box(best_dv, lower, upper, seeds, TIMING_RESOLUTION_S).value
+
+
+def stance_time_box(
+    scenario: Scenario, state: PushState, n_steps: int
+) -> tuple[list[float], list[float]]:
+    """Bounds of the free stance times [s]: the first (what is left of the current swing),
+    ``FREE_LATER_STANCES`` more, and one shared by the rest (if ``n_steps`` leaves any).
+    Every stance lasts a swing of the other leg: between the minimum and maximum swing."""
+    robot = scenario.robot
     first_lo = max(robot.min_swing_s - state.swing_elapsed_s, 0.0)
     first_hi = max(robot.max_swing_s - state.swing_elapsed_s, first_lo)
-    firsts = np.linspace(first_lo, first_hi, FIRST_STEP_CANDIDATES)
-    nominal = scenario.gait.swing_period_s
-    laters = [robot.min_swing_s + f * (nominal - robot.min_swing_s) for f in LATER_STEP_FRACTIONS]
-    return any(
-        _feasible(robot, state, w, shift, duration_s, [t0] + [tl] * (n - 1))
-        for t0 in firsts
+    n_free = min(n_steps, 1 + FREE_LATER_STANCES + 1)
+    lower = [first_lo] + [robot.min_swing_s] * (n_free - 1)
+    upper = [first_hi] + [robot.max_swing_s] * (n_free - 1)
+    return lower, upper
+
+
+def expand_stance_times(free: tuple[float, ...], n_steps: int) -> list[float]:
+    """All ``n_steps`` stance times [s] from the free ones (the last free one is shared by
+    every stance after the explicitly free ones)."""
+    return list(free) + [free[-1]] * (n_steps - len(free))
+
+
+def stance_time_seeds(scenario: Scenario, lower, upper) -> list[list[float]]:
+    """Seeds of the search: each first-step time with every later stance alike, quickest
+    to slowest (the nominal swing among them)."""
+    robot = scenario.robot
+    spread = np.linspace(robot.min_swing_s, robot.max_swing_s, LATER_SEEDS)
+    laters = sorted({*spread, scenario.gait.swing_period_s})
+    return [
+        [t0] + [tl] * (len(lower) - 1)
+        for t0 in np.linspace(lower[0], upper[0], FIRST_STEP_CANDIDATES)
         for tl in laters
-    )
+    ]
 
 
-def _feasible(
-    robot, state: PushState, w: float, shift, push_s: float, stance_s: list[float]
-) -> bool:
-    """LP: variables p_0..p_{n-1} (CoPs), f_1..f_n (feet); 2 each per axis, world frame."""
+@dataclass(frozen=True)
+class CapturePlan:
+    """The LP's answer for fixed stance times: the largest push and a plan that captures it
+    (``cops_world[j]`` is stance ``j``'s CoP, ``feet_world[j]`` the foot that lands at its
+    end); no plan (empty arrays, ``dv_mps`` 0) when even no push can be captured."""
+
+    dv_mps: float
+    cops_world: np.ndarray  # (n, 2) [m]
+    feet_world: np.ndarray  # (n, 2) [m]
+
+
+def capture_plan(
+    robot: RobotConfig,
+    state: PushState,
+    direction_deg: float,
+    push_s: float,
+    stance_s: list[float],
+    dv_max_mps: float = CEILING_DV_MAX_MPS,
+) -> CapturePlan:
+    """LP for fixed stance times [s]: the largest ``dv`` [m/s] (a push of ``push_s``, or an
+    impulse for 0) after which the plan reaches the last foot's infinite-step box.
+    Variables: CoPs p_0..p_{n-1}, feet f_1..f_n (2 each per axis, world frame), then dv."""
+    w = omega(robot.com_height_m)
     n = len(stance_s)
     reach = robot.reach
     hl, hw = 0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m
     c, s = math.cos(state.heading_rad), math.sin(state.heading_rad)
     rot_t = np.array([[c, s], [-s, c]])  # world -> walking frame (heading fixed)
-    n_var = 2 * n + 2 * n
+    n_var = 2 * n + 2 * n + 1
+    DV = n_var - 1
     P = lambda j: slice(2 * j, 2 * j + 2)  # noqa: E731  CoP of stance j (0: current foot)
     F = lambda j: slice(2 * n + 2 * (j - 1), 2 * n + 2 * j)  # noqa: E731  foot j = 1..n
-    # CP at the end of stance j as  xi_j = M_j x + k_j.
+    ang = math.radians(direction_deg) + state.heading_rad
+    unit = np.array([math.cos(ang), math.sin(ang)])
+    # CP at the end of stance j as  xi_j = M_j x + k_j; the CoM at its start likewise.
     M = np.zeros((2, n_var))
     k = np.array(state.cp_world, dtype=float)
-    Mc = np.zeros((2, n_var))  # CoM at the start of the stance, likewise
+    S = np.zeros((2, n_var))  # the push's CoP shift F / (m w^2) per unit dv
+    if push_s <= 0.0:
+        M[:, DV] = unit / w  # an impulse: the CP jumps by dv / w
+    else:
+        S[:, DV] = unit / (push_s * w * w)
+    Mc = np.zeros((2, n_var))
     kc = np.array(state.com_world, dtype=float)
     lean = math.sqrt(robot.leg_length_m**2 - robot.com_height_m**2)
-    lean_normals = [
-        (
-            math.cos(2 * math.pi * i / LEAN_POLYGON_SIDES),
-            math.sin(2 * math.pi * i / LEAN_POLYGON_SIDES),
-        )
-        for i in range(LEAN_POLYGON_SIDES)
-    ]
     t = 0.0
     rows, rhs = [], []
 
@@ -212,18 +274,14 @@ def _feasible(
         foot_var, foot_const = (zero, stance_pos) if j == 0 else (pick(F(j)), np.zeros(2))
         # The CoM stays within the leg's reach of the stance foot (sampled in the stance).
         for frac in LEAN_SAMPLE_FRACTIONS:
-            tau = frac * stance_s[j]
-            Mct, kct = _com_after(w, tau, M, k, Mc, kc, pj, t, push_s, shift)
-            for nx, ny in lean_normals:
-                row = nx * (Mct[0] - foot_var[0]) + ny * (Mct[1] - foot_var[1])
-                rows.append(row)
-                rhs.append(lean - nx * (kct[0] - foot_const[0]) - ny * (kct[1] - foot_const[1]))
-        Mc, kc = _com_after(w, stance_s[j], M, k, Mc, kc, pj, t, push_s, shift)
+            Mct, kct = _com_after(w, frac * stance_s[j], M, k, Mc, kc, pj, t, push_s, S)
+            rows.extend(LEAN_NORMALS @ (Mct - foot_var))
+            rhs.extend(lean - LEAN_NORMALS @ (kct - foot_const))
+        Mc, kc = _com_after(w, stance_s[j], M, k, Mc, kc, pj, t, push_s, S)
         e = math.exp(w * stance_s[j])
-        g = _push_gain(w, t, t + stance_s[j], push_s)
         # xi_end = e xi_start + (1 - e) p_j + g * shift
-        M = e * M + (1.0 - e) * pj
-        k = e * k + g * np.array(shift)
+        M = e * M + (1.0 - e) * pj + _push_gain(w, t, t + stance_s[j], push_s) * S
+        k = e * k
         # p_j inside foot j (foot 0 is the fixed stance foot).
         if j == 0:
             box(pick(P(0)), zero, stance_pos, (-hl, -hw), (hl, hw))
@@ -241,14 +299,20 @@ def _feasible(
     # Captured: the CP at the last touchdown lies in the last foot's infinite-step box.
     lo, hi = infinite_step_box(robot, w, side)  # side: the last foot's, after the loop
     box(M, pick(F(n)), -k, lo, hi)
+    objective = np.zeros(n_var)
+    objective[DV] = -1.0
     res = linprog(
-        np.zeros(n_var),
+        objective,
         A_ub=np.array(rows),
         b_ub=np.array(rhs),
-        bounds=[(None, None)] * n_var,
+        bounds=[(None, None)] * DV + [(0.0, dv_max_mps)],
         method="highs",
     )
-    return res.status == 0
+    if res.status != 0:
+        return CapturePlan(0.0, np.empty((0, 2)), np.empty((0, 2)))
+    return CapturePlan(
+        float(res.x[DV]), res.x[: 2 * n].reshape(n, 2), res.x[2 * n : 4 * n].reshape(n, 2)
+    )
 
 
 def infinite_step_box(
@@ -278,10 +342,7 @@ def infinite_step_box(
 
 
 def capturability_ceiling(
-    scenario: Scenario,
-    trial: PushTrial,
-    dv_max_mps: float = CEILING_DV_MAX_MPS,
-    resolution_mps: float = DV_RESOLUTION_MPS,
+    scenario: Scenario, trial: PushTrial, dv_max_mps: float = CEILING_DV_MAX_MPS
 ) -> float:
     """Largest capturable ``dv`` [m/s] for the trial's push: the ceiling with ``N`` capture
     steps, ``N`` grown until it falls by less than ``CONVERGED_MPS`` (each ``N`` bounds
@@ -292,36 +353,11 @@ def capturability_ceiling(
     state = state_at_push(scenario, trial)
     best = math.inf
     for n in range(CAPTURE_STEPS_FIRST, CAPTURE_STEPS_MAX + 1, CAPTURE_STEPS_STEP):
-        ceiling = _ceiling_with(scenario, state, trial, n, min(dv_max_mps, best), resolution_mps)
+        ceiling = max_capturable_dv(
+            scenario, state, trial.direction_deg, trial.push_s, n, min(dv_max_mps, best)
+        )
         converged = best - ceiling < CONVERGED_MPS
         best = min(best, ceiling)
         if converged:
             break
     return best
-
-
-def _ceiling_with(
-    scenario: Scenario,
-    state: PushState,
-    trial: PushTrial,
-    n_steps: int,
-    dv_max_mps: float,
-    resolution_mps: float,
-) -> float:
-    """The ceiling with ``n_steps`` capture steps (bisection on ``dv``) [m/s]."""
-
-    def ok(dv: float) -> bool:
-        return capturable(scenario, state, trial.direction_deg, dv, trial.push_s, n_steps)
-
-    lo, hi = 0.0, dv_max_mps
-    if ok(hi):
-        return hi
-    if not ok(0.0):
-        return 0.0
-    while hi - lo > resolution_mps:
-        mid = 0.5 * (lo + hi)
-        if ok(mid):
-            lo = mid
-        else:
-            hi = mid
-    return lo

@@ -3,11 +3,20 @@ controller's measured push limit above it on random robots (hypothesis)."""
 
 import math
 
+import numpy as np
 import pytest
 from hypothesis import HealthCheck, assume, given, settings
 from hypothesis import strategies as st
+from scipy.integrate import solve_ivp
 
-from mpc.analysis.ceiling import capturability_ceiling, infinite_step_box, state_at_push
+from mpc.analysis.ceiling import (
+    LEAN_NORMALS,
+    LEAN_SAMPLE_FRACTIONS,
+    capturability_ceiling,
+    capture_plan,
+    infinite_step_box,
+    state_at_push,
+)
 from mpc.analysis.push_limit import DV_RESOLUTION_MPS, PushTrial, max_survivable_push
 from mpc.config.schema import ReachConfig, RobotConfig, Scenario
 from mpc.errors import ConfigError
@@ -42,6 +51,77 @@ def test_point_foot_ceiling_is_the_closed_form_infinite_step_bound():
     l_fwd = robot.reach.forward_m
     closed_form = w * (l_fwd * e / ((e - 1.0) * e1) - x0)
     assert capturability_ceiling(sc, trial) == pytest.approx(closed_form, abs=BOUND_TOL_MPS)
+
+
+# Integration and LP tolerances on positions. [m]
+PLAN_TOL_M = 1e-6
+
+
+@pytest.mark.parametrize(
+    ("direction_deg", "push_s", "stance_s"),
+    [
+        (90.0, 0.1, [0.2, 0.8, 0.35, 0.5]),
+        (0.0, 0.1, [0.15, 0.3, 0.3, 0.3, 0.3, 0.3]),
+        (225.0, 0.0, [0.4, 0.3, 0.6, 0.3, 0.45]),
+    ],
+)
+def test_capture_plan_holds_when_integrated(direction_deg, push_s, stance_s):
+    """The LP's plan for fixed stance times, integrated (solve_ivp, the push as a force):
+    the CoM stays inside the fall rule's polygon at the sampled times, the CoPs in the
+    soles, each foot in the previous one's reach, and the CP at the last touchdown in the
+    infinite-step box, so the LP's affine model of the pendulum is the pendulum's."""
+    sc = Scenario(name="plan", duration_s=10.0)
+    sc.validate()
+    robot, w = sc.robot, omega(sc.robot.com_height_m)
+    state = state_at_push(sc, PushTrial(direction_deg))
+    plan = capture_plan(robot, state, direction_deg, push_s, stance_s)
+    assert plan.dv_mps > 0.1
+    ang = math.radians(direction_deg) + state.heading_rad
+    unit = np.array([math.cos(ang), math.sin(ang)])
+    com = np.array(state.com_world)
+    vel = w * (np.array(state.cp_world) - com)
+    if push_s == 0.0:
+        vel = vel + plan.dv_mps * unit
+    accel_push = (plan.dv_mps / push_s if push_s > 0.0 else 0.0) * unit
+
+    def rhs(t, y, cop):
+        on = 1.0 if t < push_s else 0.0
+        return np.concatenate((y[2:], w * w * (y[:2] - cop) + on * accel_push))
+
+    lean = math.sqrt(robot.leg_length_m**2 - robot.com_height_m**2)
+    hl, hw = 0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m
+    reach, side = robot.reach, state.stance.side
+    foot, t, y = np.array(state.stance.pos_world), 0.0, np.concatenate((com, vel))
+    for j, dur in enumerate(stance_s):
+        cop = plan.cops_world[j]
+        cop_foot = to_frame(cop, foot, state.heading_rad)
+        assert abs(cop_foot[0]) <= hl + PLAN_TOL_M and abs(cop_foot[1]) <= hw + PLAN_TOL_M
+        times = [t + f * dur for f in LEAN_SAMPLE_FRACTIONS]
+        sol = solve_ivp(
+            rhs,
+            (t, t + dur),
+            y,
+            args=(cop,),
+            t_eval=times,
+            rtol=1e-11,
+            atol=1e-12,
+            max_step=0.01,
+        )
+        for c in sol.y[:2].T:
+            assert np.max(LEAN_NORMALS @ (c - foot)) <= lean + PLAN_TOL_M
+        t, y = t + dur, sol.y[:, -1]
+        nxt = plan.feet_world[j]
+        off = to_frame(nxt, foot, state.heading_rad)
+        inward = 1.0 if side == "right" else -1.0  # the next foot is on the other side
+        assert -reach.backward_m - PLAN_TOL_M <= off[0] <= reach.forward_m + PLAN_TOL_M
+        assert (
+            reach.lateral_min_m - PLAN_TOL_M <= inward * off[1] <= reach.lateral_max_m + PLAN_TOL_M
+        )
+        foot, side = nxt, ("left" if side == "right" else "right")
+    cp_off = to_frame(y[:2] + y[2:] / w, foot, state.heading_rad)
+    (x_lo, y_lo), (x_hi, y_hi) = infinite_step_box(robot, w, side)
+    assert x_lo - PLAN_TOL_M <= cp_off[0] <= x_hi + PLAN_TOL_M
+    assert y_lo - PLAN_TOL_M <= cp_off[1] <= y_hi + PLAN_TOL_M
 
 
 def test_infinite_step_box_is_the_fixed_point_of_one_quickest_step():
@@ -117,21 +197,18 @@ def test_no_controller_beats_the_ceiling_on_random_robots(robot, direction_deg, 
         assert limit <= ceiling + BOUND_TOL_MPS, (timing, limit, ceiling)
 
 
-# Fine bisections for the counterexample below. [m/s]
+# The fine bisection for the controller below. [m/s]
 FINE_RESOLUTION_MPS = 0.002
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(
-    strict=True,
-    reason="found 2026-12-17: the controller survives 0.914 m/s, the ceiling says 0.908",
-)
 def test_ceiling_bounds_a_short_robot_pushed_inward():
     """A robot from the ranges above (seeded numpy draw, not hypothesis): short legs
-    (0.35 m, CoM 0.32 m: 0.14 m of lean), wide soles, slow quickest step (0.35 s). A 0.1 s
-    inward push at mid-swing is survived past the ceiling by more than both bisections'
-    resolution, so here the ceiling is not an upper bound; kept as a strict expected
-    failure until the capture LP is corrected."""
+    (0.35 m, CoM 0.32 m: 0.14 m of lean), wide soles, slow quickest step (0.35 s). The
+    controller survives a 0.1 s inward push at mid-swing of 0.914 m/s by a quickest step
+    out, then a 0.8 s stance on it while the CP swings back: more than the ceiling's
+    former 0.908 m/s, whose grid held later stances no longer than nominal (0.5 s). The
+    searched stance times find such plans (0.934 m/s)."""
     robot = RobotConfig(
         com_height_m=0.3198237698018241,
         leg_length_m=0.35415439550892086,
@@ -152,6 +229,6 @@ def test_ceiling_bounds_a_short_robot_pushed_inward():
     sc.gait.step_width_m = 0.14106587382377828
     sc.validate()
     trial = PushTrial(90.0, phase=0.5)
-    ceiling = capturability_ceiling(sc, trial, resolution_mps=FINE_RESOLUTION_MPS)
+    ceiling = capturability_ceiling(sc, trial)
     limit = max_survivable_push(sc, trial, "mechanical", resolution_mps=FINE_RESOLUTION_MPS)
     assert limit <= ceiling + FINE_RESOLUTION_MPS, (limit, ceiling)
