@@ -490,6 +490,9 @@ class ControllerConfig:
     # estimate that detects it lags a held push by several samples); false: plan with the
     # filtered estimate
     push_from_latest_sample: bool = True
+    # while walking, move the stance CoP (inside the sole) when the CoM would otherwise
+    # leave the stance leg's reach before the swing foot lands (robot.leg_length_m)
+    stance_lean_guard: bool = True
     # a CP jump larger than a push of this F / m could cause in one sample is an impulse:
     # the CP estimate jumps with it (0: every sample filtered) [m/s^2]
     impulse_accel_mps2: float = bounded(60.0, 0.0, 1e4)

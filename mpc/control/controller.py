@@ -22,8 +22,9 @@ from mpc.control.cop import (
     sideways_correction_cop,
 )
 from mpc.control.crossing import crossing_of_target, swing_arrives
-from mpc.control.leg_reach import max_lean_m, within_leg_reach
+from mpc.control.leg_reach import STANCE_LEAN_MARGIN_M, max_lean_m, within_leg_reach
 from mpc.control.push_detector import PushDetector
+from mpc.control.stance_lean import lean_keeping_cop
 from mpc.control.state_guard import StateGuard
 from mpc.control.timing import Rule, TimingRule, make_timing
 from mpc.geometry.frames import NAN2, Vec2, rotate, to_frame
@@ -122,7 +123,9 @@ class WalkingController:
         self._com_vel_world: Vec2 = NAN2
         self._guard = StateGuard(self._w)
         self._max_lean_m = max_lean_m(scenario.robot)
+        self._max_stance_lean_m = max_lean_m(scenario.robot, STANCE_LEAN_MARGIN_M)
         self._half_tick = 0.5 / scenario.controller.rate_hz
+        self._period_s = 1.0 / scenario.controller.rate_hz  # control period [s]
 
         self._feet: dict[FootSide, Footstep] = {"left": left, "right": right}
         # Midway between the feet's target CoPs [m, world], kept as the feet change (the
@@ -153,6 +156,7 @@ class WalkingController:
         self.disturbed_tick: DisturbedTick | None = None
         self._b_all: tuple[Vec2, ...] = ()
         self._fired_target: Footstep | None = None
+        self._touchdown_due_s = math.nan  # when the fired touchdown lands [s]
 
     # -- public ---------------------------------------------------------------------
     @property
@@ -460,6 +464,7 @@ class WalkingController:
                 )
                 target = within_leg_reach(target, self._stance, self._robot.reach, leg, delay)
                 self._fired_target = target
+                self._touchdown_due_s = t + delay
                 self._intent = TouchdownIntent(
                     planned_world=planned.pos_world,
                     target_world=target.pos_world,
@@ -476,6 +481,9 @@ class WalkingController:
                 self._stance.heading_rad,
                 sideways_correction_cop(cp, self._p0, self._theta0, w, self._ctrl.cop_gain_1ps),
             )
+        if self._ctrl.stance_lean_guard and not self._push.pushed:
+            # (under a push the forecast would need the push's unknown remainder)
+            cop_cmd = self._keep_stance_lean(cop_cmd, elapsed, t)
         ctrl = self._ctrl
         shift = (
             posture_shift(
@@ -497,6 +505,29 @@ class WalkingController:
         )
 
     # -- helpers ----------------------------------------------------------------------
+    def _keep_stance_lean(self, cop_cmd: Vec2, elapsed_s: float, t_s: float) -> Vec2:
+        """``cop_cmd`` moved (in the sole) so the CoM is still within the stance leg's
+        reach when the swing foot can land: at the commanded touchdown once fired, else
+        the earliest the swing limits allow (later contacts are the chooser's to plan)
+        [m, world]."""
+        timing = self._timing
+        if self._fired_target is not None:
+            until = max(self._touchdown_due_s - t_s, timing.earliest_remaining(elapsed_s))
+        else:
+            until = timing.earliest_remaining(elapsed_s)
+        stance = self._stance
+        return lean_keeping_cop(
+            self._com_world,
+            self._com_vel_world,
+            cop_cmd,
+            stance.pos_world,
+            self._w,
+            until,
+            self._max_stance_lean_m,
+            lambda p: clip_to_foot(self._robot, stance.pos_world, stance.heading_rad, p),
+            self._period_s,
+        )
+
     def _measured_swing(self, meas: Measurement) -> SwingReach | None:
         """The swing foot's reach before contact, where the backend measures its motion."""
         if self.status.phase is not Phase.WALKING:

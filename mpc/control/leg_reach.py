@@ -12,11 +12,15 @@ from mpc.pattern.footstep import Footstep
 
 # A footstep is kept this much inside the leg's reach of the CoM at contact. [m]
 LEG_REACH_MARGIN_M = 0.01
+# The stance CoP is moved only when the CoM would come this close to the stance leg's
+# reach by the earliest touchdown: a fall then is certain unless the CoP moves, so the
+# margin covers only the CoM's prediction error over a tick. [m]
+STANCE_LEAN_MARGIN_M = 0.002
 
 
-def max_lean_m(robot: RobotConfig) -> float:
-    """How far from the stance foot the CoM may be, less the margin [m]."""
-    return math.sqrt(robot.leg_length_m**2 - robot.com_height_m**2) - LEG_REACH_MARGIN_M
+def max_lean_m(robot: RobotConfig, margin_m: float = LEG_REACH_MARGIN_M) -> float:
+    """How far from the stance foot the CoM may be, less ``margin_m`` [m]."""
+    return math.sqrt(robot.leg_length_m**2 - robot.com_height_m**2) - margin_m
 
 
 def within_leg_reach(
