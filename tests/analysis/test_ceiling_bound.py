@@ -25,6 +25,8 @@ from mpc.lipm.model import omega
 
 # The bisections' resolutions, both ways. [m/s]
 BOUND_TOL_MPS = 2 * DV_RESOLUTION_MPS
+# HiGHS's optimum against the closed form. [m/s]
+CLOSED_FORM_TOL_MPS = 1e-6
 
 
 def point_foot_scenario(leg_length_m: float = 3.0) -> Scenario:
@@ -50,7 +52,8 @@ def test_point_foot_ceiling_is_the_closed_form_infinite_step_bound():
     e1 = math.exp(w * max(robot.min_swing_s - state.swing_elapsed_s, 0.0))
     l_fwd = robot.reach.forward_m
     closed_form = w * (l_fwd * e / ((e - 1.0) * e1) - x0)
-    assert capturability_ceiling(sc, trial) == pytest.approx(closed_form, abs=BOUND_TOL_MPS)
+    # The LP's optimum is exact (no bisection) and the quickest times are seeds.
+    assert capturability_ceiling(sc, trial) == pytest.approx(closed_form, abs=CLOSED_FORM_TOL_MPS)
 
 
 # Integration and LP tolerances on positions. [m]

@@ -2,13 +2,13 @@
 item 5; marked slow: `pytest -m slow`): the default walk, 8 directions, pushes at 25 and
 50% of the swing, both bisections to 0.002 m/s.
 
-A kick (an impulse) is known whole from the first sample after it: there the controller
-reaches 0.989-0.997 of the ceiling (measured 2026-12-17). A 0.1 s push is not: the ceiling
-knows it will go on for 0.1 s and steps 1 ms after it starts, while a controller learns
-only what it has seen so far (0.986-0.991 at 25%, 0.976-0.983 at 50%; the same controller
-told the push's force and duration when it starts reached 0.985-0.996, a throwaway
-experiment described in the issue-15 note). The 0.99 goal for held pushes is kept as a
-strict expected failure, so that a fix shows."""
+Measured 2026-12-17 against the ceiling with searched stance times: kicks (impulses)
+0.994-0.996 at 25% and 0.988-0.991 at 50%; 0.1 s pushes 0.985-0.991 at 25% and
+0.975-0.983 at 50%. Not knowing how long a push goes on is not most of that gap: the
+same controller told each push's force and what is left of it at every tick reached
+0.978-0.983 at mid-swing (forward, inward, outward; a throwaway experiment described in
+the issue-15 note). The 0.99 goal for held pushes is kept as a strict expected failure,
+so that a fix shows."""
 
 import pytest
 
@@ -29,7 +29,7 @@ IMPULSE_RATIO_MIN = 0.985
 HELD_RATIO_GOAL = 0.99
 HELD_GOAL_UNMET = pytest.mark.xfail(
     strict=True,
-    reason="held pushes: the ceiling knows the push's duration, the controller does not",
+    reason="held pushes reach 0.975-0.991 of the ceiling (2026-12-17)",
 )
 
 
@@ -39,7 +39,7 @@ def ratios(impulse: bool, phase: float) -> list[tuple[float, float, float]]:
     for d in DIRECTIONS_DEG:
         trial = PushTrial(direction_deg=d, phase=phase, impulse=impulse)
         limit = max_survivable_push(base, trial, "mechanical", resolution_mps=RESOLUTION_MPS)
-        ceiling = capturability_ceiling(base, trial, resolution_mps=RESOLUTION_MPS)
+        ceiling = capturability_ceiling(base, trial)
         rows.append((d, limit, ceiling))
     return rows
 
