@@ -61,7 +61,13 @@ def lean_keeping_cop(
     that keeps the CoM within ``max_lean_m`` [m] of ``foot`` at ``until_s`` [s] from now,
     moved toward the best CoP just far enough to keep it inside (all the way if none
     does) [m, world]. ``clip_to_sole`` maps a point to the nearest point of the sole."""
-    if until_s <= 0.0 or not math.isfinite(com[0] + com[1] + com_vel[0] + com_vel[1]):
+    if until_s <= 0.0:
+        return cop
+    ax, ay, beta = _lean_terms(com, com_vel, foot, w, until_s)
+    dx, dy = ax + beta * cop[0], ay + beta * cop[1]  # lean with ``cop`` held
+    # Also the common case, and cheap: if holding ``cop`` keeps the CoM inside, so does
+    # the best CoP after a period on it. (NaN compares false: returned as it came.)
+    if not dx * dx + dy * dy > max_lean_m * max_lean_m or beta == 0.0:
         return cop
     if until_s > period_s:
         (cx, vx), (cy, vy) = (
@@ -70,10 +76,6 @@ def lean_keeping_cop(
         com_1, vel_1 = (cx, cy), (vx, vy)
         if best_lean_m(com_1, vel_1, foot, w, until_s - period_s, clip_to_sole)[0] <= max_lean_m:
             return cop
-    ax, ay, beta = _lean_terms(com, com_vel, foot, w, until_s)
-    dx, dy = ax + beta * cop[0], ay + beta * cop[1]  # lean with ``cop`` held
-    if dx * dx + dy * dy <= max_lean_m * max_lean_m or beta == 0.0:
-        return cop
     best = clip_to_sole((-ax / beta, -ay / beta))
     ex, ey = beta * (best[0] - cop[0]), beta * (best[1] - cop[1])
     # |d + s e| = max_lean on the way from ``cop`` (s = 0) to ``best`` (s = 1): the
