@@ -26,6 +26,11 @@ gait:
 controller:
   timing: mechanical
   rate_hz: 333.0
+  # Off for G1 (measured 2026-12-17): the guard keeps the CoM within the LIPM's leg reach,
+  # the LIPM simulator's fall rule, not MuJoCo's; on G1 it lost the outward push at 25%
+  # of the swing (0.31 -> 0.24 m/s, one failure at 0.25 while 0.30 survives) and moved six
+  # other cells of the sweep by 0.03 m/s or less.
+  stance_lean_guard: false
 simulator:
   backend: mujoco
   model: g1
