@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from mpc.config.schema import Scenario
+from mpc.config.schema import ReachConfig, RobotConfig, Scenario
 from mpc.pattern.footstep import Footstep
 from mpc.run.runner import RunResult, build_simulation, run_scenario
 
@@ -62,3 +62,29 @@ def rk4_lipm(com, vel, cop, w, t, force=(0.0, 0.0), mass=1.0, steps=20000):
         k4 = f(s + h * k3)
         s = s + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
     return s[:2], s[2:]
+
+
+def short_robot_scenario() -> Scenario:
+    """A random robot from the ceiling's test ranges (seeded numpy draw): short legs
+    (0.35 m, CoM 0.32 m: 0.14 m of lean), wide soles, slow quickest step (0.35 s), walking
+    at 0.09 m/s with 0.5 s swings."""
+    robot = RobotConfig(
+        com_height_m=0.3198237698018241,
+        leg_length_m=0.35415439550892086,
+        foot_length_m=0.1759758778272973,
+        foot_width_m=0.07902755657606898,
+        reach=ReachConfig(
+            forward_m=0.15351563309479294,
+            backward_m=0.09033090594801382,
+            lateral_min_m=0.11706244146936302,
+            lateral_max_m=0.21307617088702402,
+        ),
+        min_swing_s=0.3494419871578422,
+        max_swing_s=0.8559760063291242,
+    )
+    sc = Scenario(name="short-robot", duration_s=10.0, robot=robot)
+    sc.gait.swing_period_s = 0.5
+    sc.gait.speed_mps = 0.09210937985687576
+    sc.gait.step_width_m = 0.14106587382377828
+    sc.validate()
+    return sc

@@ -22,6 +22,7 @@ from mpc.config.schema import ReachConfig, RobotConfig, Scenario
 from mpc.errors import ConfigError
 from mpc.geometry.frames import to_frame
 from mpc.lipm.model import omega
+from tests.helpers import short_robot_scenario
 
 # The bisections' resolutions, both ways. [m/s]
 BOUND_TOL_MPS = 2 * DV_RESOLUTION_MPS
@@ -206,31 +207,13 @@ FINE_RESOLUTION_MPS = 0.002
 
 @pytest.mark.slow
 def test_ceiling_bounds_a_short_robot_pushed_inward():
-    """A robot from the ranges above (seeded numpy draw, not hypothesis): short legs
-    (0.35 m, CoM 0.32 m: 0.14 m of lean), wide soles, slow quickest step (0.35 s). The
+    """A robot from the ranges above (``short_robot_scenario``: a seeded numpy draw, not
+    hypothesis; 0.14 m of lean, a 0.35 s quickest step). The
     controller survives a 0.1 s inward push at mid-swing of 0.914 m/s by a quickest step
     out, then a 0.8 s stance on it while the CP swings back: more than the ceiling's
     former 0.908 m/s, whose grid held later stances no longer than nominal (0.5 s). The
     searched stance times find such plans (0.934 m/s)."""
-    robot = RobotConfig(
-        com_height_m=0.3198237698018241,
-        leg_length_m=0.35415439550892086,
-        foot_length_m=0.1759758778272973,
-        foot_width_m=0.07902755657606898,
-        reach=ReachConfig(
-            forward_m=0.15351563309479294,
-            backward_m=0.09033090594801382,
-            lateral_min_m=0.11706244146936302,
-            lateral_max_m=0.21307617088702402,
-        ),
-        min_swing_s=0.3494419871578422,
-        max_swing_s=0.8559760063291242,
-    )
-    sc = Scenario(name="short-robot", duration_s=10.0, robot=robot)
-    sc.gait.swing_period_s = 0.5
-    sc.gait.speed_mps = 0.09210937985687576
-    sc.gait.step_width_m = 0.14106587382377828
-    sc.validate()
+    sc = short_robot_scenario()
     trial = PushTrial(90.0, phase=0.5)
     ceiling = capturability_ceiling(sc, trial)
     limit = max_survivable_push(sc, trial, "mechanical", resolution_mps=FINE_RESOLUTION_MPS)

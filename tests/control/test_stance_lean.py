@@ -3,20 +3,18 @@ search of the sole, its last-moment rule, and a short robot it keeps from fallin
 
 from __future__ import annotations
 
-import copy
 import math
 
 import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from scipy.integrate import solve_ivp
 
 from mpc.analysis.push_limit import PushTrial, trial_scenario
-from mpc.config.schema import ReachConfig, RobotConfig, Scenario
 from mpc.control.stance_lean import best_lean_m, lean_keeping_cop
 from mpc.lipm.model import omega
 from mpc.run.runner import run_scenario
+from tests.helpers import rk4_lipm, short_robot_scenario
 
 W = omega(0.8)
 FOOT = (0.0, 0.0)
@@ -24,6 +22,8 @@ HALF_LENGTH_M, HALF_WIDTH_M = 0.11, 0.05
 PERIOD_S = 1.0 / 333.0
 # Points per side of the sole for the brute-force search. [-]
 SOLE_GRID = 41
+# RK4 steps of the reference integration (times up to 0.4 s). [-]
+RK4_STEPS = 500
 
 
 def clip_to_sole(p):
@@ -34,13 +34,10 @@ def clip_to_sole(p):
 
 
 def com_state_after(com, vel, cop, t):
-    """The LIPM CoM and its velocity after ``t`` with the CoP held, integrated numerically."""
-
-    def f(_t, y):
-        return [y[2], y[3], W * W * (y[0] - cop[0]), W * W * (y[1] - cop[1])]
-
-    y = solve_ivp(f, (0.0, t), [*com, *vel], rtol=1e-11, atol=1e-12).y[:, -1]
-    return (y[0], y[1]), (y[2], y[3])
+    """The LIPM CoM and its velocity after ``t`` with the CoP held, integrated numerically
+    (RK4; 500 steps of at most 0.8 ms)."""
+    c, v = rk4_lipm(com, vel, cop, W, t, steps=RK4_STEPS)
+    return (c[0], c[1]), (v[0], v[1])
 
 
 def com_after(com, vel, cop, t):
@@ -106,28 +103,6 @@ def test_the_guard_moves_the_cop_only_at_the_last_moment(state, cop, max_lean):
         assert held == pytest.approx(best, abs=1e-6)
 
 
-def short_robot_scenario() -> Scenario:
-    """A robot with 0.15 m of lean and a 0.35 s quickest step: after a hard forward push
-    the CoM outruns the stance leg before the next foot may land."""
-    robot = RobotConfig(
-        com_height_m=0.32,
-        leg_length_m=0.354,
-        foot_length_m=0.176,
-        foot_width_m=0.079,
-        reach=ReachConfig(
-            forward_m=0.1535, backward_m=0.09, lateral_min_m=0.117, lateral_max_m=0.213
-        ),
-        min_swing_s=0.349,
-        max_swing_s=0.856,
-    )
-    sc = Scenario(name="short-robot", duration_s=10.0, robot=robot)
-    sc.gait.swing_period_s = 0.5
-    sc.gait.speed_mps = 0.092
-    sc.gait.step_width_m = 0.141
-    sc.validate()
-    return sc
-
-
 # A forward push the short robot survives only with the guard. [m/s]
 SHORT_ROBOT_PUSH_MPS = 1.15
 
@@ -137,7 +112,7 @@ def test_the_guard_keeps_a_short_robot_up_after_a_forward_push(guard):
     sc = short_robot_scenario()
     sc.controller.stance_lean_guard = guard
     trial = trial_scenario(sc, PushTrial(0.0, phase=0.5), SHORT_ROBOT_PUSH_MPS, "mechanical")
-    result = run_scenario(copy.deepcopy(trial))
+    result = run_scenario(trial)
     assert result.fell is not guard, result.fall_reason
     if not guard:
         assert "leg's reach" in (result.fall_reason or "")
