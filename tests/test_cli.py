@@ -40,11 +40,15 @@ def test_run_writes_run_directory(tmp_path, capsys):
     assert "no fall" in capsys.readouterr().out
 
 
+# Noisy CP samples, 10 of the scenario's 16 s: through its first push (8.95 s).
+NOISY_SHORT_WALK = ["--set", "simulator.cp_noise_std_m=0.002", "--set", "duration_s=10"]
+
+
 def test_same_seed_same_summary(tmp_path):
     runs = []
     for k in range(2):
         out = tmp_path / f"r{k}"
-        assert main(["run", "walk", "--seed", "7", "--set", "simulator.cp_noise_std_m=0.002",
+        assert main(["run", "walk", "--seed", "7", *NOISY_SHORT_WALK,
                      "--out", str(out), "--no-plots"]) == 0  # fmt: skip
         s = json.loads((out / "summary.json").read_text())
         for key in WALL_CLOCK_FIELDS:
@@ -52,7 +56,7 @@ def test_same_seed_same_summary(tmp_path):
         runs.append(s)
     assert runs[0] == runs[1]
     out = tmp_path / "other"
-    main(["run", "walk", "--seed", "8", "--set", "simulator.cp_noise_std_m=0.002",
+    main(["run", "walk", "--seed", "8", *NOISY_SHORT_WALK,
           "--out", str(out), "--no-plots"])  # fmt: skip
     other = json.loads((out / "summary.json").read_text())
     assert other["touchdowns"] != runs[0]["touchdowns"]

@@ -50,8 +50,6 @@ _LEAN_ANGLES = 2 * np.pi * np.arange(LEAN_POLYGON_SIDES) / LEAN_POLYGON_SIDES
 LEAN_NORMALS = np.column_stack((np.cos(_LEAN_ANGLES), np.sin(_LEAN_ANGLES)))
 # CoM samples per stance for the fall rule (at these fractions of the stance).
 LEAN_SAMPLE_FRACTIONS = (0.5, 1.0)
-# Pieces the push interval is cut into for the CoM's evolution.
-PUSH_PIECES = 20
 # Stance times: the first (what is left of the current swing) and this many more are
 # searched one by one; the rest share one time. [-]
 FREE_LATER_STANCES = 3
@@ -105,15 +103,16 @@ def _com_after(w, tau, M, k, Mc, kc, pj, t0, push_s, S):
     """CoM after ``tau`` into a stance that starts at ``t0``: ``(Mc, kc)`` of ``Mc x + kc``.
 
     ``M x + k`` and ``Mc x + kc`` are the CP and CoM at the stance's start, ``pj`` picks its
-    CoP and ``S`` the push's CoP shift per unit ``dv`` (the push is a CoP shifted by
-    ``-S dv`` over its part of the interval, integrated in small pieces). With the CoP held
-    at ``p``: ``c(t) = p + (c0 - p) e^{-wt} + (xi0 - p) sinh(wt)``.
+    CoP and ``S`` the push's CoP shift per unit ``dv`` (the push is the CoP shifted by
+    ``-S dv`` while it acts). With the CoP held at ``p``:
+    ``c(t) = p + (c0 - p) e^{-wt} + (xi0 - p) sinh(wt)``, exact on each of the two pieces,
+    pushed and not, that the push's end cuts the interval into.
     """
-    pieces = PUSH_PIECES if t0 < push_s else 1
-    dt = tau / pieces
-    for i in range(pieces):
-        a = t0 + i * dt
-        on = 1.0 if a + 0.5 * dt < push_s else 0.0
+    split = push_s - t0
+    pieces = (
+        ((split, 1.0), (tau - split, 0.0)) if 0.0 < split < tau else ((tau, float(t0 < push_s)),)
+    )
+    for dt, on in pieces:
         em, sh, ep = math.exp(-w * dt), math.sinh(w * dt), math.exp(w * dt)
         p_eff = pj - on * S
         Mc = p_eff + (Mc - p_eff) * em + (M - p_eff) * sh

@@ -25,6 +25,9 @@ def test_every_task_once_whatever_the_order(engine):
     assert got == {i: i * i for i in range(6)}
 
 
+# Slow (about 40 s, most of it Ray's start-up and two sweeps' ceilings); the default
+# suite runs Ray tasks in test_every_task_once_whatever_the_order.
+@pytest.mark.slow
 def test_a_small_sweep_is_identical_on_ray_and_locally(tmp_path, capsys):
     local, on_ray = tmp_path / "local", tmp_path / "ray"
     assert main([*SWEEP, "--out", str(local)]) == 0

@@ -2,6 +2,7 @@
 crashed and gives the same tables as an uninterrupted sweep (issue 11)."""
 
 import json
+import shutil
 
 import pytest
 
@@ -15,6 +16,13 @@ SWEEP += ["--timing", "mechanical", "--jobs", "1", "--set", "controller.step_cho
 
 def tables(folder):
     return json.loads((folder / "sweep.json").read_text())
+
+
+def copy_of(finished, tmp_path):
+    """A finished sweep's folder, as the same command would have written it at ``sw``."""
+    out = tmp_path / "sw"
+    shutil.copytree(finished, out)
+    return out
 
 
 @pytest.fixture(scope="module")
@@ -57,8 +65,7 @@ def test_resume_after_ctrl_c_runs_only_the_rest(tmp_path, monkeypatch, capsys, u
 
 
 def test_resume_after_a_crash_mid_line(tmp_path, uninterrupted):
-    out = tmp_path / "sw"
-    assert main([*SWEEP, "--out", str(out)]) == 0
+    out = copy_of(uninterrupted, tmp_path)
     lines = (out / TRIALS_FILE).read_text().splitlines()
     (out / TRIALS_FILE).write_text("\n".join(lines[:2]) + "\n" + lines[2][:17])  # cut short
     (out / "sweep.json").unlink()
@@ -67,8 +74,7 @@ def test_resume_after_a_crash_mid_line(tmp_path, uninterrupted):
 
 
 def test_resume_checks_the_settings(tmp_path, capsys, uninterrupted):
-    out = tmp_path / "sw"
-    assert main([*SWEEP, "--out", str(out)]) == 0
+    out = copy_of(uninterrupted, tmp_path)
     assert main([*SWEEP, "--resume", str(out), "--set", "gait.speed_mps=0.4"]) == 2
     err = capsys.readouterr().err
     assert "--resume" in err and "scenario.gait.speed_mps" in err
@@ -76,8 +82,7 @@ def test_resume_checks_the_settings(tmp_path, capsys, uninterrupted):
 
 
 def test_an_earlier_sweep_is_kept_without_resume_or_force(tmp_path, capsys, uninterrupted):
-    out = tmp_path / "sw"
-    assert main([*SWEEP, "--out", str(out)]) == 0
+    out = copy_of(uninterrupted, tmp_path)
     before = (out / TRIALS_FILE).read_text()
     assert main([*SWEEP, "--out", str(out)]) == 2
     assert "--resume" in capsys.readouterr().err

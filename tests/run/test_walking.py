@@ -6,7 +6,12 @@ import math
 import numpy as np
 import pytest
 
-from mpc.analysis.push_limit import PushTrial, max_survivable_push
+from mpc.analysis.push_limit import (
+    SCAN_STEP_LIPM_MPS,
+    PushTrial,
+    largest_survived,
+    survives_push,
+)
 from mpc.config.loader import load_scenario
 from mpc.config.schema import PushConfig, Scenario
 from mpc.geometry.frames import to_frame
@@ -158,19 +163,32 @@ def test_forward_push_moves_touchdown_only_under_mechanical_timing(timing):
 
 
 def test_mechanical_survives_larger_pushes_than_clock_in_8_directions(capsys):
+    # In each direction: the clock's limit, then the smallest push the clock's search saw
+    # fell it; mechanical timing survives that push and the limit (the full mechanical
+    # limits, in both directions' sweeps, are `mpc sweep`'s and the README's).
     base = plain_walk(duration_s=10.0)
     rows = []
     for direction in range(0, 360, 45):
         trial = PushTrial(direction_deg=float(direction))
-        mech = max_survivable_push(base, trial, "mechanical", resolution_mps=0.02)
-        clock = max_survivable_push(base, trial, "clock", resolution_mps=0.02)
-        rows.append((direction, mech, clock))
+        clock_fell: list[float] = []
+
+        def clock_survives(dv: float, trial: PushTrial = trial, fell=clock_fell) -> bool:
+            ok = survives_push(base, trial, dv, "clock")
+            if not ok:
+                fell.append(dv)
+            return ok
+
+        clock = largest_survived(clock_survives, SCAN_STEP_LIPM_MPS, resolution_mps=0.02)
+        fell_at = min(clock_fell)
+        mech = [survives_push(base, trial, dv, "mechanical") for dv in (clock, fell_at)]
+        rows.append((direction, clock, fell_at, mech))
     with capsys.disabled():
-        print("\ndirection_deg  mechanical_dv_mps  clock_dv_mps")
-        for d, m, c in rows:
-            print(f"{d:13d}  {m:17.2f}  {c:12.2f}")
-    for d, m, c in rows:
-        assert m > c, f"direction {d} deg: mechanical {m} <= clock {c}"
+        print("\ndirection_deg  clock_limit_mps  clock_fell_at_mps  mechanical_survives_both")
+        for d, c, f, m in rows:
+            print(f"{d:13d}  {c:15.2f}  {f:17.2f}  {all(m)}")
+    for d, c, f, m in rows:
+        assert f > c
+        assert all(m), f"direction {d} deg: mechanical fell at the clock's {c} or {f} m/s"
 
 
 def test_push_scenarios_survive_mechanical_and_fall_clock():
