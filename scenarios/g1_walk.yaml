@@ -31,6 +31,13 @@ controller:
   # of the swing (0.31 -> 0.24 m/s, one failure at 0.25 while 0.30 survives) and moved six
   # other cells of the sweep by 0.03 m/s or less.
   stance_lean_guard: false
+  # A push counts from 3 m/s^2, as on the biped (walk.yaml), not the default 5 (measured
+  # 2026-12-17): a 0.28 m/s push at 45 deg late in the swing reads 2.8 m/s^2, went
+  # unseen, and the foot came down early and short; the limits at 75% of the swing rose
+  # 45 deg 0.25 -> 0.44 m/s, 90 deg 0.23 -> 0.39. Unpushed, g1_walk, g1_turn and
+  # g1_speed_change step exactly as at 5; from 2 m/s^2 the observer's unpushed reading
+  # starts to count (touchdowns move by up to 22 ms).
+  disturbance_threshold_mps2: 3.0
 simulator:
   backend: mujoco
   model: g1
