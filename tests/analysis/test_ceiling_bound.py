@@ -12,6 +12,7 @@ from scipy.integrate import solve_ivp
 from mpc.analysis.ceiling import (
     LEAN_NORMALS,
     LEAN_SAMPLE_FRACTIONS,
+    _com_after,
     capturability_ceiling,
     capture_plan,
     infinite_step_box,
@@ -126,6 +127,37 @@ def test_capture_plan_holds_when_integrated(direction_deg, push_s, stance_s):
     (x_lo, y_lo), (x_hi, y_hi) = infinite_step_box(robot, w, side)
     assert x_lo - PLAN_TOL_M <= cp_off[0] <= x_hi + PLAN_TOL_M
     assert y_lo - PLAN_TOL_M <= cp_off[1] <= y_hi + PLAN_TOL_M
+
+
+@pytest.mark.parametrize(
+    ("t0", "tau", "push_s"),
+    [(0.0, 0.3, 0.1), (0.05, 0.3, 0.1), (0.0, 0.07, 0.1), (0.2, 0.3, 0.1), (0.0, 0.3, 0.0)],
+)
+def test_com_after_a_stance_matches_integration(t0, tau, push_s):
+    """The CoM ``tau`` into a stance from ``t0`` (the push, of ``dv`` over ``push_s``,
+    starting at 0: before, across or after the stance's start and end), as the affine map
+    of (CoP, dv) the ceiling's LP uses, against integrating ``c'' = w^2 (c - p) + a``."""
+    w = omega(0.9)
+    p, dv, unit = np.array([0.03, -0.02]), 0.7, np.array([0.6, 0.8])
+    xi0, c0 = np.array([0.10, 0.05]), np.array([0.02, 0.01])
+    n_var = 3  # x = (p_x, p_y, dv)
+    pick_cop = np.eye(2, n_var)
+    shift = np.zeros((2, n_var))
+    if push_s > 0.0:
+        shift[:, 2] = unit / (push_s * w * w)
+    zero = np.zeros((2, n_var))
+    com_map, com_const = _com_after(w, tau, zero, xi0, zero, c0, pick_cop, t0, push_s, shift)
+    got = com_map @ np.array([*p, dv]) + com_const
+    accel = dv / push_s * unit if push_s > 0.0 else np.zeros(2)
+
+    def rhs(t, y):
+        a = accel if t0 + t < push_s else 0.0
+        return np.concatenate((y[2:], w * w * (y[:2] - p) + a))
+
+    v0 = w * (xi0 - c0)
+    sol = solve_ivp(rhs, (0.0, tau), np.concatenate((c0, v0)), rtol=1e-11, atol=1e-13,
+                    max_step=1e-3)  # fmt: skip
+    np.testing.assert_allclose(got, sol.y[:2, -1], atol=1e-8)
 
 
 def test_infinite_step_box_is_the_fixed_point_of_one_quickest_step():
