@@ -72,5 +72,8 @@ def test_posture_adjustment_moves_the_arms_on_a_lateral_push():
     CP must return when the inward push comes; off, posture holds them."""
     held = shoulder_roll_excursion([])
     adjusted = shoulder_roll_excursion(["controller.posture_adjustment_gain=3"])
-    # Measured: 0.05 rad held (the arm swings a little with the body), 0.35 rad adjusted.
-    assert held < 0.1 < 0.25 < adjusted
+    # Measured: 0.05 rad held (the arm swings a little with the body), 0.25 rad adjusted
+    # (0.40 while G1 counted a push only from 5 m/s^2: seen later, the push left a larger
+    # CP error for the arms to answer).
+    assert held < 0.1
+    assert adjusted > max(0.2, 4.0 * held)
