@@ -42,11 +42,11 @@ def test_ceiling_lp_basics():
 
 def test_sweep_cli_writes_records(tmp_path, capsys):
     out = tmp_path / "sw"
-    argv = ["sweep", "--sim", "lipm", "--directions", "4", "--phases", "0.5", "--jobs", "2"]
+    argv = ["sweep", "--sim", "lipm", "--angles", "90", "270", "--phases", "0.5", "--jobs", "2"]
     argv += ["--out", str(out)]
     assert main(argv) == 0
     rows = json.loads((out / "sweep.json").read_text())
-    assert len(rows) == 4 * 2
+    assert len(rows) == 2 * 2
     assert set(rows[0]) == {
         "direction_deg",
         "phase",
@@ -152,7 +152,8 @@ def test_impulse_ceiling_is_the_held_ceiling_in_equivalent_impulse():
 
 
 def test_sweep_cli_impulses_and_push_duration(tmp_path, capsys):
-    base = ["sweep", "--sim", "lipm", "--directions", "1", "--phases", "0.5", "--jobs", "2"]
+    base = ["sweep", "--sim", "lipm", "--angles", "270", "--phases", "0.5", "--jobs", "2"]
+    base += ["--timing", "mechanical"]
     assert main([*base, "--impulse", "--out", str(tmp_path / "i")]) == 0
     (row,) = [r for r in json.loads((tmp_path / "i" / "sweep.json").read_text())][:1]
     assert row["push_duration_s"] == 0.0
