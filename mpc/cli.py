@@ -342,8 +342,9 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     except KeyboardInterrupt:
         saved = len(journal.done())
         journal.close()
+        trials = "1 finished trial is" if saved == 1 else f"{saved} finished trials are"
         print(
-            f"\nmpc: interrupted; {saved} finished trials are saved in {out}/: continue with "
+            f"\nmpc: interrupted; {trials} saved in {out}/: continue with "
             f"the same command and --resume {out}",
             file=sys.stderr,
         )

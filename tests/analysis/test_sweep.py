@@ -16,7 +16,8 @@ BASE = Scenario(name="sweep-test", duration_s=10.0)
 BASE.validate()
 
 
-@pytest.mark.parametrize("direction", [0.0, 270.0])
+# Forward pushes take the longest searches: the slow suite runs them.
+@pytest.mark.parametrize("direction", [pytest.param(0.0, marks=pytest.mark.slow), 270.0])
 def test_no_controller_beats_the_ceiling(direction):
     trial = PushTrial(direction_deg=direction)
     ceiling = capturability_ceiling(BASE, trial)

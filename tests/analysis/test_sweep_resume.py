@@ -10,7 +10,8 @@ import mpc.analysis.sweep as sweep_mod
 from mpc.analysis.journal import TRIALS_FILE
 from mpc.cli import main
 
-SWEEP = ["sweep", "--sim", "lipm", "--angles", "0", "90", "--phases", "0.5"]
+# One outward direction (the quickest search): a ceiling and a limit, two trials to stop between.
+SWEEP = ["sweep", "--sim", "lipm", "--angles", "270", "--phases", "0.5"]
 SWEEP += ["--timing", "mechanical", "--jobs", "1", "--set", "controller.step_chooser=analytic"]
 
 
@@ -34,40 +35,40 @@ def uninterrupted(tmp_path_factory):
 
 def test_each_trial_is_on_disk_as_it_finishes(uninterrupted):
     lines = (uninterrupted / TRIALS_FILE).read_text().splitlines()
-    assert len(lines) == 4  # 2 ceilings + 2 limits
+    assert len(lines) == 2  # a ceiling and a limit
     keys = {(r["kind"], r["direction_deg"]) for r in map(json.loads, lines)}
-    assert keys == {("ceiling", 0.0), ("ceiling", 90.0), ("limit", 0.0), ("limit", 90.0)}
+    assert keys == {("ceiling", 270.0), ("limit", 270.0)}
 
 
 def test_resume_after_ctrl_c_runs_only_the_rest(tmp_path, monkeypatch, capsys, uninterrupted):
     real = sweep_mod._task
     calls = []
 
-    def stopped_after_two(*args):
-        if len(calls) == 2:
+    def stopped_after_one(*args):
+        if len(calls) == 1:
             raise KeyboardInterrupt
         calls.append(args[0])
         return real(*args)
 
-    monkeypatch.setattr(sweep_mod, "_task", stopped_after_two)
+    monkeypatch.setattr(sweep_mod, "_task", stopped_after_one)
     out = tmp_path / "sw"
     assert main([*SWEEP, "--out", str(out)]) == 130
     err = capsys.readouterr().err
-    assert "2 finished trials" in err and f"--resume {out}" in err
+    assert "1 finished trial is saved" in err and f"--resume {out}" in err
     assert not (out / "sweep.json").exists()
-    assert len((out / TRIALS_FILE).read_text().splitlines()) == 2
+    assert len((out / TRIALS_FILE).read_text().splitlines()) == 1
 
     resumed = []
     monkeypatch.setattr(sweep_mod, "_task", lambda *a: resumed.append(a[0]) or real(*a))
     assert main([*SWEEP, "--resume", str(out)]) == 0
-    assert len(resumed) == 2  # only the two trials it lacked
+    assert len(resumed) == 1  # only the trial it lacked
     assert tables(out) == tables(uninterrupted)
 
 
 def test_resume_after_a_crash_mid_line(tmp_path, uninterrupted):
     out = copy_of(uninterrupted, tmp_path)
     lines = (out / TRIALS_FILE).read_text().splitlines()
-    (out / TRIALS_FILE).write_text("\n".join(lines[:2]) + "\n" + lines[2][:17])  # cut short
+    (out / TRIALS_FILE).write_text(lines[0] + "\n" + lines[1][:17])  # cut short
     (out / "sweep.json").unlink()
     assert main([*SWEEP, "--resume", str(out)]) == 0
     assert tables(out) == tables(uninterrupted)
