@@ -69,6 +69,10 @@ class FootDescription:
         _need(self.body, "body", "the foot's body in the model")
 
 
+# Friction cones a description may ask for ("": the model's).
+FRICTION_CONES = ("", "pyramidal", "elliptic")
+
+
 @dataclass
 class FootContactDescription:
     """MuJoCo contact settings the feet get instead of the model's (empty: the model's)."""
@@ -78,8 +82,23 @@ class FootContactDescription:
     condim: int = 0
     solimp: list[float] = field(default_factory=list)  # MuJoCo solimp, 3 or 5 numbers
     solref: list[float] = field(default_factory=list)  # MuJoCo solref [s, -] or [-, -]
+    # The friction cone of every contact (a model option): "pyramidal", "elliptic", or ""
+    # for the model's. MuJoCo's pyramidal cone at impratio 1 lets a loaded sole slide.
+    cone: str = ""
+    # MuJoCo's ratio of frictional to normal constraint impedance (> 1 makes friction
+    # harder, so loaded feet slip less; elliptic cones only); 0: the model's. [-]
+    impratio: float = 0.0
 
     def validate(self) -> None:
+        if self.cone not in FRICTION_CONES:
+            raise ConfigError(
+                f"must be one of {', '.join(repr(c) for c in FRICTION_CONES)}, got {self.cone!r}",
+                field="cone",
+            )
+        if self.impratio < 0.0:
+            raise ConfigError(
+                f"must be >= 0 (0: the model's), got {self.impratio}", field="impratio"
+            )
         if self.condim not in (0, 1, 3, 4, 6):
             raise ConfigError(
                 f"must be 0 (the model's), 1, 3, 4 or 6, got {self.condim}", field="condim"

@@ -40,6 +40,10 @@ posture_weights:
   "*_wrist_*": 1.0
 wbc:
   min_normal_n: 8.0
+  # The soles' contact spheres have friction 0.6 on the floor, and the QP's pyramid must
+  # lie inside it (checked at load): at the default 0.7 each stance foot turned 0.20 rad in
+  # yaw in every stance of the unpushed walk, at 0.5 0.15 (docs/mujoco.md).
+  friction: 0.5
   # A foot told to touch down weighs 100 times its swing weight, as much as the CoM task: at
   # the default 1 the CoM task lifted a descending foot to catch the body, and a backward
   # push of 0.40 m/s at a quarter of the swing fell G1 with its foot hovering above the floor.

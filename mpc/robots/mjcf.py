@@ -134,6 +134,18 @@ def set_foot_contacts(
             geom.solref[:] = solref
 
 
+def set_friction_cone(spec: mujoco.MjSpec, cone: str, impratio: float) -> None:
+    """The model's friction cone ("pyramidal" or "elliptic"; "" keeps it) and impratio (0
+    keeps it)."""
+    if cone:
+        spec.option.cone = {
+            "pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL,
+            "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC,
+        }[cone]
+    if impratio:
+        spec.option.impratio = impratio
+
+
 def add_foot_sites(spec: mujoco.MjSpec, feet: tuple[FootFrame, ...]) -> None:
     for foot in feet:
         spec.body(foot.body).add_site(

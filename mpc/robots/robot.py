@@ -29,6 +29,7 @@ from mpc.robots.mjcf import (
     geom_label,
     match_joints,
     set_foot_contacts,
+    set_friction_cone,
     torque_motors,
 )
 from mpc.robots.registry import load_description
@@ -262,6 +263,32 @@ def _check_feet_cover_the_ground(m: mujoco.MjModel, layout: LegLayout) -> None:
             )
 
 
+def contact_friction(m: mujoco.MjModel, geom_a: int, geom_b: int) -> float:
+    """Sliding friction MuJoCo gives a contact between two geoms: the higher-priority geom's,
+    or the larger of the two at equal priority (MuJoCo's mixing rule). [-]"""
+    pa, pb = int(m.geom_priority[geom_a]), int(m.geom_priority[geom_b])
+    fa, fb = float(m.geom_friction[geom_a][0]), float(m.geom_friction[geom_b][0])
+    if pa != pb:
+        return fa if pa > pb else fb
+    return max(fa, fb)
+
+
+def _check_wbc_friction(m: mujoco.MjModel, layout: LegLayout, friction: float) -> None:
+    """The whole-body QP's friction pyramid lies inside every foot's contact with the
+    floor: a QP that counts on more friction than the floor gives plans forces the feet
+    cannot get, and the stance foot slides (G1's soles have 0.6 against the QP's default
+    0.7; its stance foot turned about 0.2 rad in yaw in every stance of the unpushed walk)."""
+    floor = m.geom(FLOOR_GEOM).id
+    for g in sorted(layout.foot_geoms):
+        mu = contact_friction(m, g, floor)
+        if friction > mu:
+            raise ConfigError(
+                f"{friction:g} is more than the friction of {geom_label(m, g)} on the floor, "
+                f"{mu:g} (the model's geom friction): set wbc.friction to at most {mu:g}",
+                field="wbc.friction",
+            )
+
+
 @functools.cache
 def load_robot(name_or_path: str) -> Robot:
     """The robot a registered name or a description file describes (loaded once per
@@ -280,12 +307,14 @@ def load_robot(name_or_path: str) -> Robot:
         foot_geoms = frozenset(g for f in frames for g in f.geoms)
         contact = desc.feet.contact
         set_foot_contacts(spec, foot_geoms, contact.condim, contact.solimp, contact.solref)
+        set_friction_cone(spec, contact.cone, contact.impratio)
         add_foot_sites(spec, frames)
         probe = spec.copy()
         floor_only_contacts(probe)  # every robot geom touches the floor, for the check
         m = probe.compile()
         layout = _layout(desc, frames, m)
         _check_feet_cover_the_ground(m, layout)
+        _check_wbc_friction(m, layout, desc.wbc.friction)
         if desc.floor_contact == "feet":
             floor_only_contacts(spec, foot_geoms)
         elif not desc.self_collisions:

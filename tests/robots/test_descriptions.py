@@ -4,6 +4,7 @@ models; a bad description is exit 2 naming its file and the field."""
 import math
 from pathlib import Path
 
+import mujoco
 import numpy as np
 import pytest
 import yaml
@@ -13,7 +14,7 @@ from mpc.config.loader import load_scenario
 from mpc.errors import ConfigError
 from mpc.multibody.body import model_body
 from mpc.robots.registry import DESCRIPTION_DIR, registered_robots
-from mpc.robots.robot import load_robot
+from mpc.robots.robot import contact_friction, load_robot
 
 
 def test_the_registered_robots():
@@ -84,6 +85,14 @@ def unknown_joint(d):
     d["standing_pose_rad"]["left_knee"] = 0.5  # the biped's is l_knee
 
 
+def more_friction_than_the_feet(d):
+    d.setdefault("wbc", {})["friction"] = 0.9  # Spot's feet have 0.8 on the floor
+
+
+def unknown_cone(d):
+    d["feet"]["contact"] = {"cone": "conical"}
+
+
 def unknown_field(d):
     d["wbc"]["w_comm"] = 1.0
 
@@ -95,6 +104,8 @@ CASES = [
     ("spot", front_legs_only, "feet", "belongs to no foot"),
     ("biped", unknown_joint, "standing_pose_rad.left_knee", "no joint"),
     ("biped", unknown_field, "wbc.w_comm", "unknown field"),
+    ("spot", more_friction_than_the_feet, "wbc.friction", "more than the friction"),
+    ("biped", unknown_cone, "feet.contact.cone", "'pyramidal', 'elliptic'"),
 ]
 
 
@@ -129,3 +140,29 @@ def test_a_copied_description_loads_the_same_robot(tmp_path):
     mine, g1 = load_robot(str(path)), load_robot("g1")
     assert mine.layout == g1.layout
     np.testing.assert_array_equal(mine.mujoco_model().body_mass, g1.mujoco_model().body_mass)
+
+
+def test_a_description_sets_the_friction_cone(tmp_path):
+    """G1's model has MuJoCo's pyramidal cone at impratio 1; a description can ask for the
+    elliptic cone with harder friction, and the model the backend runs has them."""
+    assert load_robot("g1").mujoco_model().opt.cone == mujoco.mjtCone.mjCONE_PYRAMIDAL
+
+    def elliptic(d):
+        d["feet"]["contact"] = {"cone": "elliptic", "impratio": 10.0}
+
+    m = load_robot(str(write_description(tmp_path, "g1", elliptic))).mujoco_model()
+    assert m.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC and m.opt.impratio == 10.0
+
+
+@pytest.mark.parametrize(("priority_a", "priority_b"), [(0, 0), (1, 0), (0, 1)])
+def test_contact_friction_is_the_one_mujoco_uses(priority_a, priority_b):
+    xml = f"""<mujoco><worldbody>
+      <geom name="floor" type="plane" size="1 1 .1" friction="0.9" priority="{priority_a}"/>
+      <body pos="0 0 0.009"><freejoint/>
+        <geom type="sphere" size="0.01" friction="0.4" priority="{priority_b}"/></body>
+    </worldbody></mujoco>"""
+    m = mujoco.MjModel.from_xml_string(xml)
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    assert d.ncon == 1
+    assert contact_friction(m, 0, 1) == pytest.approx(d.contact.friction[0][0])

@@ -8,7 +8,7 @@ import pytest
 from mpc.multibody.stance import standing_qpos
 from mpc.robots.robot import load_robot
 from mpc.wbc.gains import TsidGains
-from mpc.wbc.tasks import ComTask, PostureTask, SwingFootTask, WbcTick
+from mpc.wbc.tasks import ComTask, OrientationTask, PostureTask, SwingFootTask, WbcTick
 from mpc.wbc.tsid import TsidTargets
 
 H = 1e-6  # finite-difference step [s]
@@ -133,3 +133,29 @@ def test_posture_task_weights_each_joint_and_shifts_its_target(g1):
     assert cost == pytest.approx(by_hand)
     assert weights[joints.index("left_shoulder_roll_joint")] == 1.0
     assert weights[joints.index("left_knee_joint")] == g.w_posture
+
+
+def test_orientation_task_rows_are_the_base_kinematics(g1):
+    """J v is the base body's angular velocity (world axes) and the drift its angular
+    acceleration at a = 0, both by finite differences of its rotation."""
+    robot, mb, q, v = g1
+    pm, data = mb.pin_model, mb.pin_model.createData()
+    fid = pm.getFrameId(robot.layout.base_frame)
+    tick = tick_at(mb, q, v, targets_for(robot, "mpc_foot_left_0"))
+    rows = OrientationTask(fid, TsidGains()).rows(tick)
+
+    def rotation(qq):
+        pin.framesForwardKinematics(pm, data, qq)
+        return data.oMf[fid].rotation.copy()
+
+    omega_fd = pin.log3(
+        rotation(pin.integrate(pm, q, H * v)) @ rotation(pin.integrate(pm, q, -H * v)).T
+    ) / (2 * H)
+    np.testing.assert_allclose(rows.J @ v, omega_fd, atol=1e-6)
+
+    def angular_velocity(qq):
+        pin.forwardKinematics(pm, data, qq, v)
+        pin.updateFramePlacements(pm, data)
+        return pin.getFrameVelocity(pm, data, fid, pin.LOCAL_WORLD_ALIGNED).angular.copy()
+
+    np.testing.assert_allclose(rows.drift, point_velocity(mb, q, v, angular_velocity), atol=1e-4)
