@@ -21,6 +21,10 @@ from mpc.wbc.gains import TsidGains
 
 FloorContact = Literal["all", "feet"]
 FLOOR_CONTACTS: tuple[str, ...] = ("all", "feet")
+# MuJoCo friction cones a description may ask for ("": the model's).
+FrictionCone = Literal["", "pyramidal", "elliptic"]
+# Largest impratio accepted (MuJoCo's own examples go to 100; this catches a typo). [-]
+MAX_IMPRATIO = 1000.0
 
 # Largest posture weight a joint may be given (a typo guard). [-]
 MAX_POSTURE_WEIGHT = 1e6
@@ -69,10 +73,6 @@ class FootDescription:
         _need(self.body, "body", "the foot's body in the model")
 
 
-# Friction cones a description may ask for ("": the model's).
-FRICTION_CONES = ("", "pyramidal", "elliptic")
-
-
 @dataclass
 class FootContactDescription:
     """MuJoCo contact settings the feet get instead of the model's (empty: the model's)."""
@@ -84,21 +84,13 @@ class FootContactDescription:
     solref: list[float] = field(default_factory=list)  # MuJoCo solref [s, -] or [-, -]
     # The friction cone of every contact (a model option): "pyramidal", "elliptic", or ""
     # for the model's. MuJoCo's pyramidal cone at impratio 1 lets a loaded sole slide.
-    cone: str = ""
+    cone: FrictionCone = ""
     # MuJoCo's ratio of frictional to normal constraint impedance (> 1 makes friction
-    # harder, so loaded feet slip less; elliptic cones only); 0: the model's. [-]
-    impratio: float = 0.0
+    # harder, so loaded feet slip less); 0: the model's. [-]
+    impratio: float = bounded(0.0, 0.0, MAX_IMPRATIO)
 
     def validate(self) -> None:
-        if self.cone not in FRICTION_CONES:
-            raise ConfigError(
-                f"must be one of {', '.join(repr(c) for c in FRICTION_CONES)}, got {self.cone!r}",
-                field="cone",
-            )
-        if self.impratio < 0.0:
-            raise ConfigError(
-                f"must be >= 0 (0: the model's), got {self.impratio}", field="impratio"
-            )
+        check_ranges(self)
         if self.condim not in (0, 1, 3, 4, 6):
             raise ConfigError(
                 f"must be 0 (the model's), 1, 3, 4 or 6, got {self.condim}", field="condim"

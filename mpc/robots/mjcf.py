@@ -134,14 +134,21 @@ def set_foot_contacts(
             geom.solref[:] = solref
 
 
+def contact_friction(m: mujoco.MjModel, geom_a: int, geom_b: int) -> float:
+    """Sliding friction MuJoCo gives a contact between two geoms: the higher-priority geom's,
+    or the larger of the two at equal priority (MuJoCo's mixing rule). [-]"""
+    pa, pb = int(m.geom_priority[geom_a]), int(m.geom_priority[geom_b])
+    fa, fb = float(m.geom_friction[geom_a][0]), float(m.geom_friction[geom_b][0])
+    if pa != pb:
+        return fa if pa > pb else fb
+    return max(fa, fb)
+
+
 def set_friction_cone(spec: mujoco.MjSpec, cone: str, impratio: float) -> None:
     """The model's friction cone ("pyramidal" or "elliptic"; "" keeps it) and impratio (0
     keeps it)."""
     if cone:
-        spec.option.cone = {
-            "pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL,
-            "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC,
-        }[cone]
+        spec.option.cone = getattr(mujoco.mjtCone, f"mjCONE_{cone.upper()}")
     if impratio:
         spec.option.impratio = impratio
 

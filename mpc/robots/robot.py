@@ -24,6 +24,7 @@ from mpc.robots.mjcf import (
     FootFrame,
     add_foot_frames,
     add_foot_sites,
+    contact_friction,
     floor_only_contacts,
     foot_frame,
     geom_label,
@@ -261,16 +262,6 @@ def _check_feet_cover_the_ground(m: mujoco.MjModel, layout: LegLayout) -> None:
                 "pose: the feet must be the robot's lowest points (check the pose and geoms)",
                 field="feet",
             )
-
-
-def contact_friction(m: mujoco.MjModel, geom_a: int, geom_b: int) -> float:
-    """Sliding friction MuJoCo gives a contact between two geoms: the higher-priority geom's,
-    or the larger of the two at equal priority (MuJoCo's mixing rule). [-]"""
-    pa, pb = int(m.geom_priority[geom_a]), int(m.geom_priority[geom_b])
-    fa, fb = float(m.geom_friction[geom_a][0]), float(m.geom_friction[geom_b][0])
-    if pa != pb:
-        return fa if pa > pb else fb
-    return max(fa, fb)
 
 
 def _check_wbc_friction(m: mujoco.MjModel, layout: LegLayout, friction: float) -> None:

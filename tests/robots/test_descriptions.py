@@ -13,8 +13,9 @@ from mpc.cli import main
 from mpc.config.loader import load_scenario
 from mpc.errors import ConfigError
 from mpc.multibody.body import model_body
+from mpc.robots.mjcf import contact_friction
 from mpc.robots.registry import DESCRIPTION_DIR, registered_robots
-from mpc.robots.robot import contact_friction, load_robot
+from mpc.robots.robot import load_robot
 
 
 def test_the_registered_robots():
