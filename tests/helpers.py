@@ -1,11 +1,18 @@
 """Shared test helpers."""
 
+import math
+
 import numpy as np
 import pytest
 
 from mpc.config.schema import ReachConfig, RobotConfig, Scenario
 from mpc.pattern.footstep import Footstep
-from mpc.run.runner import RunResult, build_simulation, run_scenario
+from mpc.run.runner import RunResult, build_simulation, run_scenario, run_simulation
+
+# A turn's end heading measured on each foot within this of the command. [rad]
+TURN_TOLERANCE_RAD = 0.1
+# The planned end heading within this: the scenarios' yaw rates are pi/8 to 4 digits. [rad]
+PLANNED_TURN_TOLERANCE_RAD = 1e-3
 
 
 def touchdowns_with_stance(result: RunResult):
@@ -36,6 +43,22 @@ def assert_walks_steadily(
     assert z0 - base_band_m <= band["min"] and band["max"] <= z0 + base_band_m
     assert result.extra["simulator_warnings"] == {}
     assert result.extra["wbc_failures"] == 0
+    return result
+
+
+def assert_turns_90_degrees(scenario: Scenario) -> RunResult:
+    """Run a MuJoCo turn of pi/2 and check it: no fall, the last footstep planned at
+    pi/2, and both feet as measured by the simulator at the end turned as far (the
+    planned heading follows the command exactly; slipping feet would not)."""
+    sim = build_simulation(scenario)
+    result = run_simulation(sim)
+    assert not result.fell, result.fall_reason
+    assert result.touchdowns[-1].heading_rad == pytest.approx(
+        math.pi / 2, abs=PLANNED_TURN_TOLERANCE_RAD
+    )
+    end = sim.backend.measure()
+    for foot in (end.left, end.right):
+        assert foot.heading_rad == pytest.approx(math.pi / 2, abs=TURN_TOLERANCE_RAD)
     return result
 
 

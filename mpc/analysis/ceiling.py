@@ -4,7 +4,9 @@ From the state at the push's start (the unpushed run's, at the same step and pha
 a push of ``dv = F dt / m`` (or an impulse ``dv``) is survivable only if some sequence of
 footsteps (alternating legs, each inside the previous foot's reach range), stance times
 (each a swing of the other leg, between the minimum and maximum swing time; the first
-what is left of the current swing) and CoPs (inside each foot) brings the CP, at the
+what is left of the current swing, and no sooner than a touchdown commanded at the push
+can make contact: the robot's latency, or the swing foot's descent from its measured
+height) and CoPs (inside each foot) brings the CP, at the
 last of ``N`` touchdowns, into the last foot's infinite-step capturable box:
 ``half foot + reach / (e^{w t_min} - 1)`` per direction (capture-point note section 6,
 with the quickest steps and the largest step in either lateral direction: a relaxation,
@@ -17,6 +19,12 @@ as a polygon that contains that disc, so the problem stays linear. The stance ti
 searched (``box_search``): the first four one by one, the rest as one. Each ``N`` gives
 an upper bound, and a larger ``N`` a tighter one: ``N`` grows until the ceiling falls by
 less than ``CONVERGED_MPS``.
+
+Where the backend measures the swing foot's motion (MuJoCo), the first foot must also
+be one the swing foot can get to by the first touchdown: within ``v0 T +- a T^2 / 2`` of
+its position per axis, at ``a = robot.swing_max_accel_mps2`` (a double integrator that
+need not stop, so a relaxation of any real swing). Without it the bound let G1's foot,
+swinging forward at phase 0.75, land 0.4 m behind where it was at the instant of a push.
 """
 
 from __future__ import annotations
@@ -32,8 +40,10 @@ from mpc.analysis.box_search import maximise_in_box
 from mpc.analysis.push_limit import DV_RESOLUTION_MPS, PushTrial
 from mpc.config.schema import RobotConfig, Scenario
 from mpc.control.controller import Phase
+from mpc.geometry.frames import Vec2
+from mpc.geometry.swing_reach import descent_time_s
 from mpc.lipm.model import omega
-from mpc.pattern.footstep import Footstep, side_sign
+from mpc.pattern.footstep import Footstep, other_side, side_sign
 from mpc.run.runner import build_simulation
 
 # Bisection bracket of the ceiling: above any controller's (push_limit.DV_MAX_MPS). [m/s]
@@ -69,6 +79,13 @@ class PushState:
     stance: Footstep
     swing_elapsed_s: float
     heading_rad: float
+    # Soonest a touchdown commanded at the push makes contact: the robot's latency, or
+    # the swing foot's descent from its height if longer. [s]
+    first_contact_min_s: float = 0.0
+    # The swing foot's sole centre and velocity [m, m/s, world]; None where the backend
+    # does not model the swing foot's motion (the LIPM simulator).
+    swing_pos_world: Vec2 | None = None
+    swing_vel_world: Vec2 | None = None
 
 
 def state_at_push(scenario: Scenario, trial: PushTrial) -> PushState:
@@ -87,12 +104,18 @@ def state_at_push(scenario: Scenario, trial: PushTrial) -> PushState:
             and st.step_index == trial.step
             and st.swing_elapsed_s + half >= trial.phase * st.nominal_swing_s
         ):
+            robot = sc.robot
+            swing = meas.foot(other_side(ctrl.stance.side))
+            descent = descent_time_s(swing.height_m, robot.swing_max_accel_mps2)
             return PushState(
                 backend.true_cp_world,
                 meas.com_world,
                 ctrl.stance,
                 st.swing_elapsed_s,
                 ctrl.stance.heading_rad,
+                max(robot.touchdown_latency_s, descent),
+                swing.pos_world if swing.vel_world is not None else None,
+                swing.vel_world,
             )
         for ev in backend.step(cmd):
             ctrl.on_touchdown(ev)
@@ -175,7 +198,7 @@ def stance_time_box(
     ``FREE_LATER_STANCES`` more, and one shared by the rest (if ``n_steps`` leaves any).
     Every stance lasts a swing of the other leg: between the minimum and maximum swing."""
     robot = scenario.robot
-    first_lo = max(robot.min_swing_s - state.swing_elapsed_s, 0.0)
+    first_lo = max(robot.min_swing_s - state.swing_elapsed_s, state.first_contact_min_s)
     first_hi = max(robot.max_swing_s - state.swing_elapsed_s, first_lo)
     n_free = min(n_steps, 1 + FREE_LATER_STANCES + 1)
     lower = [first_lo] + [robot.min_swing_s] * (n_free - 1)
@@ -295,6 +318,16 @@ def capture_plan(
         )
         side = "right" if side == "left" else "left"
         t += stance_s[j]
+    if state.swing_pos_world is not None and state.swing_vel_world is not None:
+        # The first foot where the swing foot can get to by the first touchdown.
+        t0 = stance_s[0]
+        reach_m = 0.5 * robot.swing_max_accel_mps2 * t0 * t0
+        for i in range(2):
+            coast = state.swing_pos_world[i] + state.swing_vel_world[i] * t0
+            row = np.zeros(n_var)
+            row[F(1).start + i] = 1.0
+            rows.extend((row, -row))
+            rhs.extend((coast + reach_m, -(coast - reach_m)))
     # Captured: the CP at the last touchdown lies in the last foot's infinite-step box.
     lo, hi = infinite_step_box(robot, w, side)  # side: the last foot's, after the loop
     box(M, pick(F(n)), -k, lo, hi)

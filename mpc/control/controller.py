@@ -31,7 +31,7 @@ from mpc.geometry.frames import NAN2, Vec2, rotate, to_frame
 from mpc.geometry.leg_reach import LegReach
 from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
 from mpc.geometry.regions import clip_to_foot, support_polygon_world
-from mpc.geometry.swing_reach import SwingReach
+from mpc.geometry.swing_reach import SwingReach, descent_time_s
 from mpc.lipm.estimator import CpRay, CpTrajectoryEstimator
 from mpc.lipm.model import omega
 from mpc.lipm.nominal import nominal_offsets
@@ -81,6 +81,7 @@ class TouchdownIntent:
     target_world: Vec2  # the footstep commanded [m]
     threshold_world: Vec2  # threshold in force [m]
     adjusted: bool
+    contact_due_s: float = math.nan  # when contact was commanded for [s]
 
 
 class WalkingController:
@@ -470,6 +471,7 @@ class WalkingController:
                     target_world=target.pos_world,
                     threshold_world=threshold,
                     adjusted=adjusted,
+                    contact_due_s=self._touchdown_due_s,
                 )
         st.swing_target_world = target.pos_world
         if self._cop_override is not None:
@@ -529,12 +531,15 @@ class WalkingController:
         )
 
     def _measured_swing(self, meas: Measurement) -> SwingReach | None:
-        """The swing foot's reach before contact, where the backend measures its motion."""
+        """The swing foot's reach before contact, where the backend measures its motion;
+        sets the timing's descent time from the foot's height."""
+        self._timing.descent_s = 0.0
         if self.status.phase is not Phase.WALKING:
             return None
         foot = meas.foot(other_side(self._stance.side))
         if foot.in_contact or foot.vel_world is None:
             return None
+        self._timing.descent_s = descent_time_s(foot.height_m, self._robot.swing_max_accel_mps2)
         return SwingReach(foot.pos_world, foot.vel_world, self._robot.swing_max_accel_mps2)
 
     def _replan(self, t_swing_start: float, plan: list[PlannedStep] | None = None) -> None:

@@ -56,6 +56,15 @@ class TimingRule(ABC):
     def __init__(self, limits: SwingLimits, control_period_s: float) -> None:
         self.limits = limits
         self.control_period_s = control_period_s
+        # This tick's time for the swing foot to come down from where it is (the
+        # controller sets it from the measured sole height); 0 where not measured. [s]
+        self.descent_s = 0.0
+
+    @property
+    def latency_s(self) -> float:
+        """Touchdown command to contact this tick [s]: the robot's latency, or longer
+        while the swing foot is too high to come down in it."""
+        return max(self.limits.latency_s, self.descent_s)
 
     @abstractmethod
     def threshold_in_force(self, chosen_world: Vec2, pattern_world: Vec2) -> Vec2:
@@ -94,8 +103,8 @@ class TimingRule(ABC):
         delay = min(
             max(wanted, self.earliest_remaining(elapsed_s)), self._latest_remaining(elapsed_s)
         )
-        if delay < self.limits.latency_s + self.control_period_s:
-            return max(delay, self.limits.latency_s)
+        if delay < self.latency_s + self.control_period_s:
+            return max(delay, self.latency_s)
         return None
 
     def clip_remaining(self, elapsed_s: float, remaining_s: float) -> float:
@@ -105,8 +114,7 @@ class TimingRule(ABC):
         )
 
     def earliest_remaining(self, elapsed_s: float) -> float:
-        lim = self.limits
-        return max(lim.min_swing_s - elapsed_s, lim.latency_s)
+        return max(self.limits.min_swing_s - elapsed_s, self.latency_s)
 
     def _latest_remaining(self, elapsed_s: float) -> float:
         return max(self.limits.max_swing_s - elapsed_s, self.earliest_remaining(elapsed_s))

@@ -56,6 +56,15 @@ class SwingReach:
         return (min(max(point[0], lo[0]), hi[0]), min(max(point[1], lo[1]), hi[1]))
 
 
+def descent_time_s(height_m: float, max_accel_mps2: float) -> float:
+    """Shortest time [s] to bring a swing foot ``height_m`` above the ground down to it
+    with a peak vertical acceleration of ``max_accel_mps2``: a rest-to-rest quintic,
+    ``sqrt(QUINTIC_PEAK_ACCEL h / a)`` (its vertical speed ignored). 0 on the ground."""
+    if height_m <= 0.0:
+        return 0.0
+    return math.sqrt(QUINTIC_PEAK_ACCEL * height_m / max_accel_mps2)
+
+
 def swing_reach_box(
     pos_world: Vec2, vel_world: Vec2, remaining_s: float, max_accel_mps2: float
 ) -> tuple[Vec2, Vec2]:

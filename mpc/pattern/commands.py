@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import bisect
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Protocol
 
-from mpc.config.schema import GaitConfig
+from mpc.config.schema import MAX_TURN_PER_STEP_RAD, GaitConfig
 from mpc.geometry.frames import Vec2, wrap_angle
 
 # Pure-pursuit look-ahead along the path, in strides.
@@ -42,11 +42,50 @@ class CommandSource(Protocol):
     def command(self, t_s: float, body: BodyPose) -> VelocityCommand: ...
 
 
+@dataclass(frozen=True, slots=True)
+class TurnSegment:
+    """A time span over which the nominal gait walks and turns at one yaw rate."""
+
+    t0_s: float  # [s]
+    t1_s: float  # [s], may be inf
+    yaw_rate_radps: float  # + left [rad/s]
+
+
+def turn_segments(gait: GaitConfig) -> list[TurnSegment]:
+    """Where the nominal gait turns: from the end of each weight shift (``start_s`` or a
+    restart after a stop, plus ``initiation_s``) to the next stop command or ``stop_s``,
+    split at each yaw-rate change. Standing and the weight shift do not turn."""
+    timeline = gait.command_timeline()
+    stop_s = math.inf if gait.stop_s is None else gait.stop_s
+    out: list[TurnSegment] = []
+    walk_from: float | None = None  # when the current walking run's first swing starts
+    for i, point in enumerate(timeline):
+        t0 = max(point.t_s, gait.start_s)
+        t1 = min(timeline[i + 1].t_s if i + 1 < len(timeline) else math.inf, stop_s)
+        if point.stop or t0 >= t1:
+            if point.stop or point.t_s >= stop_s:
+                walk_from = None
+            continue
+        if walk_from is None:
+            walk_from = t0 + gait.initiation_s
+        lo = max(t0, walk_from)
+        if lo < t1 and point.yaw_rate_radps != 0.0:
+            out.append(TurnSegment(lo, t1, point.yaw_rate_radps))
+    return out
+
+
 class VelocitySchedule:
     """The gait's base velocity, its timed changes (stop commands among them), and an
-    optional stop time. A zero velocity that is not a stop steps in place."""
+    optional stop time. A zero velocity that is not a stop steps in place.
 
-    def __init__(self, gait: GaitConfig) -> None:
+    Turning follows the commanded heading, the integral of the yaw rate over the time
+    the nominal gait walks: each step turns the body to the heading due when it lands
+    (its swing's start plus the nominal period), at most ``MAX_TURN_PER_STEP_RAD``. The
+    angle turned therefore does not depend on the cadence the CP-timed touchdowns give,
+    which ``yaw rate x period`` per step would count in whole steps.
+    """
+
+    def __init__(self, gait: GaitConfig, start_heading_rad: float = 0.0) -> None:
         timeline = gait.command_timeline()
         self._times = [p.t_s for p in timeline]
         self._commands = [
@@ -56,12 +95,29 @@ class VelocitySchedule:
             for p in timeline
         ]
         self._stop_s = gait.stop_s
+        self._start_heading_rad = start_heading_rad
+        self._turns = turn_segments(gait)
+
+    def heading_rad(self, t_s: float) -> float:
+        """The commanded heading at ``t_s``: the start heading plus the turns so far.
+        [rad, world, not wrapped]"""
+        turned = sum(
+            seg.yaw_rate_radps * (min(t_s, seg.t1_s) - seg.t0_s)
+            for seg in self._turns
+            if t_s > seg.t0_s
+        )
+        return self._start_heading_rad + turned
 
     def command(self, t_s: float, body: BodyPose) -> VelocityCommand:
         cmd = self._commands[bisect.bisect_right(self._times, t_s) - 1]
         if self._stop_s is not None and t_s >= self._stop_s:
             return VelocityCommand(0.0, 0.0, 0.0, cmd.swing_period_s, stop=True)
-        return cmd
+        if cmd.stop:
+            return cmd
+        period = cmd.swing_period_s
+        turn = wrap_angle(self.heading_rad(t_s + period) - body.heading_rad)
+        turn = max(-MAX_TURN_PER_STEP_RAD, min(MAX_TURN_PER_STEP_RAD, turn))
+        return replace(cmd, yaw_rate_radps=turn / period)
 
 
 class WaypointFollower:
@@ -129,8 +185,8 @@ class WaypointFollower:
         return VelocityCommand(speed, 0.0, yaw_rate, gait.swing_period_s)
 
 
-def command_source(gait: GaitConfig, start_world: Vec2) -> CommandSource:
+def command_source(gait: GaitConfig, start: BodyPose) -> CommandSource:
     """Waypoint following when the gait has waypoints, else the velocity schedule."""
     if gait.waypoints:
-        return WaypointFollower(gait, start_world)
-    return VelocitySchedule(gait)
+        return WaypointFollower(gait, start.pos_world)
+    return VelocitySchedule(gait, start.heading_rad)

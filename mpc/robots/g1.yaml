@@ -15,6 +15,10 @@ feet:
   # the rectangle inside them (17 x 5 cm).
   left: [{body: left_ankle_roll_link}]
   right: [{body: right_ankle_roll_link}]
+  # MuJoCo's elliptic friction cone with hard friction (the model has the pyramidal cone
+  # at impratio 1): each stance foot then turns 0.01 rad in yaw per stance of the unpushed
+  # walk instead of 0.15, and g1_turn's feet end within 0.01 rad of the turn (docs/mujoco.md).
+  contact: {cone: elliptic, impratio: 10.0}
 base_body: pelvis
 pushed_body: torso_link
 # Knees bent (hip pitch -a, knee 2a, ankle pitch -a, a = 0.4 rad: away from the straight
@@ -44,6 +48,10 @@ wbc:
   # lie inside it (checked at load): at the default 0.7 each stance foot turned 0.20 rad in
   # yaw in every stance of the unpushed walk, at 0.5 0.15 (docs/mujoco.md).
   friction: 0.5
+  # The base (pelvis) held upright at twice the default weight: pushes act on the torso
+  # link above it and leave the body rolling; at 1 (elliptic cone) 135 deg at 75% of the
+  # swing was lost (0.44 / 0.46 m/s), at 2 won (README's G1 table).
+  w_torso: 2.0
   # A foot told to touch down weighs 100 times its swing weight, as much as the CoM task: at
   # the default 1 the CoM task lifted a descending foot to catch the body, and a backward
   # push of 0.40 m/s at a quarter of the swing fell G1 with its foot hovering above the floor.

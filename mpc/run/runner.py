@@ -70,6 +70,9 @@ class Touchdown:
     reach_clipped: bool
     early_clipped: bool
     heading_rad: float
+    # Contact after the time the controller commanded it for (NaN: not commanded, e.g.
+    # a swing that ran to its maximum); late when the foot was too high to come down. [s]
+    contact_lag_s: float = math.nan
 
 
 @dataclass
@@ -151,7 +154,7 @@ def build_simulation(scenario: Scenario) -> Simulation:
         from mpc.multibody.body import bind_model_body
 
         scenario = bind_model_body(copy.deepcopy(scenario))
-    planner = FootstepPlanner(scenario.gait, command_source(scenario.gait, START_POSE.pos_world))
+    planner = FootstepPlanner(scenario.gait, command_source(scenario.gait, START_POSE))
     left, right = initial_feet(planner, START_POSE, scenario.gait.swing_period_s)
     controller = WalkingController(
         scenario, planner, left, right, chooser=make_step_chooser(scenario)
@@ -388,4 +391,5 @@ def _touchdown_record(
         reach_clipped=event.reach_clipped,
         early_clipped=event.early_clipped,
         heading_rad=event.footstep.heading_rad,
+        contact_lag_s=event.t_s - intent.contact_due_s if intent else math.nan,
     )

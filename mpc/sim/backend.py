@@ -29,6 +29,9 @@ class FootState:
     # Horizontal velocity of the sole [m/s, world]; None where the backend does not model
     # the swing foot's motion (the LIPM simulator puts it down where commanded).
     vel_world: Vec2 | None = None
+    # Height of the sole above the ground it lifted off from [m]; 0 in contact, and where
+    # the backend does not model the swing foot's motion.
+    height_m: float = 0.0
 
 
 # Read-only by convention, not frozen (as FootState).

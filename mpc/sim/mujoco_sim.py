@@ -289,7 +289,13 @@ class MujocoSimulator(SimulatorBackend):
                 )
                 v += self._vel6[3:5]  # [angular; linear], world
             vel = (float(v[0] / len(sids)), float(v[1] / len(sids)))
-        return FootState(pos, yaw, self._stance(side), vel)
+        height = 0.0
+        if side == self._swing_side:  # the highest of the group's swinging feet
+            for f, sid in zip(group, sids, strict=True):
+                swing = self._swings.get(f.site)
+                if swing is not None:
+                    height = max(height, float(xpos[sid, 2]) - swing.ground_z_m)
+        return FootState(pos, yaw, self._stance(side), vel, height)
 
     def apply_push(self, force_world_n: Vec2, duration_s: float) -> None:
         t = float(self._d.time)

@@ -106,6 +106,11 @@ class SwingTrajectory:
     def descending(self) -> bool:
         return self._descending
 
+    @property
+    def ground_z_m(self) -> float:
+        """Height of the ground the foot lifted off from [m, world]."""
+        return self._ground_z
+
     def set_target(self, t_s: float, target_xy: np.ndarray) -> None:
         """A (possibly new) landing point; re-plans the horizontal motion if it moved."""
         target = (float(target_xy[0]), float(target_xy[1]))

@@ -1,6 +1,7 @@
 """The capturability ceiling is an upper bound: the closed form for a point foot, and no
 controller's measured push limit above it on random robots (hypothesis)."""
 
+import dataclasses
 import math
 
 import numpy as np
@@ -250,3 +251,32 @@ def test_ceiling_bounds_a_short_robot_pushed_inward():
     ceiling = capturability_ceiling(sc, trial)
     limit = max_survivable_push(sc, trial, "mechanical", resolution_mps=FINE_RESOLUTION_MPS)
     assert limit <= ceiling + FINE_RESOLUTION_MPS, (limit, ceiling)
+
+
+@pytest.mark.parametrize("vel_world", [(0.0, 0.0), (1.5, -0.3)])
+def test_the_first_foot_is_one_the_swing_foot_can_get_to(vel_world):
+    """With the swing foot's measured motion, the plan's first foot lies within
+    ``v0 T +- a T^2 / 2`` of the swing foot per axis (T the first stance), which binds
+    when the foot hovers far from the best landing point and the time is short (a lower
+    bound than without it), and not at all once the time covers the reach range."""
+    sc = Scenario(name="plan", duration_s=10.0)
+    sc.validate()
+    robot = sc.robot
+    free = state_at_push(sc, PushTrial(180.0))  # the LIPM: no swing foot motion
+    assert free.swing_pos_world is None
+    # The swing foot hovering 0.3 m ahead of the stance foot, a backward push.
+    swing_pos = (free.stance.pos_world[0] + 0.3, free.stance.pos_world[1] + 0.2)
+    held = dataclasses.replace(free, swing_pos_world=swing_pos, swing_vel_world=vel_world)
+    a = robot.swing_max_accel_mps2
+    for t0, binds in ((0.05, True), (0.6, False)):
+        stance_s = [t0, 0.3, 0.3, 0.3, 0.3]
+        plan = capture_plan(robot, held, 180.0, 0.1, stance_s)
+        first = plan.feet_world[0]
+        for i in range(2):
+            coast = swing_pos[i] + vel_world[i] * t0
+            assert abs(first[i] - coast) <= 0.5 * a * t0 * t0 + PLAN_TOL_M
+        unconstrained = capture_plan(robot, free, 180.0, 0.1, stance_s).dv_mps
+        if binds:
+            assert plan.dv_mps < unconstrained - 0.05
+        else:
+            assert plan.dv_mps == pytest.approx(unconstrained, abs=1e-6)

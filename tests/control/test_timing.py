@@ -74,3 +74,20 @@ def test_each_rule_decides_its_threshold_and_the_time_to_it():
         clock.touchdown_delay(0.3, 0.5, clock.time_to_threshold(cp, cop, chosen, w, None)) is None
     )
     assert clock.touchdown_delay(0.499, 0.5, math.inf) == pytest.approx(0.001)
+
+
+@pytest.mark.parametrize("name", ["mechanical", "clock"])
+def test_a_high_swing_foot_is_commanded_down_as_early_as_its_descent_takes(name):
+    """Both rules fire once the wanted contact is within the foot's descent time (longer
+    than the robot's latency while the foot is high), with that delay, and no candidate
+    landing time is sooner."""
+    lim = SwingLimits(0.25, 0.8, latency_s=0.04)
+    rule = MechanicalTiming(lim, DT, lead_s=0.0) if name == "mechanical" else ClockTiming(lim, DT)
+    elapsed, nominal = 0.43, 0.5  # contact wanted in 0.07 s by either rule
+    assert rule.touchdown_delay(elapsed, nominal, time_to_threshold_s=0.07) is None
+    rule.descent_s = 0.069
+    assert rule.latency_s == 0.069
+    assert rule.touchdown_delay(elapsed, nominal, time_to_threshold_s=0.07) == pytest.approx(0.07)
+    assert min(rule.landing_times(0.3, nominal, 5)) >= 0.069
+    rule.descent_s = 0.01  # near the ground: the latency again
+    assert rule.latency_s == 0.04

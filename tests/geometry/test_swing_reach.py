@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from mpc.geometry.swing_reach import MIN_HALF_M, SwingReach, swing_reach_box
+from mpc.geometry.swing_reach import MIN_HALF_M, SwingReach, descent_time_s, swing_reach_box
 from mpc.wbc.swing import evaluate, quintic
 
 A_MAX = 30.0
@@ -61,3 +61,16 @@ def test_clip_moves_a_point_into_the_box():
     lo, hi = reach.box(0.1)
     assert reach.clip((1.0, -1.0), 0.1) == pytest.approx((hi[0], lo[1]))
     assert reach.clip((0.0, 0.0), 0.1) == (0.0, 0.0)
+
+
+@settings(max_examples=40, deadline=None)
+@given(height_m=st.floats(0.001, 0.2), a_max=st.floats(5.0, 200.0))
+def test_descent_time_is_the_quickest_rest_to_rest_drop_within_the_acceleration(height_m, a_max):
+    """The quintic from rest at the height to rest on the ground over the descent time
+    peaks at the limit (sampled): any shorter time would exceed it."""
+    t_s = descent_time_s(height_m, a_max)
+    assert peak_accel(height_m, 0.0, 0.0, t_s) == pytest.approx(a_max, rel=1e-3)
+
+
+def test_a_foot_on_the_ground_needs_no_descent():
+    assert descent_time_s(0.0, A_MAX) == 0.0 and descent_time_s(-0.01, A_MAX) == 0.0

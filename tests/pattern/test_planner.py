@@ -3,16 +3,42 @@
 import math
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from mpc.config.schema import CommandChange, GaitConfig
+from mpc.config.schema import (
+    MAX_TURN_PER_STEP_RAD,
+    CommandChange,
+    GaitConfig,
+    nominal_liftoffs_s,
+)
 from mpc.pattern.commands import BodyPose, VelocitySchedule, WaypointFollower, command_source
 from mpc.pattern.planner import FootstepPlanner
 
 START = BodyPose((0.0, 0.0), 0.0)
 
 
+def first_liftoff_s(gait: GaitConfig) -> float:
+    """The nominal gait's first swing start (after ``start_s`` and the weight shift). [s]"""
+    return nominal_liftoffs_s(gait, 1)[0][0]
+
+
+def walk_headings(gait: GaitConfig, step_s: float, until_s: float) -> list[float]:
+    """Footstep headings when every step takes ``step_s`` instead of the nominal period,
+    replanned from each landed footstep as the controller does. [rad]"""
+    planner = planner_for(gait)
+    stance = planner.footstep_at(START, "right", gait.swing_period_s)
+    t = first_liftoff_s(gait)
+    headings = []
+    while t < until_s:
+        stance = planner.plan(stance, t, 1)[0].footstep
+        headings.append(stance.heading_rad)
+        t += step_s
+    return headings
+
+
 def planner_for(gait: GaitConfig) -> FootstepPlanner:
-    return FootstepPlanner(gait, command_source(gait, START.pos_world))
+    return FootstepPlanner(gait, command_source(gait, START))
 
 
 def test_straight_pattern_stride_and_width():
@@ -32,7 +58,7 @@ def test_turning_rotates_headings():
     gait = GaitConfig(speed_mps=0.4, yaw_rate_radps=0.4, swing_period_s=0.5)
     planner = planner_for(gait)
     stance = planner.footstep_at(START, "right", 0.5)
-    steps = [ps.footstep for ps in planner.plan(stance, 0.0, 5)]
+    steps = [ps.footstep for ps in planner.plan(stance, first_liftoff_s(gait), 5)]
     for k, f in enumerate(steps, start=1):
         assert f.heading_rad == pytest.approx(0.2 * k)
     # Left turn: the path curves toward +y.
@@ -110,7 +136,7 @@ def test_negative_and_sideways_commands_move_the_pattern_that_way(speed, lateral
     )
     planner = planner_for(gait)
     stance = planner.footstep_at(START, "right", 0.5)
-    steps = [ps.footstep for ps in planner.plan(stance, 0.0, 2)]
+    steps = [ps.footstep for ps in planner.plan(stance, first_liftoff_s(gait), 2)]
     # Two steps: one period of body motion per step, measured at the body (feet midpoint).
     body = planner.body_of(steps[1])
     start = planner.body_of(planner.footstep_at(START, "left", 0.5))
@@ -119,3 +145,56 @@ def test_negative_and_sideways_commands_move_the_pattern_that_way(speed, lateral
         assert moved == pytest.approx((2 * 0.5 * speed, 2 * 0.5 * lateral), abs=1e-12)
     assert body.heading_rad == pytest.approx(2 * 0.5 * yaw)
     assert not any(f.is_stop for f in steps)
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    cadence=st.floats(0.8, 1.25),
+    turn_from_s=st.floats(1.0, 3.0),
+    turn_for_s=st.floats(0.5, 4.0),
+    yaw=st.floats(-0.8, 0.8),
+)
+def test_turn_reaches_the_commanded_heading_whatever_the_cadence(
+    cadence, turn_from_s, turn_for_s, yaw
+):
+    """A turn command held for a time turns the footsteps by yaw rate x that time, as
+    integrated here in closed form, whether steps are shorter or longer than nominal."""
+    gait = GaitConfig(
+        speed_mps=0.3,
+        swing_period_s=0.45,
+        commands=[
+            CommandChange(t_s=turn_from_s, yaw_rate_radps=yaw),
+            CommandChange(t_s=turn_from_s + turn_for_s, yaw_rate_radps=0.0),
+        ],
+    )
+    end_s = turn_from_s + turn_for_s
+    headings = walk_headings(gait, cadence * gait.swing_period_s, end_s + 4.0)
+    assert all(math.isfinite(h) for h in headings)
+    # Steps that start after the window (plus the catch-up of a slow cadence) are there.
+    assert headings[-1] == pytest.approx(yaw * turn_for_s, abs=1e-9)
+    # No step turns more than the per-step limit.
+    turns = [abs(b - a) for a, b in zip([0.0, *headings], headings, strict=False)]
+    assert max(turns) <= MAX_TURN_PER_STEP_RAD + 1e-12
+
+
+def test_commanded_heading_does_not_turn_while_standing_or_shifting_weight():
+    """Standing before ``start_s``, stopped, and each weight shift count no turn."""
+    gait = GaitConfig(
+        speed_mps=0.2,
+        yaw_rate_radps=0.5,
+        start_s=0.3,
+        initiation_s=0.4,
+        commands=[CommandChange(t_s=2.0, stop=True), CommandChange(t_s=3.0, stop=False)],
+    )
+    sched = VelocitySchedule(gait, start_heading_rad=0.25)
+    assert sched.heading_rad(0.7) == pytest.approx(0.25)  # walking starts at 0.3 + 0.4
+    assert sched.heading_rad(2.0) == pytest.approx(0.25 + 0.5 * 1.3)
+    assert sched.heading_rad(3.4) == pytest.approx(0.25 + 0.5 * 1.3)  # stop + weight shift
+    assert sched.heading_rad(4.4) == pytest.approx(0.25 + 0.5 * 2.3)
+
+
+def test_a_heading_far_behind_is_caught_up_at_the_per_step_limit():
+    gait = GaitConfig(speed_mps=0.2, yaw_rate_radps=0.5, swing_period_s=0.5)
+    sched = VelocitySchedule(gait)
+    cmd = sched.command(10.0, BodyPose((0.0, 0.0), 0.0))  # 4.9 rad due: -1.38 wrapped
+    assert abs(cmd.yaw_rate_radps) * cmd.swing_period_s == pytest.approx(MAX_TURN_PER_STEP_RAD)

@@ -143,16 +143,25 @@ def test_a_copied_description_loads_the_same_robot(tmp_path):
     np.testing.assert_array_equal(mine.mujoco_model().body_mass, g1.mujoco_model().body_mass)
 
 
-def test_a_description_sets_the_friction_cone(tmp_path):
-    """G1's model has MuJoCo's pyramidal cone at impratio 1; a description can ask for the
-    elliptic cone with harder friction, and the model the backend runs has them."""
-    assert load_robot("g1").mujoco_model().opt.cone == mujoco.mjtCone.mjCONE_PYRAMIDAL
+@pytest.mark.parametrize(
+    ("contact", "cone", "impratio"),
+    [
+        (None, mujoco.mjtCone.mjCONE_PYRAMIDAL, 1.0),  # as the G1 model file has it
+        ({"cone": "elliptic", "impratio": 10.0}, mujoco.mjtCone.mjCONE_ELLIPTIC, 10.0),
+        ({"cone": "pyramidal", "impratio": 4.0}, mujoco.mjtCone.mjCONE_PYRAMIDAL, 4.0),
+    ],
+)
+def test_a_description_sets_the_friction_cone(tmp_path, contact, cone, impratio):
+    """G1's model file has MuJoCo's pyramidal cone at impratio 1; a description's
+    feet.contact replaces them, and the model the backend runs has what it says."""
 
-    def elliptic(d):
-        d["feet"]["contact"] = {"cone": "elliptic", "impratio": 10.0}
+    def with_contact(d):
+        d["feet"].pop("contact", None)
+        if contact is not None:
+            d["feet"]["contact"] = contact
 
-    m = load_robot(str(write_description(tmp_path, "g1", elliptic))).mujoco_model()
-    assert m.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC and m.opt.impratio == 10.0
+    m = load_robot(str(write_description(tmp_path, "g1", with_contact))).mujoco_model()
+    assert m.opt.cone == cone and m.opt.impratio == impratio
 
 
 @pytest.mark.parametrize(("priority_a", "priority_b"), [(0, 0), (1, 0), (0, 1)])

@@ -8,7 +8,7 @@ import pytest
 
 from mpc.config.loader import load_scenario
 from mpc.run.runner import run_scenario
-from tests.helpers import assert_walks_steadily, speed_between
+from tests.helpers import assert_turns_90_degrees, assert_walks_steadily, speed_between
 
 # The trunk (Spot's body) stays within this band around its initial height. [m]
 TRUNK_BAND_M = 0.03
@@ -32,9 +32,7 @@ def test_trots_30_steps_at_half_a_metre_per_second(robot):
 @pytest.mark.parametrize("robot", sorted(TURN))
 def test_trot_turns_90_degrees(robot):
     # The turn ends at 7 s; the run stops at 10 s, walking straight.
-    result = run_scenario(load_scenario(TURN[robot], ["duration_s=10.0", "gait.stop_s=null"]))
-    assert not result.fell, result.fall_reason
-    assert result.touchdowns[-1].heading_rad == pytest.approx(math.pi / 2, abs=0.1)
+    assert_turns_90_degrees(load_scenario(TURN[robot], ["duration_s=10.0", "gait.stop_s=null"]))
 
 
 @pytest.mark.parametrize("robot", sorted(SPEED_CHANGE))

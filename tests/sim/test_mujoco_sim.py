@@ -1,7 +1,5 @@
 """The MuJoCo backend: the same controller walks the multibody biped."""
 
-import math
-
 import numpy as np
 import pytest
 
@@ -9,7 +7,7 @@ from mpc.config.loader import list_scenarios, load_scenario
 from mpc.pattern.footstep import Footstep
 from mpc.run.runner import build_simulation, run_scenario, run_simulation
 from mpc.stepping.mpc_chooser import make_step_chooser
-from tests.helpers import assert_walks_steadily
+from tests.helpers import assert_turns_90_degrees, assert_walks_steadily
 
 MUJOCO = ["simulator.backend=mujoco"]
 # The pelvis stays within this band around its initial height while walking. [m]
@@ -55,9 +53,7 @@ def test_walks_30_steps_at_half_a_metre_per_second():
 
 
 def test_turns_90_degrees_on_an_arc():
-    result = run_scenario(load_scenario("turn", MUJOCO))
-    assert not result.fell, result.fall_reason
-    assert result.touchdowns[-1].heading_rad == pytest.approx(math.pi / 2, abs=0.1)
+    assert_turns_90_degrees(load_scenario("turn", MUJOCO))
 
 
 def test_stops_and_starts_again():

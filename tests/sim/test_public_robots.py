@@ -2,7 +2,6 @@
 whole-body controller: Unitree G1 (a humanoid; Spot trots in test_mujoco_quadruped.py)
 and Unitree Go1 from a description file of one's own."""
 
-import math
 from pathlib import Path
 
 import numpy as np
@@ -10,7 +9,7 @@ import pytest
 
 from mpc.config.loader import load_scenario
 from mpc.run.runner import build_simulation, run_scenario, run_simulation
-from tests.helpers import assert_walks_steadily, speed_between
+from tests.helpers import assert_turns_90_degrees, assert_walks_steadily, speed_between
 
 # The base stays within this band around its initial height. [m]
 G1_PELVIS_BAND_M = 0.05
@@ -27,9 +26,9 @@ def test_g1_walks_30_steps_at_0_4_metres_per_second():
 
 def test_g1_turns_90_degrees():
     # The turn ends at 7 s; the run stops at 10 s, walking straight.
-    result = run_scenario(load_scenario("g1_turn", ["duration_s=10.0", "gait.stop_s=null"]))
-    assert not result.fell, result.fall_reason
-    assert result.touchdowns[-1].heading_rad == pytest.approx(math.pi / 2, abs=0.1)
+    result = assert_turns_90_degrees(
+        load_scenario("g1_turn", ["duration_s=10.0", "gait.stop_s=null"])
+    )
     assert result.extra["simulator_warnings"] == {} and result.extra["wbc_failures"] == 0
 
 
@@ -77,3 +76,22 @@ def test_posture_adjustment_moves_the_arms_on_a_lateral_push():
     # CP error for the arms to answer).
     assert held < 0.1
     assert adjusted > max(0.2, 4.0 * held)
+
+
+# A commanded contact comes within this of its time. [s]
+CONTACT_LAG_TOLERANCE_S = 0.015
+
+
+def test_g1_lands_when_commanded_after_a_late_forward_push():
+    """A forward push late in a swing makes the next steps quick, so touchdown is
+    commanded while the foot is still at its clearance height: the command allows for
+    the descent, and every foot lands when it was commanded to (it came 40-80 ms late
+    when only the 40 ms latency was allowed)."""
+    push = "pushes=[{step: 8, phase: 0.75, direction_deg: 0, magnitude_n: 200, duration_s: 0.1}]"
+    result = run_scenario(load_scenario("g1_walk", [push, "gait.stop_s=null", "duration_s=7.0"]))
+    assert not result.fell, result.fall_reason
+    pushed_at = result.pushes[0].t_s
+    after = [td for td in result.touchdowns if td.t > pushed_at]
+    assert min(td.swing_duration_s for td in after[:3]) < 0.35  # quick steps (nominal 0.45)
+    lags = [td.contact_lag_s for td in result.touchdowns]
+    assert all(np.isfinite(lags)) and max(lags) < CONTACT_LAG_TOLERANCE_S
