@@ -21,7 +21,7 @@ ROBOTS: dict[str, tuple[tuple[float, ...], set[tuple[float, float]]]] = {
     "trot": (MID_SWING, set()),
     "spot_trot": (THREE_PHASES, set()),
     # G1 does not meet the goal yet (measured: README).
-    "g1_walk": (THREE_PHASES, {(135.0, 0.75)}),
+    "g1_walk": (THREE_PHASES, {(90.0, 0.75)}),
 }
 
 
