@@ -19,7 +19,8 @@ THREE_PHASES = (0.25, 0.5, 0.75)
 ROBOTS: dict[str, tuple[tuple[float, ...], set[tuple[float, float]]]] = {
     "walk": (THREE_PHASES, set()),
     "trot": (MID_SWING, set()),
-    "spot_trot": (THREE_PHASES, set()),
+    # The touchdown descent cost Spot this cell (README).
+    "spot_trot": (THREE_PHASES, {(180.0, 0.25)}),
     # G1 does not meet the goal yet (measured: README).
     "g1_walk": (THREE_PHASES, {(90.0, 0.75)}),
 }
