@@ -258,8 +258,9 @@ class MujocoSimulator(SimulatorBackend):
 
     def _foot_state(self, side: FootSide, with_velocity: bool = False) -> FootState:
         """The planner foot's pose (the centre of its model feet; a sole's own heading, a
-        pair's from the line between its feet) and contact; its velocity only when asked
-        (the measurement: the whole-body control's many pose queries do not need it)."""
+        pair's from the line between its feet) and contact; its velocity and height only
+        when asked (the measurement: the whole-body control's many pose queries do not
+        need them)."""
         group = self._layout.feet[side]
         sids = [self._site[f.site] for f in group]
         xpos = self._d.site_xpos
@@ -290,7 +291,7 @@ class MujocoSimulator(SimulatorBackend):
                 v += self._vel6[3:5]  # [angular; linear], world
             vel = (float(v[0] / len(sids)), float(v[1] / len(sids)))
         height = 0.0
-        if side == self._swing_side:  # the highest of the group's swinging feet
+        if with_velocity and side == self._swing_side:  # the highest swinging foot's
             for f, sid in zip(group, sids, strict=True):
                 swing = self._swings.get(f.site)
                 if swing is not None:
