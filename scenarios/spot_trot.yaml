@@ -15,6 +15,13 @@ robot:
   reach: {forward_m: 0.30, backward_m: 0.20, lateral_min_m: -0.12, lateral_max_m: 0.12}
   min_swing_s: 0.15
   max_swing_s: 0.5
+  # Spot's light legs can move a foot far faster than the default 60 m/s^2 (at their
+  # torque limits, the base held, 798 m/s^2; docs/math.md). At 60 the swing-reach box and
+  # the descent time held back where and when a pushed foot could land: the 8-direction
+  # sweep's mechanical limits summed 18.4 m/s and backward at 25% of the swing was lost to
+  # the clock (0.93 / 0.96); at 200, 26.7 m/s and every cell won (measured 2026-12-17,
+  # mpc sweep spot_trot --sim mujoco --set robot.swing_max_accel_mps2=200).
+  swing_max_accel_mps2: 200.0
 gait:
   speed_mps: 0.5
   step_width_m: 0.0

@@ -251,7 +251,7 @@ class WalkingController:
         walking = phase is Phase.WALKING and not self._capturing
         cp = self._push.update(meas.t_s, cp, est.accel_world, est.sample_accel_world, walking)
         self._com_world, self._com_vel_world = meas.com_world, meas.com_vel_world
-        self._swing_reach = self._measured_swing(meas)
+        self._swing_reach, self._timing.descent_s = self._measured_swing(meas)
         st.cp_est_world = cp
         if phase is Phase.WALKING:
             cmd = self._walk(meas.t_s, cp)
@@ -530,17 +530,17 @@ class WalkingController:
             self._period_s,
         )
 
-    def _measured_swing(self, meas: Measurement) -> SwingReach | None:
-        """The swing foot's reach before contact, where the backend measures its motion;
-        sets the timing's descent time from the foot's height."""
-        self._timing.descent_s = 0.0
+    def _measured_swing(self, meas: Measurement) -> tuple[SwingReach | None, float]:
+        """The swing foot's reach before contact and the time [s] it needs to come down
+        from its height, where the backend measures its motion (else ``(None, 0)``)."""
         if self.status.phase is not Phase.WALKING:
-            return None
+            return None, 0.0
         foot = meas.foot(other_side(self._stance.side))
         if foot.in_contact or foot.vel_world is None:
-            return None
-        self._timing.descent_s = descent_time_s(foot.height_m, self._robot.swing_max_accel_mps2)
-        return SwingReach(foot.pos_world, foot.vel_world, self._robot.swing_max_accel_mps2)
+            return None, 0.0
+        accel = self._robot.swing_max_accel_mps2
+        reach = SwingReach(foot.pos_world, foot.vel_world, accel)
+        return reach, descent_time_s(foot.height_m, accel)
 
     def _replan(self, t_swing_start: float, plan: list[PlannedStep] | None = None) -> None:
         """Plan from the stance foot (or take ``plan``) and run the threshold recursion."""

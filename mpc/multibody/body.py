@@ -3,7 +3,8 @@
 On the MuJoCo simulator these body fields of ``robot`` come from the model, never from
 the scenario: :func:`bind_model_body` puts them in and rejects a scenario value that
 disagrees with the model (``MODEL_BODY_FIELDS``), so what ``mpc show`` prints is what
-runs. Reach and swing limits stay the scenario's (checked against the legs).
+runs. Reach and swing limits stay the scenario's (checked against the legs; the swing
+foot's acceleration against what the legs can give at their torque limits).
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from mpc.config.schema import ReachConfig, RobotConfig, Scenario
 from mpc.errors import ConfigError
 from mpc.multibody.legs import LegLayout
 from mpc.multibody.stance import lowest_foot_z, standing_qpos
+from mpc.multibody.swing_capacity import swing_accel_capacity_mps2
 from mpc.robots.robot import load_robot
 
 # Least time from a touchdown command to contact: the foot's descent from its hover height
@@ -52,6 +54,9 @@ class ModelBody:
     foot_width_m: float  # [m]
     contact_points_m: tuple[tuple[float, float], ...]  # a pair's feet in its frame [m]
     pair_reach_m: float | None  # how far a pair of point feet can step (None: soles) [m]
+    # The least horizontal acceleration a swing leg can give its foot at full torque, the
+    # base held (mpc.multibody.swing_capacity). [m/s^2]
+    swing_accel_capacity_mps2: float
 
 
 @functools.cache
@@ -83,6 +88,7 @@ def model_body(model: str) -> ModelBody:
         foot_width_m=float(foot_w),
         contact_points_m=points,
         pair_reach_m=pair_reach_radius_m(m, layout) if layout.point_feet else None,
+        swing_accel_capacity_mps2=swing_accel_capacity_mps2(m, layout),
     )
 
 
@@ -117,8 +123,9 @@ def bind_model_body(scenario: Scenario, given: set[str] | None = None) -> Scenar
     """The scenario with the robot's body from its MuJoCo model.
 
     ``given``: the robot fields the scenario set explicitly (None: those that differ
-    from the defaults). A given body field that disagrees with the model, or a touchdown
-    latency below the foot's descent, is a :class:`ConfigError`.
+    from the defaults). A given body field that disagrees with the model, a touchdown
+    latency below the foot's descent, or a swing acceleration beyond what the legs can
+    give (``ModelBody.swing_accel_capacity_mps2``) is a :class:`ConfigError`.
     """
     robot, model = scenario.robot, scenario.simulator.model
     if given is None:
@@ -141,6 +148,14 @@ def bind_model_body(scenario: Scenario, given: set[str] | None = None) -> Scenar
             f"must be >= {DESCENT_S} s on MuJoCo (the foot's descent from its hover height), "
             f"got {robot.touchdown_latency_s}",
             field="robot.touchdown_latency_s",
+        )
+    if robot.swing_max_accel_mps2 > body.swing_accel_capacity_mps2:
+        raise ConfigError(
+            f"asks more than the {model} model's legs can give: at their torque limits, the "
+            f"base held, a swing foot accelerates at least "
+            f"{body.swing_accel_capacity_mps2:.0f} m/s^2 in every horizontal direction, got "
+            f"{robot.swing_max_accel_mps2:g}",
+            field="robot.swing_max_accel_mps2",
         )
     bound = dataclasses.replace(scenario, robot=model_robot(robot, model))
     bound.validate()

@@ -157,6 +157,16 @@ def test_model_fields_on_mujoco_are_the_models_or_an_error():
     assert load_scenario("walk", LIPM).robot.com_height_m == 0.85  # the LIPM's default
 
 
+def test_a_swing_acceleration_beyond_the_legs_is_an_error_on_mujoco():
+    err = error_of("walk", ["robot.swing_max_accel_mps2=900"])
+    assert err.field == "robot.swing_max_accel_mps2" and "can give" in err.reason
+    assert err.source == "--set robot.swing_max_accel_mps2=900"
+    # The biped's legs give 193 m/s^2 at least (tests/multibody/test_swing_capacity.py).
+    within = load_scenario("walk", ["robot.swing_max_accel_mps2=150"])
+    assert within.robot.swing_max_accel_mps2 == 150
+    assert load_scenario("walk", [*LIPM, "robot.swing_max_accel_mps2=900"])  # no legs there
+
+
 def test_physics_rate_is_honoured_on_mujoco():
     from mpc.run.runner import build_simulation
 

@@ -1,5 +1,5 @@
 """Push sweeps on the multibody robots (marked slow: `pytest -m slow`; on 2 cores about 31
-minutes for the biped, 29 for Spot and 27 for G1 at three swing phases, 9 for the
+minutes for the biped, 32 for Spot and 27 for G1 at three swing phases, 9 for the
 quadruped at mid-swing): mechanical timing survives larger pushes than clock timing.
 Asserted as the exact set of (direction, phase) cells where it does not, so a new loss
 shows (and a fixed one too).
@@ -19,8 +19,7 @@ THREE_PHASES = (0.25, 0.5, 0.75)
 ROBOTS: dict[str, tuple[tuple[float, ...], set[tuple[float, float]]]] = {
     "walk": (THREE_PHASES, set()),
     "trot": (MID_SWING, set()),
-    # The touchdown descent cost Spot this cell (README).
-    "spot_trot": (THREE_PHASES, {(180.0, 0.25)}),
+    "spot_trot": (THREE_PHASES, set()),
     # G1 does not meet the goal yet (measured: README).
     "g1_walk": (THREE_PHASES, {(90.0, 0.75)}),
 }
