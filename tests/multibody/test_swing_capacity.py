@@ -9,7 +9,7 @@ import math
 import mujoco
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from mpc.geometry.swing_reach import DEFAULT_SWING_MAX_ACCEL_MPS2
@@ -40,20 +40,23 @@ def sampled_inradius(centre: np.ndarray, generators: np.ndarray) -> float:
     centre=st.lists(st.floats(-5.0, 5.0), min_size=2, max_size=2),
     gens=st.lists(st.lists(st.floats(-10.0, 10.0), min_size=2, max_size=2), min_size=1, max_size=7),
 )
+@example(centre=[2.0, 2.0], gens=[[0.0, 1.0], [1.0, 0.0]])  # the origin off a corner
 def test_zonotope_inradius_is_the_least_support(centre: list[float], gens: list[list[float]]):
     c = np.array(centre)
     g = np.array(gens).T
     exact = zonotope_inradius(c, g)
     sampled = sampled_inradius(c, g)
     assert math.isfinite(exact)
-    # The sampled minimum can only be above the true one, by at most the sampling error.
+    # Inside, the sampled minimum can only be above the true one, by at most the
+    # sampling error.
     scale = float(np.linalg.norm(c) + np.sum(np.linalg.norm(g, axis=0)))
     tol = 1e-9 + scale * 2.0 * math.pi / SAMPLED_DIRECTIONS
-    if np.linalg.matrix_rank(g, tol=1e-9) == 2:
-        assert exact <= sampled + 1e-9
-        assert exact >= sampled - tol
-    else:  # a segment (or a point): no area, the origin is on no interior
+    if np.linalg.matrix_rank(g, tol=1e-9) < 2:  # a segment or a point: no interior
         assert exact <= max(sampled, 0.0) + tol
+    elif sampled > tol:  # the origin inside: the least support is at an edge normal
+        assert sampled - tol <= exact <= sampled + 1e-9
+    else:  # outside (or on the boundary): only the sign is promised
+        assert exact <= tol
 
 
 def test_a_square_zonotope():
