@@ -13,6 +13,12 @@ robot:
   reach: {forward_m: 0.35, backward_m: 0.25, lateral_min_m: 0.14, lateral_max_m: 0.36}
   min_swing_s: 0.25
   max_swing_s: 0.7
+  # The swing foot may be asked for 80 m/s^2, not the default 60 (its legs give 360 at
+  # their torque limits; docs/math.md). Measured 2026-12-17 with the 8-direction sweep at
+  # three phases (mpc sweep g1_walk --sim mujoco --set robot.swing_max_accel_mps2=...):
+  # at 60 inward at 75% of the swing was lost to the clock (0.23 / 0.36 m/s), at 100
+  # backward at 75% (0.59 / 0.86), at 80 none (README).
+  swing_max_accel_mps2: 80.0
 gait:
   speed_mps: 0.4
   step_width_m: 0.237

@@ -20,8 +20,7 @@ ROBOTS: dict[str, tuple[tuple[float, ...], set[tuple[float, float]]]] = {
     "walk": (THREE_PHASES, set()),
     "trot": (MID_SWING, set()),
     "spot_trot": (THREE_PHASES, set()),
-    # G1 does not meet the goal yet (measured: README).
-    "g1_walk": (THREE_PHASES, {(90.0, 0.75)}),
+    "g1_walk": (THREE_PHASES, set()),
 }
 
 
