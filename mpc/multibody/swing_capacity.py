@@ -25,6 +25,7 @@ import numpy as np
 
 from mpc.multibody.legs import LegLayout
 from mpc.multibody.stance import standing_qpos
+from mpc.robots.mjcf import joint_actuators
 
 # Joints a leg's dofs come from (the free joint is the base's). [-]
 LEG_JOINT_TYPES = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_SLIDE))
@@ -32,32 +33,26 @@ LEG_JOINT_TYPES = (int(mujoco.mjtJoint.mjJNT_HINGE), int(mujoco.mjtJoint.mjJNT_S
 PARALLEL_RTOL = 1e-12
 
 
-def leg_dofs(m: mujoco.MjModel, body_id: int) -> list[int]:
-    """The dofs of the hinge and slide joints from ``body_id`` up to the root (the leg
-    that carries that body), in model order."""
-    dofs: list[int] = []
+def leg_joints(m: mujoco.MjModel, body_id: int) -> list[int]:
+    """The hinge and slide joints from ``body_id`` up to the root (the leg that carries
+    that body), in model order."""
+    joints: list[int] = []
     b = body_id
     while b > 0:
         for k in range(m.body_jntnum[b]):
-            joint = m.body_jntadr[b] + k
+            joint = int(m.body_jntadr[b] + k)
             if int(m.jnt_type[joint]) in LEG_JOINT_TYPES:
-                dofs.append(int(m.jnt_dofadr[joint]))
+                joints.append(joint)
         b = int(m.body_parentid[b])
-    return sorted(dofs)
+    return sorted(joints)
 
 
-def dof_torque_limits_nm(m: mujoco.MjModel, dofs: list[int]) -> np.ndarray:
-    """Torque limit [N m] of each dof from the actuators that drive it (motors with gear
-    1 and a symmetric ``ctrlrange``, as the robot loader makes them); 0 if none does."""
-    limits = np.zeros(len(dofs))
-    for a in range(m.nu):
-        if int(m.actuator_trntype[a]) != int(mujoco.mjtTrn.mjTRN_JOINT):
-            continue
-        dof = int(m.jnt_dofadr[m.actuator_trnid[a, 0]])
-        if dof in dofs:
-            gear = abs(float(m.actuator_gear[a, 0]))
-            limits[dofs.index(dof)] += gear * float(np.max(np.abs(m.actuator_ctrlrange[a])))
-    return limits
+def leg_dofs_and_limits(m: mujoco.MjModel, body_id: int) -> tuple[list[int], np.ndarray]:
+    """The dofs of the leg that carries ``body_id`` and their torque limits [N m], from
+    the torque motors the robot loader made (symmetric ``ctrlrange``, gear 1)."""
+    joints = leg_joints(m, body_id)
+    actuators = joint_actuators(m, [m.joint(j).name for j in joints])
+    return [int(m.jnt_dofadr[j]) for j in joints], m.actuator_ctrlrange[actuators, 1]
 
 
 def full_mass_matrix(m: mujoco.MjModel, d: mujoco.MjData) -> np.ndarray:
@@ -106,8 +101,8 @@ def swing_accel_capacity_mps2(m: mujoco.MjModel, layout: LegLayout) -> float:
     worst = math.inf
     for foot in layout.all_feet:
         site = m.site(foot.site).id
-        dofs = leg_dofs(m, int(m.site_bodyid[site]))
+        dofs, limits = leg_dofs_and_limits(m, int(m.site_bodyid[site]))
         a_map, centre = horizontal_accel_map(m, d, site, dofs)
-        generators = a_map * dof_torque_limits_nm(m, dofs)
+        generators = a_map * limits
         worst = min(worst, zonotope_inradius(centre, generators))
     return max(worst, 0.0)

@@ -221,3 +221,20 @@ def foot_frame(
             field=field_name,
         )
     return FootFrame(site, body, (float(cx), float(cy), float(p[:, 2].min())), geoms, half)
+
+
+def joint_actuators(m: mujoco.MjModel, joints: list[str]) -> np.ndarray:
+    """The actuator of each joint, in ``joints``' order (the robot loader made them
+    torque motors)."""
+    by_joint = {
+        int(m.actuator_trnid[a, 0]): a
+        for a in range(m.nu)
+        if m.actuator_trntype[a] == mujoco.mjtTrn.mjTRN_JOINT
+    }
+    out = []
+    for name in joints:
+        jid = m.joint(name).id
+        if jid not in by_joint:
+            raise ConfigError(f"joint {name!r} has no actuator in the model", field="model.file")
+        out.append(by_joint[jid])
+    return np.array(out)

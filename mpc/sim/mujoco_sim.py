@@ -28,7 +28,7 @@ import mujoco
 import numpy as np
 
 from mpc.config.schema import RobotConfig, SimulatorConfig
-from mpc.errors import ConfigError, SolverError
+from mpc.errors import SolverError
 from mpc.geometry.frames import Vec2, circular_mean, wrap_angle
 from mpc.geometry.polygon import polygon_union_hull
 from mpc.geometry.regions import clip_to_reach, foot_polygon_world
@@ -37,7 +37,7 @@ from mpc.multibody.legs import LegLayout
 from mpc.multibody.stance import standing_qpos
 from mpc.multibody.state import com_state
 from mpc.pattern.footstep import FootSide, Footstep, other_side
-from mpc.robots.mjcf import FLOOR_GEOM, geom_label
+from mpc.robots.mjcf import FLOOR_GEOM, geom_label, joint_actuators
 from mpc.robots.robot import load_robot
 from mpc.sim.backend import (
     NO_PUSH,
@@ -568,23 +568,6 @@ class MujocoSimulator(SimulatorBackend):
 
     def _advance_fallen(self) -> None:
         self._d.time += self._dt_ctrl
-
-
-def joint_actuators(m: mujoco.MjModel, joints: list[str]) -> np.ndarray:
-    """The actuator of each joint, in ``joints``' order (the robot loader made them
-    torque motors)."""
-    by_joint = {
-        int(m.actuator_trnid[a, 0]): a
-        for a in range(m.nu)
-        if m.actuator_trntype[a] == mujoco.mjtTrn.mjTRN_JOINT
-    }
-    out = []
-    for name in joints:
-        jid = m.joint(name).id
-        if jid not in by_joint:
-            raise ConfigError(f"joint {name!r} has no actuator in the model", field="model.file")
-        out.append(by_joint[jid])
-    return np.array(out)
 
 
 def _mismatch_plant(m: mujoco.MjModel, plant: PlantFaults, layout: LegLayout) -> None:

@@ -15,9 +15,8 @@ from hypothesis import strategies as st
 from mpc.geometry.swing_reach import DEFAULT_SWING_MAX_ACCEL_MPS2
 from mpc.multibody.stance import standing_qpos
 from mpc.multibody.swing_capacity import (
-    dof_torque_limits_nm,
     horizontal_accel_map,
-    leg_dofs,
+    leg_dofs_and_limits,
     swing_accel_capacity_mps2,
     zonotope_inradius,
 )
@@ -100,8 +99,7 @@ def test_the_leg_map_matches_forward_dynamics_with_the_base_fixed(name: str):
     rng = np.random.default_rng(0)
     for foot in robot.layout.all_feet:
         site = m.site(foot.site).id
-        dofs = leg_dofs(m, int(m.site_bodyid[site]))
-        limits = dof_torque_limits_nm(m, dofs)
+        dofs, limits = leg_dofs_and_limits(m, int(m.site_bodyid[site]))
         assert len(dofs) >= 2 and np.all(limits > 0.0)
         a_map, centre = horizontal_accel_map(m, d, site, dofs)
         for _ in range(5):

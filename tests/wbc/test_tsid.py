@@ -9,9 +9,9 @@ import pinocchio as pin
 import pytest
 
 from mpc.multibody.stance import standing_qpos
+from mpc.robots.mjcf import joint_actuators
 from mpc.robots.registry import registered_robots
 from mpc.robots.robot import load_robot
-from mpc.sim.mujoco_sim import joint_actuators
 from mpc.wbc.tsid import Tsid, TsidTargets
 
 # OSQP is approximate (eps 1e-5 on a problem scaled by masses of ~60 kg).
