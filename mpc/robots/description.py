@@ -26,6 +26,9 @@ FrictionCone = Literal["", "pyramidal", "elliptic"]
 # Largest impratio accepted (MuJoCo's own examples go to 100; this catches a typo). [-]
 MAX_IMPRATIO = 1000.0
 
+# Largest early-landing speed a description may give (a typo guard: a foot hitting the
+# floor at several m/s). [m/s]
+MAX_LANDING_SPEED_MPS = 3.0
 # Largest posture weight a joint may be given (a typo guard). [-]
 MAX_POSTURE_WEIGHT = 1e6
 # Largest torque limit a description may give. [N m]
@@ -172,6 +175,10 @@ class RobotDescription:
     # balance the swing leg's angular momentum, or the whole-body QP must give up the CoM
     # (1.5 cm was tuned on the biped's 10 cm wide soles) [m]
     cop_margin_m: float = bounded(0.015, 0.0, 0.1)
+    # A swing foot told to touch down while still well above its hover height (an early
+    # touchdown, as after a push) comes down at this speed; 0: at the swing's usual 0.15
+    # (docs/robots.md) [m/s]
+    early_landing_speed_mps: float = bounded(0.0, 0.0, MAX_LANDING_SPEED_MPS)
     # Point feet: side of the planner's small square foot (its CoP box) [m]
     virtual_foot_m: float = bounded(0.02, 0.001, 0.2)
 

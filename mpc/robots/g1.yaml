@@ -59,6 +59,13 @@ wbc:
   # Joint limits in the QP: at lift-off after a long step the trailing knee sat at its stop
   # and the QP, which did not know it, drove the swing leg into it until the foot flew up.
   joint_limit_horizon_s: 0.05
+# A foot told to touch down while still high (an early touchdown, as after a push) comes
+# down at 0.8 m/s, not 0.15: the whole-body QP's foot trails its reference by centimetres
+# then, and the slow approach made contact up to 64 ms late while the CP ran on. Measured
+# 2026-12-17 (mpc sweep g1_walk --sim mujoco, three phases): backward at mid-swing 0.96 ->
+# 1.03 m/s, 135 deg 0.53 -> 0.74, the sum of the 24 limits 15.39 -> 15.99 (README); the
+# unpushed walks step exactly as before (their feet come down from the hover height).
+early_landing_speed_mps: 0.8
 # Posture adjustment (patent [0098], controller.posture_adjustment_gain > 0): to move the
 # upper body's mass to the left both arms swing left about their shoulder rolls (the left
 # arm out, the right toward the body) and the waist rolls left; at the largest 0.1 m

@@ -128,7 +128,10 @@ class MujocoSimulator(SimulatorBackend):
         self._geom_foot = {g: f.site for f in layout.all_feet for g in f.geoms}
         self._vel6 = np.zeros(6)
         self._force6 = np.zeros(6)
-        self._swing_settings = SwingSettings(max_accel_mps2=robot.swing_max_accel_mps2)
+        self._swing_settings = SwingSettings(
+            max_accel_mps2=robot.swing_max_accel_mps2,
+            early_landing_speed_mps=described.description.early_landing_speed_mps,
+        )
         self._torso = m.body(layout.pushed_body).id
         self._base = m.body(layout.base_frame).id
         pm = self._mb.pin_model
@@ -334,8 +337,9 @@ class MujocoSimulator(SimulatorBackend):
             self._early_clipped = elapsed + delay < self._robot.min_swing_s
             delay = max(delay, self._robot.min_swing_s - elapsed)
             self._set_swing_targets(t)
-            for swing in self._swings.values():
-                swing.touch_down(t, delay)
+            sole_z = self._d.site_xpos[:, 2]
+            for name, swing in self._swings.items():
+                swing.touch_down(t, delay, float(sole_z[self._site[name]]))
             self._commanded = True
         self._cop = self._clip_cop(command.cop_world)
         self._posture_shift = command.posture_shift_world

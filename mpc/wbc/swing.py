@@ -17,6 +17,10 @@ import numpy as np
 
 from mpc.geometry.swing_reach import DEFAULT_SWING_MAX_ACCEL_MPS2, QUINTIC_PEAK_ACCEL
 
+# A foot this far above its hover height when told to touch down lands early (at
+# ``SwingSettings.early_landing_speed_mps``): above the few millimetres a hovering foot
+# is off its height. [m]
+EARLY_LANDING_MARGIN_M = 0.005
 # Shortest time a quintic segment is planned over (a faster move is not asked of a leg). [s]
 MIN_SEGMENT_S = 0.03
 # A target closer than this to the last one is the same target (numpy's allclose). [m], [-]
@@ -72,6 +76,11 @@ class SwingSettings:
     # The sole reaches its target above ground by this fraction of the nominal swing (or
     # the landing time, if sooner), so an early touchdown lands close to it. [-]
     arrive_fraction: float = 0.7
+    # A foot commanded down while still above its hover height by more than
+    # ``EARLY_LANDING_MARGIN_M`` (an early touchdown, as after a push) lands at this speed
+    # instead, if faster: a slow final approach from high up left the tracked foot up to
+    # 60 ms late. 0: every landing at ``landing_speed_mps``. [m/s]
+    early_landing_speed_mps: float = 0.0
     # A re-planned horizontal move asks no more than about this acceleration: a target
     # moved late is reached a little after contact rather than by a jerk (the robot's
     # ``swing_max_accel_mps2``, which the controller plans with). [m/s^2]
@@ -98,6 +107,7 @@ class SwingTrajectory:
         self._land_t = t0_s + nominal_s
         self._descending = False
         self._lowering = False
+        self._landing_speed = self.s.landing_speed_mps  # of this swing's descent [m/s]
         self._target = (float(self._pos[0]), float(self._pos[1]))
         self._plan_z(t0_s)
         self._plan_xy(t0_s)
@@ -120,11 +130,18 @@ class SwingTrajectory:
         self._target = target
         self._plan_xy(t_s)
 
-    def touch_down(self, t_s: float, contact_in_s: float) -> None:
-        """Start the descent now, to make contact ``contact_in_s`` from now."""
+    def touch_down(
+        self, t_s: float, contact_in_s: float, measured_z_m: float | None = None
+    ) -> None:
+        """Start the descent now, to make contact ``contact_in_s`` from now; a foot
+        (desired, or ``measured_z_m`` [m, world] if higher) still well above its hover
+        height lands at the early-landing speed."""
         self._sync(t_s)
         self._land_t = t_s + max(contact_in_s, MIN_SEGMENT_S)
         self._descending = True
+        height = max(self._pos[2], self._pos[2] if measured_z_m is None else measured_z_m)
+        if height - self._ground_z > self.s.hover_m + EARLY_LANDING_MARGIN_M:
+            self._landing_speed = max(self.s.landing_speed_mps, self.s.early_landing_speed_mps)
         self._plan_z(t_s)
         self._plan_xy(t_s)
 
@@ -154,7 +171,7 @@ class SwingTrajectory:
             return
         else:  # past the segment's end: hold (hover) or keep moving down slowly (descent)
             pz, _, _ = evaluate(self._z, self._z_T)
-            vz = -self.s.landing_speed_mps if self._descending else 0.0
+            vz = -self._landing_speed if self._descending else 0.0
             pz = pz + vz * (tz - self._z_T)
             az = 0.0
         self._pos[2], self._vel[2], self._acc[2] = float(pz), float(vz), float(az)
@@ -179,7 +196,7 @@ class SwingTrajectory:
         s = self.s
         if self._descending:
             T = max(self._land_t - t_s, MIN_SEGMENT_S)
-            goal, vgoal = self._ground_z, -s.landing_speed_mps
+            goal, vgoal = self._ground_z, -self._landing_speed
         elif self._lowering:
             T = max(self._t0 + s.hover_fraction * self._nominal - t_s, MIN_SEGMENT_S)
             goal, vgoal = self._ground_z + s.hover_m, 0.0

@@ -45,6 +45,33 @@ def test_touchdown_lands_at_the_commanded_time_with_the_landing_speed():
     np.testing.assert_allclose(p[:2], (0.25, 0.12), atol=1e-9)
 
 
+def _descent_speed_at_contact(settings: SwingSettings, t_down: float, measured_z_m=None):
+    """Downward speed [m/s] of a swing's reference when it reaches the ground, touchdown
+    commanded at ``t_down`` [s] of a 0.5 s swing with contact 0.05 s later."""
+    traj = SwingTrajectory(0.0, np.array([0.0, 0.1, 0.0]), 0.5, settings)
+    traj.set_target(0.0, np.array([0.2, 0.1]))
+    for t in np.arange(0.0, t_down, 0.005):  # followed tick by tick, as in a run
+        traj.reference(t)
+    traj.touch_down(t_down, 0.05, measured_z_m)
+    p, v, _ = traj.reference(t_down + 0.05)
+    assert p[2] == pytest.approx(0.0, abs=1e-9)
+    return -v[2]
+
+
+def test_an_early_touchdown_from_high_up_lands_at_the_early_landing_speed():
+    s = SwingSettings(early_landing_speed_mps=0.8)
+    # Commanded at the clearance (t = 0.2 s of a 0.5 s swing): the early speed.
+    assert _descent_speed_at_contact(s, 0.2) == pytest.approx(0.8)
+    # Hovering (after 85% of the swing): the usual speed, unless the measured foot is
+    # still high (it lags its reference).
+    assert _descent_speed_at_contact(s, 0.45) == pytest.approx(s.landing_speed_mps)
+    assert _descent_speed_at_contact(s, 0.45, measured_z_m=0.04) == pytest.approx(0.8)
+    # Off (the default): every landing at the usual speed.
+    assert _descent_speed_at_contact(SwingSettings(), 0.2) == pytest.approx(
+        SwingSettings().landing_speed_mps
+    )
+
+
 @settings(max_examples=40, deadline=None)
 @given(
     tx=st.floats(-0.4, 0.5),
