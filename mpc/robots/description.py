@@ -29,6 +29,10 @@ MAX_IMPRATIO = 1000.0
 # Largest early-landing speed a description may give (a typo guard: a foot hitting the
 # floor at several m/s). [m/s]
 MAX_LANDING_SPEED_MPS = 3.0
+# Whole-body control rates a description may ask for (below, a leg's torques would be
+# held for tens of milliseconds; above, faster than MuJoCo's usual 1 ms step). [Hz]
+MIN_WBC_RATE_HZ = 100.0
+MAX_WBC_RATE_HZ = 1000.0
 # Largest posture weight a joint may be given (a typo guard). [-]
 MAX_POSTURE_WEIGHT = 1e6
 # Largest torque limit a description may give. [N m]
@@ -179,6 +183,9 @@ class RobotDescription:
     # touchdown, as after a push) comes down at this speed; 0: at the swing's usual 0.15
     # (docs/robots.md) [m/s]
     early_landing_speed_mps: float = bounded(0.0, 0.0, MAX_LANDING_SPEED_MPS)
+    # How often the whole-body QP runs (rounded to a divisor of the physics rate; the
+    # torques are held in between): its solve is most of a MuJoCo tick's time [Hz]
+    wbc_rate_hz: float = bounded(500.0, MIN_WBC_RATE_HZ, MAX_WBC_RATE_HZ)
     # Point feet: side of the planner's small square foot (its CoP box) [m]
     virtual_foot_m: float = bounded(0.02, 0.001, 0.2)
 

@@ -48,3 +48,8 @@ torque_limits_nm:
 wbc:
   min_normal_n: 10.0
   w_torso: 100.0
+# The whole-body QP every 3 ms (each control tick) instead of every 2: its solve is most of
+# the loop's time. Measured 2026-12-17: the trot at 3.0x real time instead of 2.0x
+# (benchmarks/realtime_factor.py spot_trot --repeats 3), and the push sweep at three
+# phases still wins all 24 cells, each limit within 0.025 m/s of the 500 Hz one (README).
+wbc_rate_hz: 333.0

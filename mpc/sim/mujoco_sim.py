@@ -59,8 +59,6 @@ CONTACT_FORCE_N = 5.0
 FALL_HEIGHT_FRACTION = 0.6
 # Half size of the square a point foot's CoP may use around its centre. [m]
 POINT_COP_HALF_M = 0.005
-# Whole-body control rate (a divisor of the physics rate). [Hz]
-WBC_RATE_HZ = 500.0
 
 
 def yaw_of(rot: np.ndarray) -> float:
@@ -119,7 +117,9 @@ class MujocoSimulator(SimulatorBackend):
         self._dt_ctrl = 1.0 / control_rate_hz
         self._n_sub = max(1, round(self._dt_ctrl / self._dt_phys))
         self._dt_ctrl = self._n_sub * self._dt_phys
-        self._wbc_every = max(1, round(1.0 / (WBC_RATE_HZ * self._dt_phys)))
+        # Whole-body control every this many physics steps (its rate rounded to a divisor
+        # of the physics rate).
+        self._wbc_every = max(1, round(1.0 / (described.description.wbc_rate_hz * self._dt_phys)))
         self._w = omega(robot.com_height_m)
         self._noise = sim.cp_noise_std_m
         self._rng = random.Random(seed)

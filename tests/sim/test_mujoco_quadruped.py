@@ -7,7 +7,7 @@ import math
 import pytest
 
 from mpc.config.loader import load_scenario
-from mpc.run.runner import run_scenario
+from mpc.run.runner import build_simulation, run_scenario, run_simulation
 from tests.helpers import assert_turns_90_degrees, assert_walks_steadily, speed_between
 
 # The trunk (Spot's body) stays within this band around its initial height. [m]
@@ -80,3 +80,12 @@ def test_pair_reach_comes_from_the_legs():
         check_pair_reach(too_far, radius, "quadruped")
     with pytest.raises(ConfigError, match=r"robot\.reach"):  # and at load time
         load_scenario("trot", ["robot.reach.forward_m=0.6"])
+
+
+@pytest.mark.parametrize(("scenario", "solves_per_tick"), [("trot", 1.5), ("spot_trot", 1.0)])
+def test_the_whole_body_qp_runs_at_the_descriptions_rate(scenario, solves_per_tick):
+    # The quadruped at the default 500 Hz (3 solves per two 3 ms ticks), Spot at 333 Hz.
+    sim = build_simulation(load_scenario(scenario, ["duration_s=0.6"]))
+    result = run_simulation(sim)
+    ticks = len(result.log.column("t_s"))
+    assert len(sim.backend.wbc_solve_s) == pytest.approx(solves_per_tick * ticks, abs=1)
