@@ -1,5 +1,5 @@
 """Push sweeps on the multibody robots (marked slow: `pytest -m slow`; on 2 cores about 31
-minutes for the biped, 32 for Spot and 27 for G1 at three swing phases, 9 for the
+minutes for the biped, 32 for Spot and 30 for G1 at three swing phases, 9 for the
 quadruped at mid-swing): mechanical timing survives larger pushes than clock timing.
 Asserted as the exact set of (direction, phase) cells where it does not, so a new loss
 shows (and a fixed one too).
