@@ -139,7 +139,7 @@ class SwingTrajectory:
         self._sync(t_s)
         self._land_t = t_s + max(contact_in_s, MIN_SEGMENT_S)
         self._descending = True
-        height = max(self._pos[2], self._pos[2] if measured_z_m is None else measured_z_m)
+        height = self._pos[2] if measured_z_m is None else max(self._pos[2], measured_z_m)
         if height - self._ground_z > self.s.hover_m + EARLY_LANDING_MARGIN_M:
             self._landing_speed = max(self.s.landing_speed_mps, self.s.early_landing_speed_mps)
         self._plan_z(t_s)
