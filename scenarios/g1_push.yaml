@@ -1,5 +1,6 @@
-# Unitree G1 takes an inward and a forward push on its torso in mid-swing: it moves the
-# next footsteps inside their reach regions and walks on.
+# The default scenario (`mpc run`): Unitree G1 starts from standing, walks at 0.4 m/s,
+# takes an inward and a forward push on its torso in mid-swing, moves the next footsteps
+# inside their reach regions, walks on and stops.
 extends: g1_walk
 description: Unitree G1 at 0.4 m/s, an inward and a forward push in mid-swing
 pushes:

@@ -1,4 +1,4 @@
-# The default scenario: the MuJoCo biped starts from standing, walks at 0.5 m/s, takes an
+# Our own biped's walk: the MuJoCo biped starts from standing, walks at 0.5 m/s, takes an
 # inward push in mid-swing and later a forward one, adjusts its steps, recovers, and stops.
 # In MuJoCo the robot's body (mass, CoM height, leg length, soles) is read from
 # models/biped.xml; with --sim lipm it is the default point-mass robot (60 kg, CoM 0.85 m).

@@ -31,7 +31,8 @@ from mpc.errors import ConfigError, ScenarioNotFoundError
 SCENARIO_SUFFIX = ".yaml"
 # Environment variable that points at another scenario folder.
 SCENARIO_DIR_ENV = "MPC_SCENARIO_DIR"
-DEFAULT_SCENARIO = "walk"
+# The main job (README quick start): Unitree G1 walks and takes its pushes in MuJoCo.
+DEFAULT_SCENARIO = "g1_push"
 SET_FLAG = "--set"
 
 # A dotted field path as parts: ("pushes", 0, "magnitude_n").

@@ -1,5 +1,5 @@
 """How close mechanical timing comes to the capturability ceiling on the LIPM (issue 15
-item 5; marked slow: `pytest -m slow`): the default walk, 8 directions, pushes at 25 and
+item 5; marked slow: `pytest -m slow`): the biped's walk, 8 directions, pushes at 25 and
 50% of the swing, both bisections to 0.002 m/s.
 
 Measured 2026-12-17 against the ceiling with searched stance times: kicks (impulses)

@@ -11,7 +11,7 @@ from mpc.analysis.journal import TRIALS_FILE
 from mpc.cli import main
 from mpc.errors import ConfigError
 
-SWEEP = ["sweep", "--sim", "lipm", "--angles", "0", "90", "--phases", "0.5", "--jobs", "2"]
+SWEEP = ["sweep", "walk", "--sim", "lipm", "--angles", "0", "90", "--phases", "0.5", "--jobs", "2"]
 SWEEP += ["--timing", "mechanical", "--set", "controller.step_chooser=analytic"]
 
 

@@ -43,8 +43,8 @@ def test_ceiling_lp_basics():
 
 def test_sweep_cli_writes_records(tmp_path, capsys):
     out = tmp_path / "sw"
-    argv = ["sweep", "--sim", "lipm", "--angles", "90", "270", "--phases", "0.5", "--jobs", "2"]
-    argv += ["--out", str(out)]
+    argv = ["sweep", "walk", "--sim", "lipm", "--angles", "90", "270", "--phases", "0.5"]
+    argv += ["--jobs", "2", "--out", str(out)]
     assert main(argv) == 0
     rows = json.loads((out / "sweep.json").read_text())
     assert len(rows) == 2 * 2
@@ -153,7 +153,7 @@ def test_impulse_ceiling_is_the_held_ceiling_in_equivalent_impulse():
 
 
 def test_sweep_cli_impulses_and_push_duration(tmp_path, capsys):
-    base = ["sweep", "--sim", "lipm", "--angles", "270", "--phases", "0.5", "--jobs", "2"]
+    base = ["sweep", "walk", "--sim", "lipm", "--angles", "270", "--phases", "0.5", "--jobs", "2"]
     base += ["--timing", "mechanical"]
     assert main([*base, "--impulse", "--out", str(tmp_path / "i")]) == 0
     (row,) = [r for r in json.loads((tmp_path / "i" / "sweep.json").read_text())][:1]

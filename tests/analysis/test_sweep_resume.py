@@ -11,7 +11,7 @@ from mpc.analysis.journal import TRIALS_FILE
 from mpc.cli import main
 
 # One outward direction (the quickest search): a ceiling and a limit, two trials to stop between.
-SWEEP = ["sweep", "--sim", "lipm", "--angles", "270", "--phases", "0.5"]
+SWEEP = ["sweep", "walk", "--sim", "lipm", "--angles", "270", "--phases", "0.5"]
 SWEEP += ["--timing", "mechanical", "--jobs", "1", "--set", "controller.step_chooser=analytic"]
 
 

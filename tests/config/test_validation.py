@@ -194,7 +194,8 @@ def test_cli_argument_errors_in_words(capsys, argv, words):
 
 
 def test_a_step_a_trial_cannot_reach_is_exit_2(capsys):
-    assert main(["sweep", "--sim", "lipm", "--set", "gait.stop_s=0", "--directions", "1"]) == 2
+    argv = ["sweep", "walk", "--sim", "lipm", "--set", "gait.stop_s=0", "--directions", "1"]
+    assert main(argv) == 2
     assert "--step" in capsys.readouterr().err
 
 

@@ -14,7 +14,7 @@ from mpc.config.loader import load_scenario
 from mpc.run.runner import run_scenario
 
 REFERENCE_DIR = Path(__file__).with_name("reference")
-# (scenario, simulator): the default walk on both simulators and a push on the LIPM.
+# (scenario, simulator): the biped's walk on both simulators and a push on the LIPM.
 REFERENCE_RUNS = (("walk", "lipm"), ("walk", "mujoco"), ("push_inward", "lipm"))
 # What of each touchdown is compared.
 FIELDS = ("t", "foot", "swing_duration_s", "commanded_xy", "actual_xy", "threshold_xy", "cp_xy")

@@ -67,10 +67,11 @@ def test_stops_and_starts_again():
 
 
 # Scenarios run in full by their own tests (tests/sim/test_mujoco_quadruped.py,
-# test_public_robots.py), so not again here.
+# test_public_robots.py; g1_push, the default, there from the command line), so not again
+# here.
 RUN_ELSEWHERE = {
     "trot", "trot_turn", "trot_speed_change", "g1_walk", "g1_turn", "g1_speed_change",
-    "spot_trot", "spot_turn", "spot_speed_change",
+    "g1_push", "spot_trot", "spot_turn", "spot_speed_change",
 }  # fmt: skip
 
 
@@ -96,7 +97,7 @@ def test_every_shipped_scenario_runs_without_nan_or_simulator_warnings(name):
 
 
 # 0.1 s pushes on the torso in mid-swing [m/s]: the targets, the levels of the
-# best published humanoid push-recovery tests. `mpc sweep --sim mujoco` measures every
+# best published humanoid push-recovery tests. `mpc sweep walk --sim mujoco` measures every
 # push survived up to 1.05 forward, 0.98 backward, 0.58 inward, 0.48 m/s outward
 # (docs/mujoco.md).
 PUSHES_DV_MPS = {"forward": 0.8, "backward": 0.5, "inward": 0.25, "outward": 0.3}

@@ -2,19 +2,43 @@
 whole-body controller: Unitree G1 (a humanoid; Spot trots in test_mujoco_quadruped.py)
 and Unitree Go1 from a description file of one's own."""
 
+import json
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from mpc.config.loader import load_scenario
+from mpc.cli import main
+from mpc.config.loader import DEFAULT_SCENARIO, load_scenario
+from mpc.run.log import read_csv
 from mpc.run.runner import build_simulation, run_scenario, run_simulation
 from tests.helpers import assert_turns_90_degrees, assert_walks_steadily, speed_between
 
 # The base stays within this band around its initial height. [m]
 G1_PELVIS_BAND_M = 0.05
 GO1_TRUNK_BAND_M = 0.03
+# Standing after the stop: the CoM moves less than this over the run's last second. [m]
+STOOD_STILL_M = 0.01
 DOCS_ROBOTS = Path(__file__).resolve().parents[2] / "docs" / "robots"
+
+
+def test_the_default_scenario_is_g1_taking_its_pushes_and_stopping(tmp_path):
+    """The README's main command, `mpc run` with no scenario: G1 walks, takes an inward
+    and a forward push, adjusts steps, walks on and stands after its stop."""
+    out = tmp_path / "run"
+    assert DEFAULT_SCENARIO == "g1_push"
+    assert main(["run", "--out", str(out), "--no-plots"]) == 0
+    summary = json.loads((out / "summary.json").read_text())
+    assert (summary["scenario"], summary["sim"]) == ("g1_push", "mujoco")
+    assert not summary["fell"], summary["fall_reason"]
+    assert [p["direction"] for p in summary["pushes"]] == ["inward", "forward"]
+    assert summary["pushes_not_applied"] == []
+    assert summary["adjusted_steps"] >= 2  # at least one per push
+    assert summary["wbc_failures"] == 0 and summary["simulator_warnings"] == {}
+    log = read_csv(out / "timeseries.csv")
+    last_second = log["t_s"] >= log["t_s"][-1] - 1.0
+    for axis in ("com_x_m", "com_y_m"):
+        assert np.ptp(log[axis][last_second]) < STOOD_STILL_M
 
 
 def test_g1_walks_30_steps_at_0_4_metres_per_second():
