@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from typing import Literal, get_args
 
 from mpc.config.ranges import REQUIRED, bounded, bounded_items, check_ranges
+from mpc.config.terrain import TerrainConfig, check_convex_vertices, validate_terrain_fits
 from mpc.errors import ConfigError
 from mpc.geometry.swing_reach import DEFAULT_SWING_MAX_ACCEL_MPS2
 from mpc.robots.registry import description_path
@@ -52,6 +53,8 @@ MAX_TURN_PER_STEP_RAD = math.pi / 4.0
 # A scenario name becomes a folder name: letters, digits, '_', '-', '.', not leading '.'.
 NAME_PATTERN = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.+-]{0,99}")
 MAX_SEED = 2**32 - 1
+# Most corners of a keep-out patch.
+MAX_KEEPOUT_VERTICES = 64
 
 
 def _require(cond: bool, field_name: str, reason: str, also: tuple[str, ...] = ()) -> None:
@@ -447,20 +450,7 @@ class ObstacleConfig:
 
     def validate(self) -> None:
         check_ranges(self)
-        _require(
-            3 <= len(self.vertices) <= 64 and all(len(v) == 2 for v in self.vertices),
-            "vertices",
-            f"must be 3 to 64 points [x, y] in metres, got {self.vertices}",
-        )
-        from mpc.geometry.polygon import convex_hull
-
-        hull = convex_hull((v[0], v[1]) for v in self.vertices)
-        _require(
-            len(hull) == len(self.vertices),
-            "vertices",
-            "must be the corners of a convex polygon with area (no repeated, collinear or "
-            "inner points); split a concave patch into convex ones",
-        )
+        check_convex_vertices(self.vertices, MAX_KEEPOUT_VERTICES, "patch")
 
 
 @dataclass
@@ -648,6 +638,7 @@ class Scenario:
     gait: GaitConfig = field(default_factory=GaitConfig)
     pushes: list[PushConfig] = field(default_factory=list)
     obstacles: list[ObstacleConfig] = field(default_factory=list)
+    terrain: TerrainConfig = field(default_factory=TerrainConfig)
     faults: list[FaultConfig] = field(default_factory=list)
     controller: ControllerConfig = field(default_factory=ControllerConfig)
     simulator: SimulatorConfig = field(default_factory=SimulatorConfig)
@@ -666,10 +657,12 @@ class Scenario:
             _wrap(push.validate, f"pushes[{i}]")
         for i, obstacle in enumerate(self.obstacles):
             _wrap(obstacle.validate, f"obstacles[{i}]")
+        _wrap(self.terrain.validate, "terrain")
         for i, fault in enumerate(self.faults):
             _wrap(fault.validate, f"faults[{i}]")
         _wrap(self.controller.validate, "controller")
         _wrap(self.simulator.validate, "simulator")
+        self._validate_terrain_fits()
         self._validate_pattern_fits_robot()
         self._validate_cop_offsets()
         self._validate_pushes_happen()
@@ -836,6 +829,21 @@ class Scenario:
                     "covers a foot the robot starts on (it stands at the origin, feet "
                     f"+-{half_width:g} m to the sides); move the patch",
                 )
+
+    def _validate_terrain_fits(self) -> None:
+        half_width = 0.5 * self.gait.step_width_m
+        validate_terrain_fits(
+            self.terrain,
+            half_length_m=0.5 * self.robot.foot_length_m,
+            half_width_m=0.5 * self.robot.foot_width_m,
+            start_feet_world=[
+                (START_POS_WORLD_M[0], START_POS_WORLD_M[1] + s * half_width) for s in (1.0, -1.0)
+            ],
+            first_swing=self.gait.first_swing,
+            backend=self.simulator.backend,
+            running=self.gait.flight_s > 0.0,
+            has_obstacles=bool(self.obstacles),
+        )
 
     def _validate_faults_fit_simulator(self) -> None:
         for i, fault in enumerate(self.faults):

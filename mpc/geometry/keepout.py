@@ -8,12 +8,11 @@ normals are those of ``O`` and of the sole, and each of its outer half-planes
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 from mpc.config.schema import ObstacleConfig, RobotConfig
 from mpc.geometry.frames import Vec2, rotate
-from mpc.geometry.polygon import ConvexPolygon
+from mpc.geometry.polygon import ConvexPolygon, rectangle_support_m
 from mpc.geometry.regions import foot_polygon_world
 
 # Two unit normals closer than this are one facet of the grown patch.
@@ -66,16 +65,13 @@ class KeepOut:
         self, heading_rad: float, half_length_m: float, half_width_m: float
     ) -> list[HalfPlane]:
         normals, _ = self.polygon.halfspaces()  # outward unit normals of the patch
-        c, s = math.cos(heading_rad), math.sin(heading_rad)
         for local in ((1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0)):
             n = rotate(local, heading_rad)
             if all(abs(n[0] - m[0]) + abs(n[1] - m[1]) > SAME_NORMAL_TOL for m in normals):
                 normals.append(n)
         out = []
         for n in normals:
-            support_sole = (
-                abs(n[0] * c + n[1] * s) * half_length_m + abs(-n[0] * s + n[1] * c) * half_width_m
-            )
+            support_sole = rectangle_support_m(n, heading_rad, half_length_m, half_width_m)
             support_patch = max(n[0] * v[0] + n[1] * v[1] for v in self.polygon.vertices)
             out.append(HalfPlane(n, support_patch + support_sole))
         return out

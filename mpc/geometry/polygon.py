@@ -50,6 +50,33 @@ def _closest_on_segment(p: Vec2, a: Vec2, b: Vec2) -> Vec2:
     return (a[0] + s * ex, a[1] + s * ey)
 
 
+def _clip_by_line(pts: list[Vec2], a: Vec2, b: Vec2) -> list[Vec2]:
+    """The part of the polygon ``pts`` left of the directed line ``a -> b``
+    (one Sutherland-Hodgman pass)."""
+    out: list[Vec2] = []
+    for i, cur in enumerate(pts):
+        prev = pts[i - 1]
+        cur_in = _cross(a, b, cur) >= -EDGE_TOLERANCE_M
+        prev_in = _cross(a, b, prev) >= -EDGE_TOLERANCE_M
+        if cur_in != prev_in:
+            out.append(_line_cut(prev, cur, a, b))
+        if cur_in:
+            out.append(cur)
+    return out
+
+
+def rectangle_support_m(
+    normal: Vec2, heading_rad: float, half_length_m: float, half_width_m: float
+) -> float:
+    """How far a rectangle of half-sizes ``(half_length_m, half_width_m)`` rotated by
+    ``heading_rad`` about its centre reaches along the unit ``normal`` [m]."""
+    c, s = math.cos(heading_rad), math.sin(heading_rad)
+    return (
+        abs(normal[0] * c + normal[1] * s) * half_length_m
+        + abs(-normal[0] * s + normal[1] * c) * half_width_m
+    )
+
+
 @dataclass(frozen=True, slots=True)
 class ConvexPolygon:
     """A convex polygon given by its vertices in counter-clockwise order. [m]
@@ -165,16 +192,22 @@ class ConvexPolygon:
         for a, b in other.edges():
             if not pts:
                 break
-            out: list[Vec2] = []
-            for i, cur in enumerate(pts):
-                prev = pts[i - 1]
-                cur_in = _cross(a, b, cur) >= -EDGE_TOLERANCE_M
-                prev_in = _cross(a, b, prev) >= -EDGE_TOLERANCE_M
-                if cur_in != prev_in:
-                    out.append(_line_cut(prev, cur, a, b))
-                if cur_in:
-                    out.append(cur)
-            pts = out
+            pts = _clip_by_line(pts, a, b)
+        hull = convex_hull(pts)
+        return ConvexPolygon(tuple(hull)) if len(hull) >= 3 else None
+
+    def shrunk(self, margins_m: Sequence[float]) -> ConvexPolygon | None:
+        """Each edge moved inward by its margin (edge ``i`` from vertex ``i`` to ``i + 1``):
+        the polygon ``n_i . p <= b_i - margin_i``; ``None`` if that has no area. [m]"""
+        pts = list(self.vertices)
+        for (a, b), margin in zip(self.edges(), margins_m, strict=True):
+            if not pts:
+                break
+            ex, ey = b[0] - a[0], b[1] - a[1]
+            length = math.hypot(ex, ey)
+            # Inward normal of a CCW edge: (-ey, ex) / length.
+            sx, sy = -ey / length * margin, ex / length * margin
+            pts = _clip_by_line(pts, (a[0] + sx, a[1] + sy), (b[0] + sx, b[1] + sy))
         hull = convex_hull(pts)
         return ConvexPolygon(tuple(hull)) if len(hull) >= 3 else None
 

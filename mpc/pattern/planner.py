@@ -3,7 +3,8 @@
 The pattern is re-anchored on the footstep the robot actually stands on, so after a step
 adjustment the plan continues from where the foot really is. A command previewed at each
 future step's nominal start time decides that step, so scheduled speed changes and stops
-enter the plan (and its thresholds) before they happen.
+enter the plan (and its thresholds) before they happen. On footholds without ground
+(:mod:`mpc.terrain.sequence`) each footstep goes on the next foothold in walking order.
 """
 
 from __future__ import annotations
@@ -14,6 +15,8 @@ from mpc.config.schema import GaitConfig
 from mpc.geometry.frames import from_frame, rotate, to_frame
 from mpc.pattern.commands import BodyPose, CommandSource, VelocityCommand
 from mpc.pattern.footstep import FootSide, Footstep, other_side, side_sign
+from mpc.terrain.foothold import Foothold
+from mpc.terrain.sequence import FootholdSequence
 
 
 @dataclass(frozen=True, slots=True)
@@ -25,11 +28,15 @@ class PlannedStep:
 
 
 class FootstepPlanner:
-    """Footsteps from a command source, for a gait's width and CoP offsets."""
+    """Footsteps from a command source, for a gait's width and CoP offsets; on
+    ``footholds`` (None: flat ground) one footstep per foothold in walking order."""
 
-    def __init__(self, gait: GaitConfig, source: CommandSource) -> None:
+    def __init__(
+        self, gait: GaitConfig, source: CommandSource, footholds: FootholdSequence | None = None
+    ) -> None:
         self._gait = gait
         self._source = source
+        self._footholds = footholds
 
     @property
     def source(self) -> CommandSource:
@@ -55,11 +62,15 @@ class FootstepPlanner:
             stance_s=stance_s,
         )
 
-    def stop_footstep(self, stance: Footstep, period_s: float) -> Footstep:
-        """The other foot set down alongside ``stance`` to stand: a stop footstep, its
-        target CoP midway between the feet."""
+    def stop_footstep(
+        self, stance: Footstep, period_s: float, foothold: Foothold | None = None
+    ) -> Footstep:
+        """The other foot set down alongside ``stance`` (on ``foothold`` if given) to
+        stand: a stop footstep, its target CoP midway between the feet."""
         body = self.body_of(stance)
         nxt = self.footstep_at(body, other_side(stance.side), period_s)
+        if foothold is not None and self._footholds is not None:
+            nxt = self._footholds.place(nxt, foothold)
         mid_foot = to_frame(
             (
                 0.5 * (stance.pos_world[0] + nxt.pos_world[0]),
@@ -82,13 +93,17 @@ class FootstepPlanner:
         steps: list[PlannedStep] = []
         foot = stance
         t = t_swing_start_s
+        holds = self._footholds
+        hold = holds.under(stance) if holds is not None else None
         for _ in range(count):
             body = self.body_of(foot)
             cmd = self._source.command(t, body)
             period = cmd.swing_period_s
             side = other_side(foot.side)
+            if holds is not None and hold is not None:
+                hold = holds.after(hold)
             if cmd.stop:
-                steps.append(PlannedStep(self.stop_footstep(foot, period), cmd))
+                steps.append(PlannedStep(self.stop_footstep(foot, period, hold), cmd))
                 break
             dyaw = cmd.yaw_rate_radps * period
             advance = rotate(
@@ -102,6 +117,8 @@ class FootstepPlanner:
             # The stance on the new foot lasts the swing period in force when it lands.
             stance_s = self._source.command(t + period, new_body).swing_period_s
             foot = self.footstep_at(new_body, side, stance_s)
+            if holds is not None and hold is not None:
+                foot = holds.place(foot, hold)
             steps.append(PlannedStep(foot, cmd))
             t += period
         return steps

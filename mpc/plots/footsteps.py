@@ -16,6 +16,7 @@ from mpc.plots.style import (
     CP_COLOR,
     DPI,
     FOOT_COLORS,
+    FOOTHOLD_COLOR,
     PUSH_COLOR,
     THRESHOLD_COLOR,
     plt,
@@ -74,6 +75,17 @@ def plot_footsteps(data: RunData, path: Path) -> None:
                 ec="0.3",
                 hatch="//",
                 label="keep-out",
+            )
+        )
+    for i, foothold in enumerate(data.summary.get("footholds", [])):
+        ax.add_patch(
+            PolygonPatch(
+                np.asarray(foothold["vertices"]),
+                closed=True,
+                fc=FOOTHOLD_COLOR,
+                ec="0.35",
+                lw=0.8,
+                label="foothold" if i == 0 else None,
             )
         )
     for side, foot in data.initial_feet.items():

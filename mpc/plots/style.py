@@ -17,6 +17,7 @@ COP_COLOR = "tab:orange"
 THRESHOLD_COLOR = "tab:purple"
 PUSH_COLOR = "black"
 FLIGHT_COLOR = "tab:cyan"  # running: both feet in the air
+FOOTHOLD_COLOR = "0.85"  # stepping stones, block tops
 DPI = 120
 
 
@@ -37,6 +38,7 @@ __all__ = [
     "CP_COLOR",
     "DPI",
     "FLIGHT_COLOR",
+    "FOOTHOLD_COLOR",
     "FOOT_COLORS",
     "PUSH_COLOR",
     "THRESHOLD_COLOR",

@@ -32,6 +32,8 @@ from mpc.sim.lipm_sim import LipmSimulator
 from mpc.stepping.choice import adjusted_tolerance_m
 from mpc.stepping.mpc_chooser import MpcStepChooser, make_step_chooser
 from mpc.stepping.region import RegionRecorder, RegionSnapshot
+from mpc.terrain.layout import footholds_of
+from mpc.terrain.sequence import FootholdSequence
 
 # The robot starts standing here, facing +x. [m], [rad]
 START_POSE = BodyPose(START_POS_WORLD_M, START_HEADING_RAD)
@@ -131,6 +133,7 @@ def make_backend(
             scenario.seed,
             keepouts_of(scenario.obstacles),
             plant,
+            footholds_of(scenario.terrain, scenario.gait.first_swing),
         )
     if sim.backend == "mujoco":
         from mpc.sim.mujoco_sim import MujocoSimulator  # imports MuJoCo and pinocchio
@@ -154,7 +157,14 @@ def build_simulation(scenario: Scenario) -> Simulation:
         from mpc.multibody.body import bind_model_body
 
         scenario = bind_model_body(copy.deepcopy(scenario))
-    planner = FootstepPlanner(scenario.gait, command_source(scenario.gait, START_POSE))
+    footholds = footholds_of(scenario.terrain, scenario.gait.first_swing)
+    robot = scenario.robot
+    sequence = (
+        FootholdSequence(footholds, 0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m)
+        if footholds
+        else None
+    )
+    planner = FootstepPlanner(scenario.gait, command_source(scenario.gait, START_POSE), sequence)
     left, right = initial_feet(planner, START_POSE, scenario.gait.swing_period_s)
     controller = WalkingController(
         scenario, planner, left, right, chooser=make_step_chooser(scenario)

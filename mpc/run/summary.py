@@ -9,6 +9,7 @@ from typing import Any
 import numpy as np
 
 from mpc.run.runner import RunResult
+from mpc.terrain.layout import footholds_of
 
 # Fields that depend on the machine, not the scenario (excluded when comparing runs).
 WALL_CLOCK_FIELDS = (
@@ -96,5 +97,15 @@ def build_summary(result: RunResult) -> dict[str, Any]:
         "pushes": [dataclasses.asdict(p) for p in result.pushes],
         "pushes_not_applied": list(result.missed_pushes),
         "touchdowns": [dataclasses.asdict(td) for td in result.touchdowns],
+        # The terrain's footholds in walking order (world frame), for plots and checks.
+        "footholds": [
+            {
+                "name": f.name,
+                "index": f.index,
+                "height_m": f.height_m,
+                "vertices": [list(v) for v in f.polygon.vertices],
+            }
+            for f in footholds_of(sc.terrain, sc.gait.first_swing)
+        ],
     }
     return _clean(summary)

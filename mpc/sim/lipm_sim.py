@@ -24,7 +24,12 @@ from mpc.config.schema import RobotConfig, SimulatorConfig
 from mpc.geometry.frames import Vec2, circular_mean
 from mpc.geometry.keepout import KeepOut
 from mpc.geometry.polygon import polygon_union_hull
-from mpc.geometry.regions import clip_to_foot, clip_to_reach, support_polygon_world
+from mpc.geometry.regions import (
+    clip_to_foot,
+    clip_to_reach,
+    foot_polygon_world,
+    support_polygon_world,
+)
 from mpc.lipm.model import GRAVITY_MPS2, omega
 from mpc.pattern.footstep import FootSide, Footstep, other_side
 from mpc.sim.backend import (
@@ -38,6 +43,10 @@ from mpc.sim.backend import (
     TouchdownEvent,
 )
 from mpc.sim.faults import PlantFaults
+from mpc.terrain.foothold import Foothold
+
+# A sole corner this far past a foothold's edge still counts as on it (rounding). [m]
+FOOTHOLD_EDGE_TOLERANCE_M = 1e-6
 
 
 class LipmSimulator(SimulatorBackend):
@@ -52,6 +61,8 @@ class LipmSimulator(SimulatorBackend):
         seed: seeds the measurement noise.
         keepouts: patches a foot must not land on (landing on one is a fall).
         plant: plant faults (default: none).
+        footholds: where the feet may stand (non-empty: there is no ground, and a foot
+            that lands not wholly on one of them is a fall).
     """
 
     def __init__(
@@ -65,8 +76,10 @@ class LipmSimulator(SimulatorBackend):
         seed: int = 0,
         keepouts: list[KeepOut] | None = None,
         plant: PlantFaults | None = None,
+        footholds: tuple[Foothold, ...] = (),
     ) -> None:
         self._robot = robot
+        self._footholds = footholds
         self._plant = plant = plant or PlantFaults()
         self._keepouts = keepouts or []
         self._w = omega(robot.com_height_m)
@@ -267,7 +280,21 @@ class LipmSimulator(SimulatorBackend):
                 self._record_fall(
                     f"{swing} foot landed on keep-out {k.name or 'patch'} at t={self._t:.3f} s"
                 )
+        if self._footholds and not self._on_foothold(landed):
+            x, y = landed.pos_world
+            self._record_fall(
+                f"{swing} foot landed at ({x:.3f}, {y:.3f}) m, not wholly on any foothold, at "
+                f"t={self._t:.3f} s"
+            )
         return event
+
+    def _on_foothold(self, foot: Footstep) -> bool:
+        """The simulator's own test: every corner of the sole inside one foothold."""
+        sole = foot_polygon_world(self._robot, foot.pos_world, foot.heading_rad)
+        return any(
+            all(f.polygon.contains(v, FOOTHOLD_EDGE_TOLERANCE_M) for v in sole.vertices)
+            for f in self._footholds
+        )
 
     def _clip_cop(self, cop_world: Vec2) -> Vec2:
         swing = self._swing_side()

@@ -6,9 +6,10 @@ off. The analytic chooser (:mod:`mpc.stepping.analytic`) and the footstep MPC
 
 from __future__ import annotations
 
+import math
 from abc import ABC, abstractmethod
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from mpc.config.schema import ReachConfig
 from mpc.geometry.frames import Vec2
@@ -18,12 +19,16 @@ from mpc.geometry.regions import FrameBox, clip_to_reach
 from mpc.geometry.swing_reach import SwingReach
 from mpc.lipm.estimator import CpRay
 from mpc.pattern.footstep import Footstep
+from mpc.terrain.foothold import Foothold, foothold_under
 
 # A footstep moved from the pattern by more than this fraction of the forward reach counts
 # as adjusted: a step adjustment, not the few centimetres an optimiser moves a step on a
 # multibody robot every step (measured: up to 3.4 cm on the biped, 1.4 cm on the
 # quadruped; pushed steps 5-12 cm). [-]
 ADJUSTED_REACH_FRACTION = 0.1
+# Footholds whose usable region lies within this of a footstep are its candidates (a
+# step's worth: beyond it the reach range excludes them). [m]
+NEAR_FOOTHOLD_M = 0.6
 
 
 def adjusted_tolerance_m(reach: ReachConfig) -> float:
@@ -65,24 +70,55 @@ class StepRequest:
 
 @dataclass(frozen=True)
 class Terrain:
-    """Keep-out patches and the sole's half-sizes [m] (to keep the whole sole off them)."""
+    """Keep-out patches, footholds (non-empty: there is no ground, every footstep must lie
+    on one) and the sole's half-sizes [m] (to keep the whole sole off a patch, or on a
+    foothold)."""
 
     keepouts: tuple[KeepOut, ...] = ()
     half_length_m: float = 0.0
     half_width_m: float = 0.0
+    footholds: tuple[Foothold, ...] = ()
+    _cache: dict = field(default_factory=dict, compare=False, repr=False)
 
     def blocks(self, footstep: Footstep) -> bool:
-        return any(
-            k.blocks(
-                footstep.pos_world, footstep.heading_rad, self.half_length_m, self.half_width_m
-            )
-            for k in self.keepouts
-        )
+        pos, heading = footstep.pos_world, footstep.heading_rad
+        hl, hw = self.half_length_m, self.half_width_m
+        if self.footholds and foothold_under(self.footholds, pos, heading, hl, hw) is None:
+            return True
+        return any(k.blocks(pos, heading, hl, hw) for k in self.keepouts)
+
+    def near_footholds(
+        self, pos_world: Vec2, heading_rad: float, radius_m: float = NEAR_FOOTHOLD_M
+    ) -> list[Foothold]:
+        """Footholds within ``radius_m`` of a sole centre at ``pos_world``, nearest first."""
+        hl, hw = self.half_length_m, self.half_width_m
+        dist = [
+            (f.distance_m(pos_world, heading_rad, hl, hw), f.index, f)
+            for f in self.footholds
+            if not f.surely_farther_than(pos_world, radius_m)
+        ]
+        return [f for d, _, f in sorted(dist, key=lambda t: t[:2]) if d <= radius_m]
+
+    def _near_stance(
+        self, stance: Footstep, heading_rad: float, reach: ReachConfig
+    ) -> list[Foothold]:
+        """Footholds within the reach range's extent of the stance foot, nearest first
+        (cached for the last stance: the analytic chooser asks once per candidate time)."""
+        key = (stance.pos_world, heading_rad, reach)
+        cached = self._cache.get("near_stance")
+        if cached is None or cached[0] != key:
+            radius = math.hypot(max(reach.forward_m, reach.backward_m), reach.lateral_max_m)
+            cached = (key, self.near_footholds(stance.pos_world, heading_rad, radius))
+            self._cache["near_stance"] = cached
+        return cached[1]
 
     def free(
         self, foot: Vec2, heading_rad: float, reach: ReachConfig, stance: Footstep
     ) -> tuple[Vec2, bool]:
-        """A reachable foot position off every patch near ``foot``; False if none found."""
+        """A reachable foot position off every patch near ``foot`` (on a foothold, where
+        there are footholds); False if none found."""
+        if self.footholds:
+            return self._on_foothold(foot, heading_rad, reach, stance)
         if not self.keepouts:
             return foot, True
         out, moved = push_out(
@@ -94,6 +130,33 @@ class Terrain:
             k.blocks(out, heading_rad, self.half_length_m, self.half_width_m) for k in self.keepouts
         )
         return out, ok
+
+    def _on_foothold(
+        self, foot: Vec2, heading_rad: float, reach: ReachConfig, stance: Footstep
+    ) -> tuple[Vec2, bool]:
+        """The reachable point on a foothold near the stance foot nearest ``foot``."""
+        hl, hw = self.half_length_m, self.half_width_m
+        projected = []
+        for f in self._near_stance(stance, heading_rad, reach):
+            inner = f.inner(heading_rad, hl, hw)
+            if inner is not None:
+                q = inner.closest_point(foot)
+                projected.append((math.hypot(q[0] - foot[0], q[1] - foot[1]), f.index, q, f))
+        projected.sort(key=lambda t: t[:2])
+        best, best_d = None, math.inf
+        for d, _, q, f in projected:
+            if d >= best_d:  # clipping only moves a point further: none closer follows
+                break
+            on, _ = clip_to_reach(reach, stance, q)
+            if f.holds(on, heading_rad, hl, hw):
+                d_on = math.hypot(on[0] - foot[0], on[1] - foot[1])
+                if d_on < best_d:
+                    best, best_d = on, d_on
+        if best is not None:
+            return best, True
+        if projected:
+            return clip_to_reach(reach, stance, projected[0][2])[0], False
+        return foot, False
 
 
 NO_TERRAIN = Terrain()

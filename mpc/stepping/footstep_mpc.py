@@ -14,8 +14,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from mpc.config.schema import MpcConfig, RobotConfig
+from mpc.config.terrain import MAX_FOOTHOLD_VERTICES
 from mpc.errors import SolverError
 from mpc.geometry.frames import Vec2, rotate
+from mpc.geometry.polygon import ConvexPolygon
 from mpc.geometry.regions import reach_box, sole_box
 from mpc.lipm.estimator import PushedCpRay
 from mpc.lipm.model import omega
@@ -29,8 +31,9 @@ from mpc.stepping.formulation import (
     leg_polygon_radius,
 )
 
-# Free-region half-planes per footstep in the QP (unused rows are inactive).
-FREE_HALFSPACES = 4
+# Free-region half-planes per footstep in the QP (unused rows are inactive): a foothold's
+# edges (mpc.config.terrain.MAX_FOOTHOLD_VERTICES), or keep-outs' free sides.
+FREE_HALFSPACES = MAX_FOOTHOLD_VERTICES
 # An inactive half-plane row: 0 . f <= 1.
 INACTIVE_B = 1.0
 # Below this ``E_0 - 1`` (about 0.3 ms to touchdown) the stance CoP has no lever on the CP.
@@ -93,6 +96,9 @@ class FootstepMpc:
         self._plan_key: tuple | None = None
         self._regions_changed = False
         self._prev_feet: np.ndarray | None = None
+        # Where the first footstep must lie (a foothold's usable region; None: anywhere):
+        # the solution is put exactly into it, as into the reach range.
+        self.first_region: ConvexPolygon | None = None
         self._fill_constants()
         self._setup_solver()
 
@@ -152,12 +158,23 @@ class FootstepMpc:
 
     def set_free_regions(self, regions: list[tuple[list[Vec2], list[float]]]) -> None:
         """Half-planes ``a . f <= b`` per footstep (``[]`` for none); at most FREE_HALFSPACES."""
+        self.set_free_arrays(*self.free_arrays(regions))
+
+    def free_arrays(
+        self, regions: list[tuple[list[Vec2], list[float]]]
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The QP's ``free_a, free_b`` parameters for these regions (build once, set often)."""
         free_a = np.zeros_like(self._p["free_a"])
         free_b = np.full_like(self._p["free_b"], INACTIVE_B)
         for j, (normals, offsets) in enumerate(regions[: self.n_steps]):
             for k, (a, b) in enumerate(zip(normals[:FREE_HALFSPACES], offsets, strict=False)):
                 free_a[j, 2 * k : 2 * k + 2] = a
                 free_b[j, k] = b
+        return free_a, free_b
+
+    def set_free_arrays(self, free_a: np.ndarray, free_b: np.ndarray) -> None:
+        """Set the free regions from :meth:`free_arrays`; P and A are refactorised only
+        when they change."""
         if not (
             np.array_equal(free_a, self._p["free_a"]) and np.array_equal(free_b, self._p["free_b"])
         ):
@@ -299,9 +316,10 @@ class FootstepMpc:
         self._prev_feet = feet
         # OSQP is approximate: put the first footstep and the CoP exactly inside their sets
         # (reach last: the hard limit, as in the analytic chooser).
-        first = reachable_footstep(
-            self._reach_box, request, (float(feet[0, 0]), float(feet[0, 1])), remaining_s
-        )
+        first = (float(feet[0, 0]), float(feet[0, 1]))
+        if self.first_region is not None:
+            first = self.first_region.closest_point(first)
+        first = reachable_footstep(self._reach_box, request, first, remaining_s)
         e0, xi = self._e0, self._xi_now
         off_xi = self._xi_view[0]
         xi1 = (float(x[off_xi]), float(x[off_xi + 1]))

@@ -30,13 +30,18 @@ from mpc.stepping.choice import (
 )
 from mpc.stepping.deadline import TickDeadline
 from mpc.stepping.footstep_mpc import FootstepMpc
+from mpc.terrain.layout import footholds_of
 
 # Keep-outs closer than this to a pattern footstep constrain it. [m]
 NEAR_KEEPOUT_M = 0.6
 # Most free-region combinations solved for the first footstep in one tick.
 MAX_REGION_SOLVES = 16
-# Free regions are tightened by this, so an approximate QP solution stays clear. [m]
-KEEPOUT_CLEARANCE_M = 0.01
+# Most footholds tried for the first footstep in one tick: its own, the stones before and
+# after it in its file and in the other file.
+MAX_FOOTHOLD_SOLVES = 5
+# Free regions (off keep-outs, on footholds) are tightened by this, so an approximate QP
+# solution stays inside. [m]
+REGION_CLEARANCE_M = 0.01
 
 
 class MpcStepChooser(StepChooser):
@@ -62,6 +67,8 @@ class MpcStepChooser(StepChooser):
         self.solver_time_s = array("d")  # the QP solver's own time per tick
         self.last_error: str | None = None
         self.deadline = TickDeadline(config.budget_us)
+        self._foothold_key: tuple | None = None
+        self._foothold_options: tuple[list, list] = ([], [])
 
     def start_tick(self) -> None:
         self.deadline.start()
@@ -154,6 +161,8 @@ class MpcStepChooser(StepChooser):
         cheapest kept (method documented in docs/math.md)."""
         terrain = self.terrain
         plan = list(request.plan) or [request.planned]
+        if terrain.footholds:
+            return self._solve_over_footholds(request, remaining_s, plan)
         if not terrain.keepouts:
             return self.mpc.solve(request, remaining_s)
         near = [
@@ -172,14 +181,54 @@ class MpcStepChooser(StepChooser):
             planes = [_leq(h) for h in k.free_halfplanes(plan[0].heading_rad, *half)]
             first_options = [[*opt, pl] for opt in first_options for pl in planes]
             first_options = first_options[:MAX_REGION_SOLVES]
+        options = [
+            self.mpc.free_arrays([_split(option)] + [_split(r) for r in later])
+            for option in first_options
+        ]
+        return self._cheapest(request, remaining_s, options)
+
+    def _solve_over_footholds(self, request: StepRequest, remaining_s: float, plan: list):
+        """One solve per foothold near the first footstep (at most MAX_FOOTHOLD_SOLVES,
+        nearest first); footstep ``j`` of the horizon goes on the ``j``-th foothold after
+        the first's in walking order, as the pattern would put it. The cheapest is kept."""
+        key = (id(request.plan), plan[0].pos_world)
+        if key != self._foothold_key:  # the options change with the plan only
+            self._foothold_key = key
+            self._foothold_options = self._foothold_regions(plan)
+        options, firsts = self._foothold_options
+        return self._cheapest(request, remaining_s, options, firsts)
+
+    def _foothold_regions(self, plan: list) -> tuple[list, list]:
+        """Per candidate foothold of the first footstep: the QP's free-region arrays for
+        the horizon, and the first footstep's usable region."""
+        terrain = self.terrain
+        half = (terrain.half_length_m, terrain.half_width_m)
+        last = len(terrain.footholds) - 1
+        n = min(self.mpc.n_steps, len(plan))
+        first = plan[0]
+        options, firsts = [], []
+        near = terrain.near_footholds(first.pos_world, first.heading_rad)
+        for hold in near[:MAX_FOOTHOLD_SOLVES]:
+            regions = []
+            for j in range(n):
+                f = terrain.footholds[min(hold.index + j, last)]
+                regions.append(_split(f.halfplanes(plan[j].heading_rad, *half, REGION_CLEARANCE_M)))
+            options.append(self.mpc.free_arrays(regions))
+            firsts.append(hold.inner(first.heading_rad, *half))
+        return options, firsts
+
+    def _cheapest(self, request, remaining_s, options, first_regions=None):
+        """The cheapest solve over region options (each the QP's free-region arrays); the
+        first footstep put exactly into ``first_regions[i]`` when given. None if every
+        option fails."""
         best = None
         total_s = 0.0
         last_s = 0.0
-        for option in first_options:
+        for i, regions in enumerate(options):
             if best is not None and not self._in_time(last_s):
                 break
-            regions = [_split(option)] + [_split(r) for r in later]
-            self.mpc.set_free_regions(regions)
+            self.mpc.set_free_arrays(*regions)
+            self.mpc.first_region = None if first_regions is None else first_regions[i]
             try:
                 sol = self.mpc.solve(request, remaining_s)
             except SolverError:
@@ -188,6 +237,7 @@ class MpcStepChooser(StepChooser):
             total_s += sol.wall_time_s
             if best is None or sol.objective < best.objective:
                 best = sol
+        self.mpc.first_region = None
         if best is not None:
             best = replace(best, wall_time_s=total_s)
         return best
@@ -196,7 +246,7 @@ class MpcStepChooser(StepChooser):
 def _leq(plane) -> tuple[tuple[float, float], float]:
     """``a . f <= b`` of a free half-plane, tightened by the clearance."""
     a, b = plane.as_leq()
-    return a, b - KEEPOUT_CLEARANCE_M
+    return a, b - REGION_CLEARANCE_M
 
 
 def _split(planes: list[tuple[tuple[float, float], float]]) -> tuple[list, list]:
@@ -217,7 +267,10 @@ def make_step_chooser(scenario: Scenario) -> StepChooser:
     """The step chooser a scenario asks for (the MPC keeps the analytic one as fallback)."""
     robot = scenario.robot
     terrain = Terrain(
-        tuple(keepouts_of(scenario.obstacles)), 0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m
+        tuple(keepouts_of(scenario.obstacles)),
+        0.5 * robot.foot_length_m,
+        0.5 * robot.foot_width_m,
+        footholds_of(scenario.terrain, scenario.gait.first_swing),
     )
     analytic = AnalyticStepChooser(robot.reach, terrain)
     if scenario.controller.step_chooser == "mpc":

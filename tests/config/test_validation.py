@@ -12,6 +12,7 @@ from mpc.cli import main
 from mpc.config import schema
 from mpc.config.loader import load_scenario
 from mpc.config.ranges import RANGE_KEY, field_range, unit_of
+from mpc.config.terrain import FootholdConfig, SteppingStonesConfig
 from mpc.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -208,6 +209,8 @@ def _bounded_fields():
         schema.CommandChange,
         schema.PushConfig,
         schema.ObstacleConfig,
+        FootholdConfig,
+        SteppingStonesConfig,
         schema.FaultConfig,
         schema.ControllerConfig,
         schema.MpcConfig,

@@ -76,8 +76,8 @@ RUN_ELSEWHERE = {
 
 
 # Running has no MuJoCo backend (docs/math.md): its scenarios run on the LIPM only
-# (tests/run/test_running.py).
-LIPM_ONLY = {"run", "run_push"}
+# (tests/run/test_running.py). Nor has terrain yet (tests/stepping/test_footholds.py).
+LIPM_ONLY = {"run", "run_push", "stepping_stones", "stones_push"}
 
 
 @pytest.mark.parametrize(

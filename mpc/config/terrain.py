@@ -1,0 +1,217 @@
+"""Terrain in a scenario: footholds the feet may stand on, and a generator of stepping
+stones (world frame, [m]).
+
+A foothold is a block with a flat top: a convex polygon of at most
+:data:`MAX_FOOTHOLD_VERTICES` corners at a height. With ``ground: false`` there is nothing
+between the footholds: every footstep must lie, sole and all, inside one of them, and a
+foot that lands off them is a fall. The checks that involve the robot or the gait (a sole
+too large for a stone, a start pose off the footholds) are the scenario's
+(:meth:`mpc.config.schema.Scenario.validate`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from mpc.config.ranges import REQUIRED, bounded, bounded_items, check_ranges
+from mpc.errors import ConfigError
+
+# A foothold's corners: the footstep MPC holds a footstep inside one with a row per edge,
+# and it has this many rows per footstep (mpc.stepping.footstep_mpc.FREE_HALFSPACES).
+MAX_FOOTHOLD_VERTICES = 6
+# Largest stone count a generator makes (a long course, not a runaway list).
+MAX_STONES = 200
+
+
+def _require(cond: bool, field_name: str, reason: str, also: tuple[str, ...] = ()) -> None:
+    if not cond:
+        raise ConfigError(reason, field=field_name, also=also)
+
+
+def _check_range_pair(values: list[float], name: str) -> None:
+    _require(
+        len(values) == 2 and values[0] <= values[1],
+        name,
+        f"must be a range [low, high] with low <= high, got {values}",
+    )
+
+
+def check_convex_vertices(vertices: list[list[float]], max_count: int, what: str) -> None:
+    """``vertices`` (field ``vertices``): 3 to ``max_count`` corners ``[x, y]`` of a convex
+    polygon with area, none repeated, collinear or inside."""
+    _require(
+        3 <= len(vertices) <= max_count and all(len(v) == 2 for v in vertices),
+        "vertices",
+        f"must be 3 to {max_count} points [x, y] in metres, got {vertices}",
+    )
+    from mpc.geometry.polygon import convex_hull
+
+    hull = convex_hull((v[0], v[1]) for v in vertices)
+    _require(
+        len(hull) == len(vertices),
+        "vertices",
+        "must be the corners of a convex polygon with area (no repeated, collinear or "
+        f"inner points); split a concave {what} into convex ones",
+    )
+
+
+@dataclass
+class FootholdConfig:
+    """A block with a flat top the feet may stand on."""
+
+    vertices: list[list[float]] = bounded_items(-1e4, 1e4, default=REQUIRED)  # convex, world [m]
+    height_m: float = bounded(0.0, -2.0, 2.0)  # top above the ground [m]
+    name: str = ""
+
+    def validate(self) -> None:
+        check_ranges(self)
+        check_convex_vertices(self.vertices, MAX_FOOTHOLD_VERTICES, "foothold")
+
+
+@dataclass
+class SteppingStonesConfig:
+    """Stepping stones along +x in two files, one per foot (stone 0 in the file of the
+    first swing foot, then alternating), between a start pad under the standing robot and
+    an end pad. Each stone's length and the gap before it (to the previous stone of its
+    file) are drawn uniformly from their ranges with ``seed``."""
+
+    count: int = bounded(12, 1, MAX_STONES)  # stones between the pads
+    length_m: list[float] = bounded_items(0.05, 2.0, default=lambda: [0.25, 0.35])  # along x
+    width_m: float = bounded(0.16, 0.02, 2.0)  # across the path [m]
+    gap_m: list[float] = bounded_items(0.0, 2.0, default=lambda: [0.10, 0.25])  # in a file [m]
+    file_offset_m: float = bounded(0.10, 0.0, 1.0)  # each file's centre from the path's [m]
+    lateral_jitter_m: float = bounded(0.0, 0.0, 0.5)  # stones' centres moved up to this [m]
+    start_pad_end_m: float = bounded(0.15, 0.0, 10.0)  # x where the start pad ends [m]
+    pad_length_m: float = bounded(0.6, 0.1, 20.0)  # the start and end pads' length [m]
+    seed: int = bounded(0, 0, 2**32 - 1)  # draws the lengths, gaps and jitter
+
+    def validate(self) -> None:
+        check_ranges(self)
+        _check_range_pair(self.length_m, "length_m")
+        _check_range_pair(self.gap_m, "gap_m")
+        _require(
+            2.0 * self.file_offset_m >= self.width_m + 2.0 * self.lateral_jitter_m,
+            "file_offset_m",
+            f"the two files overlap: 2 x file_offset_m ({2.0 * self.file_offset_m:g} m) must "
+            f"be at least width_m + 2 x lateral_jitter_m "
+            f"({self.width_m + 2.0 * self.lateral_jitter_m:g} m)",
+            also=("width_m", "lateral_jitter_m"),
+        )
+
+
+@dataclass
+class TerrainConfig:
+    """Where the feet may stand: explicit footholds, generated stones, and whether there
+    is ground between them."""
+
+    footholds: list[FootholdConfig] = field(default_factory=list)
+    stepping_stones: SteppingStonesConfig | None = None
+    # A floor at height 0 around the footholds; false: a foot off every foothold is a fall
+    ground: bool = True
+
+    @property
+    def has_footholds(self) -> bool:
+        return bool(self.footholds) or self.stepping_stones is not None
+
+    def validate(self) -> None:
+        for i, foothold in enumerate(self.footholds):
+            try:
+                foothold.validate()
+            except ConfigError as err:
+                raise err.with_context(field_prefix=f"footholds[{i}]") from None
+        if self.stepping_stones is not None:
+            try:
+                self.stepping_stones.validate()
+            except ConfigError as err:
+                raise err.with_context(field_prefix="stepping_stones") from None
+        _require(
+            isinstance(self.ground, bool),
+            "ground",
+            f"must be true or false, got {self.ground!r}",
+        )
+        _require(
+            self.ground or self.has_footholds,
+            "ground",
+            "ground: false needs footholds or stepping_stones to stand on",
+            also=("footholds", "stepping_stones"),
+        )
+        _require(
+            not self.ground or not self.has_footholds,
+            "ground",
+            "footholds on the ground at height 0 change nothing; give ground: false (the "
+            "feet stand on the footholds only)",
+            also=("footholds", "stepping_stones"),
+        )
+
+
+def validate_terrain_fits(
+    terrain: TerrainConfig,
+    *,
+    half_length_m: float,
+    half_width_m: float,
+    start_feet_world: list[tuple[float, float]],
+    first_swing: str,
+    backend: str,
+    running: bool,
+    has_obstacles: bool,
+) -> None:
+    """The checks of a terrain that involve the robot, its start and the simulator
+    (fields named from the scenario's root)."""
+    if not terrain.has_footholds:
+        return
+    from mpc.terrain.layout import footholds_of
+
+    _require(
+        backend == "lipm",
+        "terrain",
+        "footholds run on the LIPM simulator only so far (MuJoCo terrain is not built yet); "
+        "add --sim lipm",
+        also=("simulator.backend",),
+    )
+    _require(not running, "terrain", "a run (gait.flight_s > 0) needs flat ground")
+    _require(
+        not has_obstacles,
+        "obstacles",
+        "keep-out patches lie on the ground; with footholds (ground: false) give the "
+        "footholds' shapes instead",
+        also=("terrain",),
+    )
+    for i, f in enumerate(terrain.footholds):
+        _require(
+            f.height_m == 0.0,
+            f"terrain.footholds[{i}].height_m",
+            "footholds above or below the ground need 3-D footsteps, which are not built "
+            f"yet: must be 0, got {f.height_m:g}",
+        )
+    footholds = footholds_of(terrain, first_swing)  # type: ignore[arg-type]
+    names = {f.index: _field_of(terrain, f.index) for f in footholds}
+    for f in footholds:
+        _require(
+            f.inner(0.0, half_length_m, half_width_m) is not None,
+            names[f.index],
+            f"{f.name} is too small for the sole ({2 * half_length_m:g} x "
+            f"{2 * half_width_m:g} m, robot.foot_length_m x foot_width_m)",
+            also=("robot.foot_length_m", "robot.foot_width_m"),
+        )
+        for g in footholds[f.index + 1 :]:
+            _require(
+                not f.polygon.overlaps(g.polygon),
+                names[g.index],
+                f"{g.name} overlaps {f.name} ({names[f.index]}); footholds must not overlap",
+            )
+    for pos in start_feet_world:
+        _require(
+            any(f.holds(pos, 0.0, half_length_m, half_width_m) for f in footholds),
+            "terrain",
+            f"the robot starts with a foot at ({pos[0]:g}, {pos[1]:g}) m that no foothold "
+            "holds (it stands at the origin facing +x, feet half gait.step_width_m to the "
+            "sides); put a foothold under both feet",
+            also=("gait.step_width_m",),
+        )
+
+
+def _field_of(terrain: TerrainConfig, index: int) -> str:
+    """The scenario field that gave the foothold of this walking-order index."""
+    if index < len(terrain.footholds):
+        return f"terrain.footholds[{index}]"
+    return "terrain.stepping_stones"

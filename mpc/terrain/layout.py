@@ -1,0 +1,77 @@
+"""The footholds a scenario's terrain section describes, in walking order.
+
+Explicit footholds keep the order of the scenario's list. Generated stepping stones
+(:class:`~mpc.config.terrain.SteppingStonesConfig`) come as: the start pad under the
+standing robot, then the stones alternating between the two files (the first swing foot's
+file first), then the end pad.
+"""
+
+from __future__ import annotations
+
+import random
+
+from mpc.config.terrain import SteppingStonesConfig, TerrainConfig
+from mpc.geometry.polygon import ConvexPolygon
+from mpc.pattern.footstep import FootSide, other_side, side_sign
+from mpc.terrain.foothold import Foothold
+
+
+def footholds_of(terrain: TerrainConfig, first_swing: FootSide) -> tuple[Foothold, ...]:
+    """Every foothold of the terrain, ``index`` its place in the walking order."""
+    shapes: list[tuple[ConvexPolygon, float, str]] = [
+        (ConvexPolygon.from_points((v[0], v[1]) for v in f.vertices), f.height_m, f.name)
+        for f in terrain.footholds
+    ]
+    if terrain.stepping_stones is not None:
+        shapes += stepping_stones(terrain.stepping_stones, first_swing)
+    return tuple(
+        Foothold(polygon, height, name or f"foothold {i}", i)
+        for i, (polygon, height, name) in enumerate(shapes)
+    )
+
+
+def stepping_stones(
+    cfg: SteppingStonesConfig, first_swing: FootSide
+) -> list[tuple[ConvexPolygon, float, str]]:
+    """Start pad, stones in walking order, end pad (world frame, height 0)."""
+    rng = random.Random(cfg.seed)
+    half_w = 0.5 * cfg.width_m
+    pad_half_w = cfg.file_offset_m + half_w
+    out = [
+        (
+            ConvexPolygon.rectangle(
+                cfg.start_pad_end_m - cfg.pad_length_m, cfg.start_pad_end_m, -pad_half_w, pad_half_w
+            ),
+            0.0,
+            "start pad",
+        )
+    ]
+    # Each file's stones: the gap before a stone is to the previous stone of its file (the
+    # pad for the first); the second file starts half a mean pitch later, so the footsteps
+    # alternate between the files.
+    mean_pitch = 0.5 * (sum(cfg.length_m) + sum(cfg.gap_m))
+    file_start = {
+        first_swing: cfg.start_pad_end_m,
+        other_side(first_swing): cfg.start_pad_end_m + 0.5 * mean_pitch,
+    }
+    side: FootSide = first_swing
+    for k in range(cfg.count):
+        length = rng.uniform(*cfg.length_m)
+        gap = rng.uniform(*cfg.gap_m)
+        jitter = rng.uniform(-cfg.lateral_jitter_m, cfg.lateral_jitter_m)
+        x0 = file_start[side] + gap
+        y = side_sign(side) * cfg.file_offset_m + jitter
+        out.append(
+            (ConvexPolygon.rectangle(x0, x0 + length, y - half_w, y + half_w), 0.0, f"stone {k}")
+        )
+        file_start[side] = x0 + length
+        side = other_side(side)
+    end = max(file_start.values()) + cfg.gap_m[0]
+    out.append(
+        (
+            ConvexPolygon.rectangle(end, end + cfg.pad_length_m, -pad_half_w, pad_half_w),
+            0.0,
+            "end pad",
+        )
+    )
+    return out

@@ -1,0 +1,73 @@
+"""Bad terrain input exits 2 naming the field; the shipped terrain scenarios validate."""
+
+import pytest
+
+from mpc.cli import main
+from mpc.config.loader import load_scenario
+
+STONES = "terrain:\n  ground: false\n"
+PAD = "    - {vertices: [[-0.3, -0.2], [0.2, -0.2], [0.2, 0.2], [-0.3, 0.2]]}\n"
+
+
+@pytest.mark.parametrize(
+    "text, field, needle",
+    [
+        (  # two footholds overlap
+            STONES + "  footholds:\n" + PAD
+            + "    - {vertices: [[0.1, -0.2], [0.5, -0.2], [0.5, 0.2], [0.1, 0.2]]}\n",
+            "terrain.footholds[1]",
+            "overlaps",
+        ),
+        (  # the robot does not start on a foothold
+            STONES + "  footholds:\n"
+            + "    - {vertices: [[0.5, -0.2], [0.9, -0.2], [0.9, 0.2], [0.5, 0.2]]}\n",
+            "terrain",
+            "starts with a foot",
+        ),
+        (  # a stone smaller than the sole
+            STONES + "  footholds:\n" + PAD
+            + "    - {vertices: [[0.4, -0.05], [0.5, -0.05], [0.5, 0.05], [0.4, 0.05]]}\n",
+            "terrain.footholds[1]",
+            "too small for the sole",
+        ),
+        (  # a concave or repeated-corner foothold
+            STONES + "  footholds:\n"
+            + "    - {vertices: [[0, 0], [1, 0], [1, 0], [0, 1]]}\n",
+            "terrain.footholds[0].vertices",
+            "convex",
+        ),
+        (STONES + "  stepping_stones: {count: 0}\n", "terrain.stepping_stones.count", "[1, 200]"),
+        (
+            STONES + "  stepping_stones: {gap_m: [0.3, 0.1]}\n",
+            "terrain.stepping_stones.gap_m",
+            "low <= high",
+        ),
+        (STONES + "  stones: {}\n", "terrain", "stepping_stones"),  # unknown key lists the allowed
+        ("terrain:\n  ground: false\n", "terrain.ground", "needs footholds"),
+        (
+            STONES + "  stepping_stones: {}\nsimulator: {backend: mujoco}\n",
+            "terrain",
+            "LIPM simulator only",
+        ),
+        (
+            STONES + "  footholds:\n" + PAD.replace("]]}", "]], height_m: 0.1}"),
+            "terrain.footholds[0].height_m",
+            "3-D footsteps",
+        ),
+    ],
+)  # fmt: skip
+def test_bad_terrain_exits_2_naming_the_field(tmp_path, capsys, text, field, needle):
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    out = tmp_path / "out"
+    assert main(["run", str(path), "--out", str(out), "--no-plots"]) == 2
+    err = capsys.readouterr().err
+    assert f"field '{field}" in err and needle in err, err
+    assert "Traceback" not in err
+    assert not out.exists()
+
+
+@pytest.mark.parametrize("name", ["stepping_stones", "stones_push"])
+def test_the_terrain_scenarios_load(name):
+    sc = load_scenario(name)
+    assert sc.terrain.stepping_stones is not None and sc.terrain.ground is False

@@ -1,0 +1,50 @@
+"""The stepping-stone generator: walking order, files, ranges, seed."""
+
+import pytest
+
+from mpc.config.terrain import SteppingStonesConfig, TerrainConfig
+from mpc.terrain.layout import footholds_of
+
+
+def _stones(**kw):
+    cfg = SteppingStonesConfig(**kw)
+    cfg.validate()
+    return footholds_of(TerrainConfig(stepping_stones=cfg, ground=False), "left")
+
+
+def test_pads_and_stones_come_in_walking_order_alternating_files():
+    holds = _stones(count=12, seed=5)
+    assert len(holds) == 14
+    assert [f.index for f in holds] == list(range(14))
+    assert holds[0].name == "start pad" and holds[-1].name == "end pad"
+    stones = holds[1:-1]
+    ys = [f.polygon.centroid()[1] for f in stones]
+    assert all((y > 0) == (k % 2 == 0) for k, y in enumerate(ys))  # left file first
+    for a in holds:
+        for b in holds:
+            if a is not b:
+                assert not a.polygon.overlaps(b.polygon)
+
+
+def test_lengths_and_gaps_lie_in_their_ranges_and_the_seed_repeats_them():
+    cfg = dict(count=20, length_m=[0.25, 0.35], gap_m=[0.10, 0.25], seed=11)
+    holds = _stones(**cfg)
+    stones = holds[1:-1]
+    for k, f in enumerate(stones):
+        xs = [v[0] for v in f.polygon.vertices]
+        assert 0.25 - 1e-12 <= max(xs) - min(xs) <= 0.35 + 1e-12
+        if k >= 2:  # the gap to the previous stone of the same file
+            prev = stones[k - 2]
+            gap = min(xs) - max(v[0] for v in prev.polygon.vertices)
+            assert 0.10 - 1e-12 <= gap <= 0.25 + 1e-12
+    again = _stones(**cfg)
+    assert [f.polygon for f in again] == [f.polygon for f in holds]
+    other = _stones(**{**cfg, "seed": 12})
+    assert [f.polygon for f in other] != [f.polygon for f in holds]
+
+
+def test_the_files_must_not_overlap():
+    from mpc.errors import ConfigError
+
+    with pytest.raises(ConfigError, match="file_offset_m"):
+        SteppingStonesConfig(width_m=0.3, file_offset_m=0.1).validate()
