@@ -836,6 +836,9 @@ class Scenario:
             self.terrain,
             half_length_m=0.5 * self.robot.foot_length_m,
             half_width_m=0.5 * self.robot.foot_width_m,
+            leg_length_m=self.robot.leg_length_m,
+            com_height_m=self.robot.com_height_m,
+            forward_reach_m=self.robot.reach.forward_m,
             start_feet_world=[
                 (START_POS_WORLD_M[0], START_POS_WORLD_M[1] + s * half_width) for s in (1.0, -1.0)
             ],

@@ -100,18 +100,38 @@ class SteppingStonesConfig:
 
 
 @dataclass
+class StairsConfig:
+    """A straight flight along +x: an approach under the standing robot at height 0, then
+    ``count`` risers of ``rise_m`` each (negative: down), the treads between them
+    ``run_m`` deep, and a landing on top of the last riser."""
+
+    count: int = bounded(6, 1, 50)  # risers
+    rise_m: float = bounded(0.10, -0.5, 0.5)  # each step's height change (< 0: down) [m]
+    run_m: float = bounded(0.30, 0.05, 2.0)  # tread depth along x [m]
+    width_m: float = bounded(0.8, 0.1, 10.0)  # across the path [m]
+    start_x_m: float = bounded(0.25, 0.0, 10.0)  # x of the first riser [m]
+    approach_m: float = bounded(0.8, 0.1, 20.0)  # the approach's length before it [m]
+    landing_m: float = bounded(1.2, 0.1, 20.0)  # the landing's length [m]
+
+    def validate(self) -> None:
+        check_ranges(self)
+        _require(self.rise_m != 0.0, "rise_m", "must not be 0 (a flight with no rise)")
+
+
+@dataclass
 class TerrainConfig:
     """Where the feet may stand: explicit footholds, generated stones, and whether there
     is ground between them."""
 
     footholds: list[FootholdConfig] = field(default_factory=list)
     stepping_stones: SteppingStonesConfig | None = None
+    stairs: StairsConfig | None = None
     # A floor at height 0 around the footholds; false: a foot off every foothold is a fall
     ground: bool = True
 
     @property
     def has_footholds(self) -> bool:
-        return bool(self.footholds) or self.stepping_stones is not None
+        return bool(self.footholds) or self.stepping_stones is not None or self.stairs is not None
 
     def validate(self) -> None:
         for i, foothold in enumerate(self.footholds):
@@ -119,11 +139,21 @@ class TerrainConfig:
                 foothold.validate()
             except ConfigError as err:
                 raise err.with_context(field_prefix=f"footholds[{i}]") from None
-        if self.stepping_stones is not None:
+        for name in ("stepping_stones", "stairs"):
+            part = getattr(self, name)
+            if part is None:
+                continue
             try:
-                self.stepping_stones.validate()
+                part.validate()
             except ConfigError as err:
-                raise err.with_context(field_prefix="stepping_stones") from None
+                raise err.with_context(field_prefix=name) from None
+        _require(
+            self.stepping_stones is None or self.stairs is None,
+            "stairs",
+            "one generated course per scenario: stepping_stones or stairs, not both (add "
+            "more as explicit footholds)",
+            also=("stepping_stones",),
+        )
         _require(
             isinstance(self.ground, bool),
             "ground",
@@ -132,15 +162,15 @@ class TerrainConfig:
         _require(
             self.ground or self.has_footholds,
             "ground",
-            "ground: false needs footholds or stepping_stones to stand on",
-            also=("footholds", "stepping_stones"),
+            "ground: false needs footholds, stepping_stones or stairs to stand on",
+            also=("footholds", "stepping_stones", "stairs"),
         )
         _require(
             not self.ground or not self.has_footholds,
             "ground",
-            "footholds on the ground at height 0 change nothing; give ground: false (the "
+            "footholds with ground between them are not built yet; give ground: false (the "
             "feet stand on the footholds only)",
-            also=("footholds", "stepping_stones"),
+            also=("footholds", "stepping_stones", "stairs"),
         )
 
 
@@ -149,6 +179,9 @@ def validate_terrain_fits(
     *,
     half_length_m: float,
     half_width_m: float,
+    leg_length_m: float,
+    com_height_m: float,
+    forward_reach_m: float,
     start_feet_world: list[tuple[float, float]],
     first_swing: str,
     backend: str,
@@ -176,13 +209,6 @@ def validate_terrain_fits(
         "footholds' shapes instead",
         also=("terrain",),
     )
-    for i, f in enumerate(terrain.footholds):
-        _require(
-            f.height_m == 0.0,
-            f"terrain.footholds[{i}].height_m",
-            "footholds above or below the ground need 3-D footsteps, which are not built "
-            f"yet: must be 0, got {f.height_m:g}",
-        )
     footholds = footholds_of(terrain, first_swing)  # type: ignore[arg-type]
     names = {f.index: _field_of(terrain, f.index) for f in footholds}
     for f in footholds:
@@ -199,6 +225,8 @@ def validate_terrain_fits(
                 names[g.index],
                 f"{g.name} overlaps {f.name} ({names[f.index]}); footholds must not overlap",
             )
+    if terrain.stairs is not None:
+        _validate_stairs_reach(terrain.stairs, leg_length_m, com_height_m, forward_reach_m)
     for pos in start_feet_world:
         _require(
             any(f.holds(pos, 0.0, half_length_m, half_width_m) for f in footholds),
@@ -210,8 +238,34 @@ def validate_terrain_fits(
         )
 
 
+def _validate_stairs_reach(
+    stairs: StairsConfig, leg_length_m: float, com_height_m: float, forward_reach_m: float
+) -> None:
+    """A step per tread: the leg must span the rise, and reach a tread's depth with it."""
+    from mpc.geometry.rise_reach import horizontal_reach_scale
+
+    rise = abs(stairs.rise_m)
+    _require(
+        com_height_m + rise < leg_length_m,
+        "terrain.stairs.rise_m",
+        f"a rise of {rise:g} m is beyond the robot's reach: the CoM {com_height_m:g} m above "
+        f"the stance foot plus the rise must be less than the leg's length {leg_length_m:g} m",
+        also=("robot.com_height_m", "robot.leg_length_m"),
+    )
+    reach = forward_reach_m * horizontal_reach_scale(rise, leg_length_m, com_height_m)
+    _require(
+        stairs.run_m <= reach,
+        "terrain.stairs.run_m",
+        f"a tread {stairs.run_m:g} m deep is beyond the reach of a step that rises "
+        f"{rise:g} m: {reach:.3f} m (robot.reach.forward_m {forward_reach_m:g} m, shortened "
+        "by the rise: docs/math.md, Steps up and down); use shallower treads, a lower CoM "
+        "or a longer leg",
+        also=("terrain.stairs.rise_m", "robot.reach.forward_m", "robot.com_height_m"),
+    )
+
+
 def _field_of(terrain: TerrainConfig, index: int) -> str:
     """The scenario field that gave the foothold of this walking-order index."""
     if index < len(terrain.footholds):
         return f"terrain.footholds[{index}]"
-    return "terrain.stepping_stones"
+    return "terrain.stepping_stones" if terrain.stepping_stones is not None else "terrain.stairs"

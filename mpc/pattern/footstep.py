@@ -33,6 +33,7 @@ class Footstep:
         stance_s: nominal stance duration on this foot, i.e. the swing period of the
             step that follows its touchdown [s].
         is_stop: the last footstep of a walk: the robot comes to rest after it.
+        height_m: the sole's height above the ground (the foothold it stands on) [m].
     """
 
     pos_world: Vec2
@@ -41,14 +42,16 @@ class Footstep:
     cop_offset_foot: Vec2 = (0.0, 0.0)
     stance_s: float = 0.5
     is_stop: bool = False
+    height_m: float = 0.0
 
     @property
     def cop_world(self) -> Vec2:
         """Target CoP [m, world]."""
         return from_frame(self.cop_offset_foot, self.pos_world, self.heading_rad)
 
-    def moved_to(self, pos_world: Vec2) -> Footstep:
-        """The same footstep (heading, CoP offset, timing) at another position."""
+    def moved_to(self, pos_world: Vec2, height_m: float | None = None) -> Footstep:
+        """The same footstep (heading, CoP offset, timing) at another position (and
+        height, when given)."""
         # Built directly: dataclasses.replace costs 4x as much, and this runs every tick.
         return Footstep(
             (float(pos_world[0]), float(pos_world[1])),
@@ -57,4 +60,5 @@ class Footstep:
             self.cop_offset_foot,
             self.stance_s,
             self.is_stop,
+            self.height_m if height_m is None else float(height_m),
         )

@@ -79,7 +79,9 @@ class FootstepPlanner:
             nxt.pos_world,
             nxt.heading_rad,
         )
-        return Footstep(nxt.pos_world, nxt.heading_rad, nxt.side, mid_foot, period_s, True)
+        return Footstep(
+            nxt.pos_world, nxt.heading_rad, nxt.side, mid_foot, period_s, True, nxt.height_m
+        )
 
     def command_at(self, t_s: float, body: BodyPose) -> VelocityCommand:
         return self._source.command(t_s, body)

@@ -2,12 +2,14 @@
 
 from mpc.plots.footsteps import plot_footsteps
 from mpc.plots.regions import plot_regions
+from mpc.plots.terrain import has_heights, plot_terrain
 from mpc.plots.timeseries import plot_timeseries
 from mpc.run.rundir import RunData, load_run_dir
 
 FOOTSTEPS_PNG = "footsteps.png"
 TIMESERIES_PNG = "timeseries.png"
 REGIONS_PNG = "regions.png"
+TERRAIN_PNG = "terrain.png"
 
 
 def plot_run_dir(run_dir) -> list:
@@ -37,6 +39,9 @@ def plot_run_dir(run_dir) -> list:
         pushed = [p["step_index"] for p in data.summary.get("pushes", [])]
         if plot_regions(data.regions, run_dir / REGIONS_PNG, title, pushed):
             out.append(run_dir / REGIONS_PNG)
+        if has_heights(data):
+            plot_terrain(data, run_dir / TERRAIN_PNG)
+            out.append(run_dir / TERRAIN_PNG)
     except (KeyError, ValueError, TypeError, IndexError) as err:
         raise MpcError(f"{run_dir}: a run file is damaged ({type(err).__name__}: {err})") from None
     return out
@@ -48,5 +53,6 @@ __all__ = [
     "plot_footsteps",
     "plot_regions",
     "plot_run_dir",
+    "plot_terrain",
     "plot_timeseries",
 ]

@@ -75,6 +75,7 @@ class Touchdown:
     # Contact after the time the controller commanded it for (NaN: not commanded, e.g.
     # a swing that ran to its maximum); late when the foot was too high to come down. [s]
     contact_lag_s: float = math.nan
+    height_m: float = 0.0  # the sole's height where it landed (the foothold's top) [m]
 
 
 @dataclass
@@ -402,4 +403,5 @@ def _touchdown_record(
         early_clipped=event.early_clipped,
         heading_rad=event.footstep.heading_rad,
         contact_lag_s=event.t_s - intent.contact_due_s if intent else math.nan,
+        height_m=event.footstep.height_m,
     )

@@ -30,6 +30,7 @@ from mpc.geometry.regions import (
     foot_polygon_world,
     support_polygon_world,
 )
+from mpc.geometry.rise_reach import RiseReach
 from mpc.lipm.model import GRAVITY_MPS2, omega
 from mpc.pattern.footstep import FootSide, Footstep, other_side
 from mpc.sim.backend import (
@@ -80,6 +81,7 @@ class LipmSimulator(SimulatorBackend):
     ) -> None:
         self._robot = robot
         self._footholds = footholds
+        self._rise = RiseReach.of(robot)
         self._plant = plant = plant or PlantFaults()
         self._keepouts = keepouts or []
         self._w = omega(robot.com_height_m)
@@ -253,8 +255,11 @@ class LipmSimulator(SimulatorBackend):
         assert swing is not None and self._liftoff_t is not None
         stance = self._stance()
         target = self._swing_target or self._feet[swing]
-        pos, clipped = clip_to_reach(self._robot.reach, stance, target.pos_world)
-        landed = target.moved_to(pos)
+        reach = self._rise.at(target.height_m - stance.height_m)
+        pos, clipped = clip_to_reach(reach, stance, target.pos_world)
+        # The sole lands on the top of the foothold under it (the ground without any).
+        hold = self._foothold_under(pos, target.heading_rad)
+        landed = target.moved_to(pos, target.height_m if hold is None else hold.height_m)
         event = TouchdownEvent(
             t_s=self._t,
             side=swing,
@@ -287,6 +292,13 @@ class LipmSimulator(SimulatorBackend):
                 f"t={self._t:.3f} s"
             )
         return event
+
+    def _foothold_under(self, pos_world: Vec2, heading_rad: float) -> Foothold | None:
+        """The foothold whose top the sole centred there lands on (the highest of those
+        it overlaps), or None."""
+        sole = foot_polygon_world(self._robot, pos_world, heading_rad)
+        under = [f for f in self._footholds if f.polygon.overlaps(sole)]
+        return max(under, key=lambda f: f.height_m) if under else None
 
     def _on_foothold(self, foot: Footstep) -> bool:
         """The simulator's own test: every corner of the sole inside one foothold."""

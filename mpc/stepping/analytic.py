@@ -20,6 +20,7 @@ from dataclasses import dataclass, replace
 from mpc.config.schema import ReachConfig
 from mpc.geometry.frames import Vec2, rotate
 from mpc.geometry.regions import reach_box
+from mpc.geometry.rise_reach import RiseReach
 from mpc.lipm.estimator import PushedCpRay
 from mpc.pattern.footstep import Footstep
 from mpc.stepping.choice import (
@@ -66,10 +67,16 @@ class StepCandidate:
 
 
 def step_candidates(
-    request: StepRequest, reach: ReachConfig, terrain: Terrain = NO_TERRAIN
+    request: StepRequest,
+    reach: ReachConfig,
+    terrain: Terrain = NO_TERRAIN,
+    rise: RiseReach | None = None,
 ) -> list[StepCandidate]:
-    """Every candidate the request allows; those ``in_region`` sample region 811."""
+    """Every candidate the request allows; those ``in_region`` sample region 811 (the
+    reach range for the planned step's height change, given ``rise``)."""
     planned = request.planned
+    if rise is not None:
+        reach = rise.at(planned.height_m - request.stance.height_m)
     off = rotate(planned.cop_offset_foot, planned.heading_rad)
     bx, by = request.b_start_world
     ray = request.ray
@@ -103,20 +110,27 @@ def step_candidates(
 class AnalyticStepChooser(StepChooser):
     """Best of the touchdown times the timing rule allows, each footstep clipped to reach."""
 
-    def __init__(self, reach: ReachConfig, terrain: Terrain = NO_TERRAIN) -> None:
+    def __init__(
+        self, reach: ReachConfig, terrain: Terrain = NO_TERRAIN, rise: RiseReach | None = None
+    ) -> None:
         self._reach = reach
         self.terrain = terrain
+        self._rise = rise
 
     def blocked(self, footstep: Footstep) -> bool:
         return self.terrain.blocks(footstep)
 
     def choose(self, request: StepRequest) -> StepChoice:
-        cands = step_candidates(request, self._reach, self.terrain)
+        cands = step_candidates(request, self._reach, self.terrain, self._rise)
         if not cands:
             raise ValueError("no candidate touchdown times")
         best = self._refined(request, cands)
+        planned = request.planned
         return StepChoice(
-            footstep=request.planned.moved_to(best.foot_world),
+            footstep=planned.moved_to(
+                best.foot_world,
+                self.terrain.height_at(best.foot_world, planned.heading_rad, planned.height_m),
+            ),
             threshold_world=best.threshold_world,
             remaining_s=best.remaining_s,
             adjusted=best.deviation_m > adjusted_tolerance_m(self._reach),
@@ -141,7 +155,9 @@ class AnalyticStepChooser(StepChooser):
         r = parabola_vertex(r0, c0, r1, c1, r2, c2)
         if r is None:
             return best
-        refined = step_candidates(replace(request, remaining_s=(r,)), self._reach, self.terrain)
+        refined = step_candidates(
+            replace(request, remaining_s=(r,)), self._reach, self.terrain, self._rise
+        )
         return refined[0] if refined[0].cost < best.cost else best
 
 

@@ -87,6 +87,16 @@ class Terrain:
             return True
         return any(k.blocks(pos, heading, hl, hw) for k in self.keepouts)
 
+    def height_at(self, pos_world: Vec2, heading_rad: float, default_m: float) -> float:
+        """The height of the foothold a sole centred at ``pos_world`` stands on, or
+        ``default_m`` off the footholds (or without any) [m]."""
+        if not self.footholds:
+            return default_m
+        hold = foothold_under(
+            self.footholds, pos_world, heading_rad, self.half_length_m, self.half_width_m
+        )
+        return default_m if hold is None else hold.height_m
+
     def near_footholds(
         self, pos_world: Vec2, heading_rad: float, radius_m: float = NEAR_FOOTHOLD_M
     ) -> list[Foothold]:
@@ -134,19 +144,29 @@ class Terrain:
     def _on_foothold(
         self, foot: Vec2, heading_rad: float, reach: ReachConfig, stance: Footstep
     ) -> tuple[Vec2, bool]:
-        """The reachable point on a foothold near the stance foot nearest ``foot``."""
+        """The reachable point on a foothold near the stance foot nearest ``foot``
+        (footholds in the order of a cheap lower bound on their distance, so the search
+        stops at the first that cannot beat the best found)."""
         hl, hw = self.half_length_m, self.half_width_m
-        projected = []
-        for f in self._near_stance(stance, heading_rad, reach):
-            inner = f.inner(heading_rad, hl, hw)
-            if inner is not None:
-                q = inner.closest_point(foot)
-                projected.append((math.hypot(q[0] - foot[0], q[1] - foot[1]), f.index, q, f))
-        projected.sort(key=lambda t: t[:2])
-        best, best_d = None, math.inf
-        for d, _, q, f in projected:
-            if d >= best_d:  # clipping only moves a point further: none closer follows
+        bounded = sorted(
+            ((f.distance_lower_bound_m(foot), f.index, f) for f in self._near_stance(
+                stance, heading_rad, reach
+            )),
+            key=lambda t: t[:2],
+        )  # fmt: skip
+        best, best_d, nearest, nearest_d = None, math.inf, None, math.inf
+        for bound, _, f in bounded:
+            if bound >= best_d:
                 break
+            inner = f.inner(heading_rad, hl, hw)
+            if inner is None:
+                continue
+            q = inner.closest_point(foot)
+            d = math.hypot(q[0] - foot[0], q[1] - foot[1])
+            if d < nearest_d:
+                nearest, nearest_d = q, d
+            if d >= best_d:  # clipping only moves a point further
+                continue
             on, _ = clip_to_reach(reach, stance, q)
             if f.holds(on, heading_rad, hl, hw):
                 d_on = math.hypot(on[0] - foot[0], on[1] - foot[1])
@@ -154,8 +174,8 @@ class Terrain:
                     best, best_d = on, d_on
         if best is not None:
             return best, True
-        if projected:
-            return clip_to_reach(reach, stance, projected[0][2])[0], False
+        if nearest is not None:
+            return clip_to_reach(reach, stance, nearest)[0], False
         return foot, False
 
 

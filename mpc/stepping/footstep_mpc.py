@@ -18,7 +18,8 @@ from mpc.config.terrain import MAX_FOOTHOLD_VERTICES
 from mpc.errors import SolverError
 from mpc.geometry.frames import Vec2, rotate
 from mpc.geometry.polygon import ConvexPolygon
-from mpc.geometry.regions import reach_box, sole_box
+from mpc.geometry.regions import FrameBox, reach_box, sole_box
+from mpc.geometry.rise_reach import RiseReach
 from mpc.lipm.estimator import PushedCpRay
 from mpc.lipm.model import omega
 from mpc.pattern.footstep import Footstep, side_sign
@@ -58,12 +59,28 @@ class MpcSolution:
     objective: float = 0.0  # QP cost (comparable between free regions)
 
 
+@dataclass(slots=True)
+class RegionOption:
+    """One choice of free regions for the horizon's footsteps (the QP's ``free_a``,
+    ``free_b``), and, on footholds at other heights than the pattern's, the reach rows and
+    the first footstep's reach range and height that go with it (None: the pattern's)."""
+
+    free_a: np.ndarray
+    free_b: np.ndarray
+    reach_lo: np.ndarray | None = None
+    reach_hi: np.ndarray | None = None
+    first_reach: FrameBox | None = None
+    first_height_m: float | None = None
+
+
 class FootstepMpc:
     """A footstep MPC for one robot, set up once and updated every tick."""
 
     def __init__(self, robot: RobotConfig, config: MpcConfig, solver: QpSolver | None = None):
         self._robot = robot
         self._cfg = config
+        self._rise = RiseReach.of(robot)
+        self._option: RegionOption | None = None
         self._w = omega(robot.com_height_m)
         self.n_steps = config.horizon_steps
         self.qp: QpStructure = build_structure(self.n_steps, FREE_HALFSPACES)
@@ -100,6 +117,10 @@ class FootstepMpc:
         # the solution is put exactly into it, as into the reach range.
         self.first_region: ConvexPolygon | None = None
         self._fill_constants()
+        self._plan_reach = (self._p["reach_lo"].copy(), self._p["reach_hi"].copy())
+        self._reach_box = self._first_reach = reach_box(
+            robot.reach, Footstep((0.0, 0.0), 0.0, "left")
+        )
         self._setup_solver()
 
     def _setup_solver(self) -> None:
@@ -158,23 +179,38 @@ class FootstepMpc:
 
     def set_free_regions(self, regions: list[tuple[list[Vec2], list[float]]]) -> None:
         """Half-planes ``a . f <= b`` per footstep (``[]`` for none); at most FREE_HALFSPACES."""
-        self.set_free_arrays(*self.free_arrays(regions))
+        self.set_option(self.region_option(regions))
 
-    def free_arrays(
-        self, regions: list[tuple[list[Vec2], list[float]]]
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """The QP's ``free_a, free_b`` parameters for these regions (build once, set often)."""
+    def region_option(
+        self,
+        regions: list[tuple[list[Vec2], list[float]]],
+        plan: list[Footstep] | None = None,
+        stance: Footstep | None = None,
+        heights_m: list[float] | None = None,
+    ) -> RegionOption:
+        """The QP parameters for these regions (build once, set often); with ``plan``,
+        ``stance`` and per-footstep ``heights_m`` also the reach rows for those heights."""
         free_a = np.zeros_like(self._p["free_a"])
         free_b = np.full_like(self._p["free_b"], INACTIVE_B)
         for j, (normals, offsets) in enumerate(regions[: self.n_steps]):
             for k, (a, b) in enumerate(zip(normals[:FREE_HALFSPACES], offsets, strict=False)):
                 free_a[j, 2 * k : 2 * k + 2] = a
                 free_b[j, k] = b
-        return free_a, free_b
+        if plan is None or stance is None or heights_m is None:
+            return RegionOption(free_a, free_b)
+        moved = [f.moved_to(f.pos_world, h) for f, h in zip(plan, heights_m, strict=False)]
+        lo, hi = self._reach_rows(moved, stance)
+        first_reach = reach_box(self._rise.at(heights_m[0] - stance.height_m), stance)
+        return RegionOption(free_a, free_b, lo, hi, first_reach, heights_m[0])
 
-    def set_free_arrays(self, free_a: np.ndarray, free_b: np.ndarray) -> None:
-        """Set the free regions from :meth:`free_arrays`; P and A are refactorised only
-        when they change."""
+    def set_option(self, option: RegionOption | None) -> None:
+        """Solve with these regions (None: none) from now on; P and A are refactorised
+        only when the regions change (the reach rows are bounds only)."""
+        self._option = option
+        free_a = self._p["free_a"] if option is None else option.free_a
+        free_b = self._p["free_b"] if option is None else option.free_b
+        if option is None:
+            free_a, free_b = np.zeros_like(free_a), np.full_like(free_b, INACTIVE_B)
         if not (
             np.array_equal(free_a, self._p["free_a"]) and np.array_equal(free_b, self._p["free_b"])
         ):
@@ -224,6 +260,13 @@ class FootstepMpc:
             self._fill_plan(request)
         elif self._prev_feet is not None:
             p["f_prev"][:] = self._prev_feet
+        option = self._option
+        if option is not None and option.reach_lo is not None:
+            p["reach_lo"][:], p["reach_hi"][:] = option.reach_lo, option.reach_hi
+            self._first_reach = option.first_reach
+        else:
+            p["reach_lo"][:], p["reach_hi"][:] = self._plan_reach
+            self._first_reach = self._reach_box
         # Kept for _extract: the CP now (a push folded in) and E_0.
         self._xi_now = _pushed_cp_now(request.ray, remaining_s, self._w)
         self._e0 = math.exp(self._w * max(remaining_s, 0.0))
@@ -241,7 +284,7 @@ class FootstepMpc:
             # Widened to the reachable point nearest its centre if it misses the reach
             # range (a fast swing foot's box can), so the QP stays feasible.
             centre = (0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]))
-            near, _ = self._reach_box.clip(centre)
+            near, _ = self._first_reach.clip(centre)
             lo = (min(lo[0], near[0]), min(lo[1], near[1]))
             hi = (max(hi[0], near[0]), max(hi[1], near[1]))
             p["swing_lo"][0, :], p["swing_hi"][0, :] = lo, hi
@@ -260,7 +303,7 @@ class FootstepMpc:
         if leg is not None:
             com = leg.com_at(remaining_s)
             radius = leg_polygon_radius(leg.max_lean_m)
-            nearest, _ = self._reach_box.clip(com)
+            nearest, _ = self._first_reach.clip(com)
             if math.dist(nearest, com) < radius:
                 p["leg_com"][0, :] = com
                 p["leg_radius"][0, 0] = radius
@@ -270,12 +313,14 @@ class FootstepMpc:
 
     def _fill_plan(self, request: StepRequest) -> None:
         p, n = self._p, self.n_steps
-        robot, reach = self._robot, self._robot.reach
+        robot = self._robot
         plan = list(request.plan) or [request.planned]
         b_world = list(request.b_world) or [request.b_start_world]
         stance = request.stance
-        # The stance foot's reach range and sole, for _extract (they change with the plan).
-        self._reach_box = reach_box(reach, stance)
+        # The stance foot's reach range (for the first footstep's height change) and sole,
+        # for _extract (they change with the plan).
+        self._reach_box = reach_box(self._rise.at(plan[0].height_m - stance.height_m), stance)
+        self._plan_reach = self._reach_rows(plan, stance)
         self._sole_box = sole_box(robot, stance.pos_world, stance.heading_rad)
         p["f0"][0, :] = stance.pos_world
         E = p["E"][0]
@@ -283,7 +328,6 @@ class FootstepMpc:
         p["d_ref"][0, :] = rotate(stance.cop_offset_foot, stance.heading_rad)
         half_l, half_w = 0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m
         p["foot_half"][0, :] = (half_l, half_w)
-        prev = stance
         self._prev_feet = None
         for j in range(n):
             real = j < len(plan)
@@ -294,19 +338,25 @@ class FootstepMpc:
             p["f_prev"][j, :] = foot.pos_world
             p["d_ref"][j + 1, :] = rotate(foot.cop_offset_foot, foot.heading_rad)
             p["b"][j, :] = b_world[j] if real and j < len(b_world) else (0.0, 0.0)
-            if real:
-                s = -side_sign(prev.side)
-                y_lo, y_hi = sorted((s * reach.lateral_min_m, s * reach.lateral_max_m))
-                p["reach_lo"][j, :] = (-reach.backward_m, y_lo)
-                p["reach_hi"][j, :] = (reach.forward_m, y_hi)
-            else:  # past a stop: nothing to constrain
-                p["reach_lo"][j, :] = (-INFINITE_BOUND, -INFINITE_BOUND)
-                p["reach_hi"][j, :] = (INFINITE_BOUND, INFINITE_BOUND)
             # A stop's CoP lies between the feet: the double-support box in its frame.
             wide = foot.is_stop or not real
             extra = abs(foot.cop_offset_foot[1]) if wide else 0.0
             p["foot_half"][j + 1, :] = (half_l, half_w + extra)
+
+    def _reach_rows(self, plan: list[Footstep], stance: Footstep) -> tuple[np.ndarray, np.ndarray]:
+        """Each footstep's reach box in the previous footstep's frame, for its height
+        change; unbounded past the plan's end (a stop)."""
+        lo = np.full_like(self._p["reach_lo"], -INFINITE_BOUND)
+        hi = np.full_like(self._p["reach_hi"], INFINITE_BOUND)
+        prev = stance
+        for j, foot in enumerate(plan[: self.n_steps]):
+            reach = self._rise.at(foot.height_m - prev.height_m)
+            s = -side_sign(prev.side)
+            y_lo, y_hi = sorted((s * reach.lateral_min_m, s * reach.lateral_max_m))
+            lo[j, :] = (-reach.backward_m, y_lo)
+            hi[j, :] = (reach.forward_m, y_hi)
             prev = foot
+        return lo, hi
 
     def _extract(self, request, remaining_s, sol, t0) -> MpcSolution:
         x = sol.x
@@ -319,7 +369,7 @@ class FootstepMpc:
         first = (float(feet[0, 0]), float(feet[0, 1]))
         if self.first_region is not None:
             first = self.first_region.closest_point(first)
-        first = reachable_footstep(self._reach_box, request, first, remaining_s)
+        first = reachable_footstep(self._first_reach, request, first, remaining_s)
         e0, xi = self._e0, self._xi_now
         off_xi = self._xi_view[0]
         xi1 = (float(x[off_xi]), float(x[off_xi + 1]))
@@ -332,7 +382,9 @@ class FootstepMpc:
         threshold = (cop[0] + (xi[0] - cop[0]) * e0, cop[1] + (xi[1] - cop[1]) * e0)
         planned = request.plan[0] if request.plan else request.planned
         return MpcSolution(
-            footstep=planned.moved_to(first),
+            footstep=planned.moved_to(
+                first, None if self._option is None else self._option.first_height_m
+            ),
             cop_world=cop,
             threshold_world=threshold,
             feet_world=feet,

@@ -17,6 +17,7 @@ from dataclasses import replace
 from mpc.config.schema import MpcConfig, RobotConfig, Scenario
 from mpc.errors import SolverError
 from mpc.geometry.keepout import keepouts_of
+from mpc.geometry.rise_reach import RiseReach
 from mpc.lipm.estimator import PushedCpRay
 from mpc.qp.solvers import QpSolver
 from mpc.stepping.analytic import AnalyticStepChooser
@@ -68,6 +69,8 @@ class MpcStepChooser(StepChooser):
         self.last_error: str | None = None
         self.deadline = TickDeadline(config.budget_us)
         self._foothold_key: tuple | None = None
+        self._only_option: int | None = None  # the time search's foothold (an option's index)
+        self._best_index = 0  # the option the last region search kept
         self._foothold_options: tuple[list, list] = ([], [])
 
     def start_tick(self) -> None:
@@ -136,8 +139,26 @@ class MpcStepChooser(StepChooser):
             picks.add(times[round(i * (len(times) - 1) / max(k - 1, 1))])
         best, best_s, best_cost, total_s = None, analytic_s, math.inf, 0.0
         w_t = self.mpc.config.timing_weight
+        # On footholds: the foothold is chosen at the analytic time, and the other times
+        # are tried on it alone (times x footholds solves would not fit a tick).
+        self._only_option = None
+        if self.terrain.footholds:
+            first = self._solve_over_free_regions(request, analytic_s)
+            if first is not None:
+                self._only_option = self._best_index
+                picks.discard(analytic_s)
+                best, best_s, total_s = first, analytic_s, first.wall_time_s
+                best_cost = first.objective + w_t * (analytic_s - request.nominal_remaining_s) ** 2
+        try:
+            return self._search_times(request, sorted(picks), best, best_s, best_cost, total_s)
+        finally:
+            self._only_option = None
+
+    def _search_times(self, request, picks, best, best_s, best_cost, total_s):
+        """The cheapest of ``picks`` (times to contact) and the best so far."""
+        w_t = self.mpc.config.timing_weight
         last_s = 0.0
-        for r in sorted(picks):
+        for r in picks:
             if best is not None and not self._in_time(last_s):
                 break
             try:
@@ -182,7 +203,7 @@ class MpcStepChooser(StepChooser):
             first_options = [[*opt, pl] for opt in first_options for pl in planes]
             first_options = first_options[:MAX_REGION_SOLVES]
         options = [
-            self.mpc.free_arrays([_split(option)] + [_split(r) for r in later])
+            self.mpc.region_option([_split(option)] + [_split(r) for r in later])
             for option in first_options
         ]
         return self._cheapest(request, remaining_s, options)
@@ -194,13 +215,18 @@ class MpcStepChooser(StepChooser):
         key = (id(request.plan), plan[0].pos_world)
         if key != self._foothold_key:  # the options change with the plan only
             self._foothold_key = key
-            self._foothold_options = self._foothold_regions(plan)
+            self._foothold_options = self._foothold_regions(plan, request.stance)
         options, firsts = self._foothold_options
+        only = self._only_option
+        if only is not None and only < len(options):
+            solution = self._cheapest(request, remaining_s, [options[only]], [firsts[only]])
+            self._best_index = only
+            return solution
         return self._cheapest(request, remaining_s, options, firsts)
 
-    def _foothold_regions(self, plan: list) -> tuple[list, list]:
-        """Per candidate foothold of the first footstep: the QP's free-region arrays for
-        the horizon, and the first footstep's usable region."""
+    def _foothold_regions(self, plan: list, stance) -> tuple[list, list]:
+        """Per candidate foothold of the first footstep: the QP's regions and reach rows
+        for the horizon (the footholds' heights), and the first footstep's usable region."""
         terrain = self.terrain
         half = (terrain.half_length_m, terrain.half_width_m)
         last = len(terrain.footholds) - 1
@@ -209,16 +235,17 @@ class MpcStepChooser(StepChooser):
         options, firsts = [], []
         near = terrain.near_footholds(first.pos_world, first.heading_rad)
         for hold in near[:MAX_FOOTHOLD_SOLVES]:
-            regions = []
+            regions, heights = [], []
             for j in range(n):
                 f = terrain.footholds[min(hold.index + j, last)]
                 regions.append(_split(f.halfplanes(plan[j].heading_rad, *half, REGION_CLEARANCE_M)))
-            options.append(self.mpc.free_arrays(regions))
+                heights.append(f.height_m)
+            options.append(self.mpc.region_option(regions, plan, stance, heights))
             firsts.append(hold.inner(first.heading_rad, *half))
         return options, firsts
 
     def _cheapest(self, request, remaining_s, options, first_regions=None):
-        """The cheapest solve over region options (each the QP's free-region arrays); the
+        """The cheapest solve over region options (:class:`RegionOption`); the
         first footstep put exactly into ``first_regions[i]`` when given. None if every
         option fails."""
         best = None
@@ -227,7 +254,7 @@ class MpcStepChooser(StepChooser):
         for i, regions in enumerate(options):
             if best is not None and not self._in_time(last_s):
                 break
-            self.mpc.set_free_arrays(*regions)
+            self.mpc.set_option(regions)
             self.mpc.first_region = None if first_regions is None else first_regions[i]
             try:
                 sol = self.mpc.solve(request, remaining_s)
@@ -236,7 +263,7 @@ class MpcStepChooser(StepChooser):
             last_s = sol.wall_time_s
             total_s += sol.wall_time_s
             if best is None or sol.objective < best.objective:
-                best = sol
+                best, self._best_index = sol, i
         self.mpc.first_region = None
         if best is not None:
             best = replace(best, wall_time_s=total_s)
@@ -272,7 +299,7 @@ def make_step_chooser(scenario: Scenario) -> StepChooser:
         0.5 * robot.foot_width_m,
         footholds_of(scenario.terrain, scenario.gait.first_swing),
     )
-    analytic = AnalyticStepChooser(robot.reach, terrain)
+    analytic = AnalyticStepChooser(robot.reach, terrain, RiseReach.of(robot))
     if scenario.controller.step_chooser == "mpc":
         return MpcStepChooser(robot, scenario.controller.mpc, analytic, terrain=terrain)
     return analytic

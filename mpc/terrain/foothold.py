@@ -41,6 +41,12 @@ class Foothold:
         radius = max(math.hypot(v[0] - cx, v[1] - cy) for v in self.polygon.vertices)
         object.__setattr__(self, "_disc", (cx, cy, radius))
 
+    def distance_lower_bound_m(self, pos_world: Vec2) -> float:
+        """A lower bound on the distance from ``pos_world`` to the foothold (its bounding
+        disc's) [m]."""
+        cx, cy, radius = self._disc
+        return max(0.0, math.hypot(pos_world[0] - cx, pos_world[1] - cy) - radius)
+
     def surely_farther_than(self, pos_world: Vec2, distance_m: float) -> bool:
         """True when every point of the foothold is farther than ``distance_m`` from
         ``pos_world`` (a bounding-disc test; False says nothing)."""

@@ -1,6 +1,7 @@
 """The footholds a scenario's terrain section describes, in walking order.
 
-Explicit footholds keep the order of the scenario's list. Generated stepping stones
+Explicit footholds keep the order of the scenario's list; generated stairs come as the
+approach, the treads and the landing. Generated stepping stones
 (:class:`~mpc.config.terrain.SteppingStonesConfig`) come as: the start pad under the
 standing robot, then the stones alternating between the two files (the first swing foot's
 file first), then the end pad.
@@ -10,7 +11,7 @@ from __future__ import annotations
 
 import random
 
-from mpc.config.terrain import SteppingStonesConfig, TerrainConfig
+from mpc.config.terrain import StairsConfig, SteppingStonesConfig, TerrainConfig
 from mpc.geometry.polygon import ConvexPolygon
 from mpc.pattern.footstep import FootSide, other_side, side_sign
 from mpc.terrain.foothold import Foothold
@@ -24,6 +25,8 @@ def footholds_of(terrain: TerrainConfig, first_swing: FootSide) -> tuple[Foothol
     ]
     if terrain.stepping_stones is not None:
         shapes += stepping_stones(terrain.stepping_stones, first_swing)
+    if terrain.stairs is not None:
+        shapes += stairs(terrain.stairs)
     return tuple(
         Foothold(polygon, height, name or f"foothold {i}", i)
         for i, (polygon, height, name) in enumerate(shapes)
@@ -72,6 +75,30 @@ def stepping_stones(
             ConvexPolygon.rectangle(end, end + cfg.pad_length_m, -pad_half_w, pad_half_w),
             0.0,
             "end pad",
+        )
+    )
+    return out
+
+
+def stairs(cfg: StairsConfig) -> list[tuple[ConvexPolygon, float, str]]:
+    """Approach (height 0), the treads, the landing (world frame), in walking order."""
+    half_w = 0.5 * cfg.width_m
+    x = cfg.start_x_m
+    out = [(ConvexPolygon.rectangle(x - cfg.approach_m, x, -half_w, half_w), 0.0, "approach")]
+    for k in range(1, cfg.count):
+        out.append(
+            (
+                ConvexPolygon.rectangle(x, x + cfg.run_m, -half_w, half_w),
+                k * cfg.rise_m,
+                f"tread {k}",
+            )
+        )
+        x += cfg.run_m
+    out.append(
+        (
+            ConvexPolygon.rectangle(x, x + cfg.landing_m, -half_w, half_w),
+            cfg.count * cfg.rise_m,
+            "landing",
         )
     )
     return out

@@ -54,4 +54,4 @@ class FootholdSequence:
         region = self.region(foothold, foot.heading_rad)
         if region is None:
             return foot
-        return foot.moved_to(region.closest_point(foot.pos_world))
+        return foot.moved_to(region.closest_point(foot.pos_world), foothold.height_m)

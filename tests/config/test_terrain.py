@@ -49,10 +49,20 @@ PAD = "    - {vertices: [[-0.3, -0.2], [0.2, -0.2], [0.2, 0.2], [-0.3, 0.2]]}\n"
             "terrain",
             "LIPM simulator only",
         ),
+        (  # a rise the leg cannot span: CoM 0.85 m + 0.2 m > leg 1.0 m
+            STONES + "  stairs: {rise_m: 0.2}\n",
+            "terrain.stairs.rise_m",
+            "beyond the robot's reach",
+        ),
+        (  # a tread deeper than a rising step reaches (0.267 m at 0.1 m up)
+            STONES + "  stairs: {rise_m: 0.1, run_m: 0.3}\n",
+            "terrain.stairs.run_m",
+            "beyond the reach of a step that rises",
+        ),
         (
-            STONES + "  footholds:\n" + PAD.replace("]]}", "]], height_m: 0.1}"),
-            "terrain.footholds[0].height_m",
-            "3-D footsteps",
+            STONES + "  stairs: {}\n  stepping_stones: {}\n",
+            "terrain.stairs",
+            "not both",
         ),
     ],
 )  # fmt: skip
@@ -67,7 +77,7 @@ def test_bad_terrain_exits_2_naming_the_field(tmp_path, capsys, text, field, nee
     assert not out.exists()
 
 
-@pytest.mark.parametrize("name", ["stepping_stones", "stones_push"])
+@pytest.mark.parametrize("name", ["stepping_stones", "stones_push", "stairs_up", "stairs_down"])
 def test_the_terrain_scenarios_load(name):
     sc = load_scenario(name)
-    assert sc.terrain.stepping_stones is not None and sc.terrain.ground is False
+    assert sc.terrain.has_footholds and sc.terrain.ground is False

@@ -12,7 +12,7 @@ from mpc.cli import main
 from mpc.config import schema
 from mpc.config.loader import load_scenario
 from mpc.config.ranges import RANGE_KEY, field_range, unit_of
-from mpc.config.terrain import FootholdConfig, SteppingStonesConfig
+from mpc.config.terrain import FootholdConfig, StairsConfig, SteppingStonesConfig
 from mpc.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -211,6 +211,7 @@ def _bounded_fields():
         schema.ObstacleConfig,
         FootholdConfig,
         SteppingStonesConfig,
+        StairsConfig,
         schema.FaultConfig,
         schema.ControllerConfig,
         schema.MpcConfig,

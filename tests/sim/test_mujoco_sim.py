@@ -77,7 +77,7 @@ RUN_ELSEWHERE = {
 
 # Running has no MuJoCo backend (docs/math.md): its scenarios run on the LIPM only
 # (tests/run/test_running.py). Nor has terrain yet (tests/stepping/test_footholds.py).
-LIPM_ONLY = {"run", "run_push", "stepping_stones", "stones_push"}
+LIPM_ONLY = {"run", "run_push", "stepping_stones", "stones_push", "stairs_up", "stairs_down"}
 
 
 @pytest.mark.parametrize(

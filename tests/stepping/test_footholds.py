@@ -117,10 +117,30 @@ def test_a_push_on_the_stones_is_in_the_summary_footholds(tmp_path):
     assert all(math.isfinite(v) for f in summary["footholds"] for p in f["vertices"] for v in p)
 
 
+def _osqp_reference(P, q, A, l, u):
+    """The same QP by OSQP itself at tight tolerances, polished (independent of DAQP, the
+    MPC's solver); None if OSQP finds it infeasible."""
+    import osqp
+    import scipy.sparse as sp
+
+    solver = osqp.OSQP()
+    solver.setup(
+        sp.csc_matrix(np.triu(P)), q, sp.csc_matrix(A), l, u,
+        eps_abs=1e-10, eps_rel=1e-10, max_iter=200000, polishing=True, verbose=False,
+    )  # fmt: skip
+    res = solver.solve(raise_error=False)
+    status = str(res.info.status).lower()
+    if "infeasible" in status:
+        return None
+    assert "solved" in status, status
+    return res.x
+
+
 def test_each_foothold_solve_matches_an_independent_solver_and_keeps_the_stone():
-    """At the pushed tick, the QP of every candidate stone: DAQP against SciPy's SLSQP
-    (footsteps, cost), the constraint rows separately, and the stone's rows hold."""
-    from tests.stepping.test_footstep_mpc import FOOTSTEP_TOL_M, dense_qp, slsqp, walk_until
+    """At the pushed tick, the QP of every candidate stone: DAQP against OSQP at tight
+    tolerances (footsteps, cost), the constraint rows separately, and the stone's rows
+    hold."""
+    from tests.stepping.test_footstep_mpc import dense_qp, walk_until
 
     sc = load_scenario("stones_push")
     push_t = run_scenario(sc).pushes[0].t_s
@@ -131,20 +151,19 @@ def test_each_foothold_solve_matches_an_independent_solver_and_keeps_the_stone()
     assert len(options) >= 3  # its own stone and its neighbours
     n_f = 2 * mpc.n_steps
     solved = 0
-    for (free_a, free_b), region in zip(options, firsts, strict=True):
-        mpc.set_free_arrays(free_a, free_b)
+    for option, region in zip(options, firsts, strict=True):
+        mpc.set_option(option)  # flat stones: the reach rows are the pattern's
         mpc._eval()
         mpc._solver.update(mpc._q, mpc._Px, mpc._Ax, mpc._l, mpc._u)
         sol = mpc._solver.solve()
-        if not sol.usable:  # DAQP proved this stone infeasible: SLSQP must fail too
-            P, q, A, l, u = dense_qp(mpc)
-            with pytest.raises(AssertionError):
-                slsqp(P, q, A, l, u, np.zeros(mpc.qp.n))
-            continue
-        solved += 1
         P, q, A, l, u = dense_qp(mpc)
-        x_ref = slsqp(P, q, A, l, u, np.zeros(mpc.qp.n))
-        np.testing.assert_allclose(sol.x[:n_f], x_ref[:n_f], atol=FOOTSTEP_TOL_M)
+        x_ref = _osqp_reference(P, q, A, l, u)
+        if not sol.usable:  # DAQP proved this stone infeasible: so must OSQP
+            assert x_ref is None
+            continue
+        assert x_ref is not None
+        solved += 1
+        np.testing.assert_allclose(sol.x[:n_f], x_ref[:n_f], atol=1e-5)
         cost, cost_ref = (0.5 * x @ P @ x + q @ x for x in (sol.x, x_ref))
         assert cost <= cost_ref + 1e-6 * (1 + abs(cost_ref))
         ax = A @ sol.x
@@ -152,3 +171,21 @@ def test_each_foothold_solve_matches_an_independent_solver_and_keeps_the_stone()
         first = (float(sol.x[0]), float(sol.x[1]))
         assert region.signed_distance(first) <= 1e-6  # the sole on the stone
     assert solved >= 2
+
+
+@pytest.mark.parametrize("name, rise", [("stairs_up", 0.1), ("stairs_down", -0.1)])
+def test_the_biped_climbs_and_descends_the_stairs(name, rise):
+    sc = load_scenario(name)
+    result = run_scenario(sc)
+    assert not result.fell, result.fall_reason
+    assert_every_footstep_on_a_foothold(sc, result)
+    holds = _footholds(sc)
+    for td in result.touchdowns:  # each foot lands on the top of the tread under it
+        hold = _foothold_of(sc, holds, td.actual_xy, td.heading_rad)
+        assert td.height_m == pytest.approx(hold.height_m)
+    on = [_foothold_of(sc, holds, td.actual_xy, 0.0).index for td in result.touchdowns]
+    assert on == sorted(on)  # never a step back down (or up)
+    assert on[-1] == len(holds) - 1  # stops on the landing
+    assert result.touchdowns[-1].height_m == pytest.approx(6 * rise)
+    # One footstep per tread: every tread stepped on.
+    assert set(range(1, len(holds) - 1)) <= set(on)

@@ -48,3 +48,20 @@ def test_the_files_must_not_overlap():
 
     with pytest.raises(ConfigError, match="file_offset_m"):
         SteppingStonesConfig(width_m=0.3, file_offset_m=0.1).validate()
+
+
+def test_stairs_rise_by_the_rise_per_tread_up_to_the_landing():
+    from mpc.config.terrain import StairsConfig
+
+    for rise in (0.1, -0.1):
+        cfg = StairsConfig(count=6, rise_m=rise, run_m=0.3)
+        cfg.validate()
+        holds = footholds_of(TerrainConfig(stairs=cfg, ground=False), "left")
+        assert [f.name for f in holds] == ["approach"] + [f"tread {k}" for k in range(1, 6)] + [
+            "landing"
+        ]
+        assert [f.height_m for f in holds] == pytest.approx([k * rise for k in range(7)])
+        for f in holds[1:-1]:
+            xs = [v[0] for v in f.polygon.vertices]
+            assert max(xs) - min(xs) == pytest.approx(0.3)
+        assert min(v[0] for v in holds[1].polygon.vertices) == pytest.approx(cfg.start_x_m)
