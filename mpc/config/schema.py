@@ -839,6 +839,10 @@ class Scenario:
             leg_length_m=self.robot.leg_length_m,
             com_height_m=self.robot.com_height_m,
             forward_reach_m=self.robot.reach.forward_m,
+            reach_extent_m=math.hypot(
+                max(self.robot.reach.forward_m, self.robot.reach.backward_m),
+                self.robot.reach.lateral_max_m,
+            ),
             start_feet_world=[
                 (START_POS_WORLD_M[0], START_POS_WORLD_M[1] + s * half_width) for s in (1.0, -1.0)
             ],

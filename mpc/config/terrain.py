@@ -11,6 +11,7 @@ too large for a stone, a start pose off the footholds) are the scenario's
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass, field
 
 from mpc.config.ranges import REQUIRED, bounded, bounded_items, check_ranges
@@ -73,7 +74,8 @@ class SteppingStonesConfig:
     """Stepping stones along +x in two files, one per foot (stone 0 in the file of the
     first swing foot, then alternating), between a start pad under the standing robot and
     an end pad. Each stone's length and the gap before it (to the previous stone of its
-    file) are drawn uniformly from their ranges with ``seed``."""
+    file) are drawn uniformly from their ranges with ``seed``; the first stone of each file
+    lies the least gap after the pad (the first steps start from standing)."""
 
     count: int = bounded(12, 1, MAX_STONES)  # stones between the pads
     length_m: list[float] = bounded_items(0.05, 2.0, default=lambda: [0.25, 0.35])  # along x
@@ -182,6 +184,7 @@ def validate_terrain_fits(
     leg_length_m: float,
     com_height_m: float,
     forward_reach_m: float,
+    reach_extent_m: float,
     start_feet_world: list[tuple[float, float]],
     first_swing: str,
     backend: str,
@@ -227,6 +230,7 @@ def validate_terrain_fits(
             )
     if terrain.stairs is not None:
         _validate_stairs_reach(terrain.stairs, leg_length_m, com_height_m, forward_reach_m)
+    _validate_steps_reach(footholds, names, half_length_m, half_width_m, reach_extent_m)
     for pos in start_feet_world:
         _require(
             any(f.holds(pos, 0.0, half_length_m, half_width_m) for f in footholds),
@@ -235,6 +239,27 @@ def validate_terrain_fits(
             "holds (it stands at the origin facing +x, feet half gait.step_width_m to the "
             "sides); put a foothold under both feet",
             also=("gait.step_width_m",),
+        )
+
+
+def _validate_steps_reach(footholds, names, half_length_m, half_width_m, extent_m) -> None:
+    """Each foothold within a step of the one before it in walking order: the nearest
+    points of their usable regions no farther apart than the reach range's extent."""
+    from mpc.geometry.polygon import polygon_distance_m
+
+    for prev, nxt in itertools.pairwise(footholds):
+        a = prev.inner(0.0, half_length_m, half_width_m)
+        b = nxt.inner(0.0, half_length_m, half_width_m)
+        if a is None or b is None:
+            continue  # too small: reported on its own
+        gap = polygon_distance_m(a, b)
+        _require(
+            gap <= extent_m,
+            names[nxt.index],
+            f"{nxt.name} is {gap:.3f} m from {prev.name} (sole centre to sole centre at the "
+            f"nearest), beyond a step's reach {extent_m:.3f} m (robot.reach); footholds in "
+            "walking order must each be within a step of the one before",
+            also=("robot.reach",),
         )
 
 

@@ -261,3 +261,15 @@ def polygon_union_hull(polygons: Sequence[ConvexPolygon]) -> ConvexPolygon:
     """Convex hull of several polygons, e.g. the double-support polygon of two feet (the
     segment between two point feet)."""
     return ConvexPolygon.hull_of(v for poly in polygons for v in poly.vertices)
+
+
+def polygon_distance_m(a: ConvexPolygon, b: ConvexPolygon) -> float:
+    """The distance between two convex polygons (0 where they meet): for disjoint convex
+    sets it is attained at a vertex of one of them. [m]"""
+    if a.overlaps(b) or any(b.contains(v) for v in a.vertices):
+        return 0.0
+    best = math.inf
+    for p, poly in [(v, b) for v in a.vertices] + [(v, a) for v in b.vertices]:
+        q = poly.closest_point(p)
+        best = min(best, math.hypot(q[0] - p[0], q[1] - p[1]))
+    return best

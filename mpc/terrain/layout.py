@@ -61,6 +61,8 @@ def stepping_stones(
     for k in range(cfg.count):
         length = rng.uniform(*cfg.length_m)
         gap = rng.uniform(*cfg.gap_m)
+        if k < 2:  # the first stone of each file: the least gap (the first steps start
+            gap = cfg.gap_m[0]  # from standing)
         jitter = rng.uniform(-cfg.lateral_jitter_m, cfg.lateral_jitter_m)
         x0 = file_start[side] + gap
         y = side_sign(side) * cfg.file_offset_m + jitter

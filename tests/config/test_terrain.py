@@ -59,6 +59,12 @@ PAD = "    - {vertices: [[-0.3, -0.2], [0.2, -0.2], [0.2, 0.2], [-0.3, 0.2]]}\n"
             "terrain.stairs.run_m",
             "beyond the reach of a step that rises",
         ),
+        (  # the second foothold is out of a step's reach of the first
+            STONES + "  footholds:\n" + PAD
+            + "    - {vertices: [[1.2, -0.2], [1.6, -0.2], [1.6, 0.2], [1.2, 0.2]]}\n",
+            "terrain.footholds[1]",
+            "beyond a step's reach",
+        ),
         (
             STONES + "  stairs: {}\n  stepping_stones: {}\n",
             "terrain.stairs",

@@ -79,3 +79,35 @@ def test_degenerate_polygons_point_and_segment():
     assert ConvexPolygon.rectangle(0.0, 0.0, 0.0, 0.0).overlaps(square)
     assert ConvexPolygon.rectangle(0.05, 0.05, 0.0, 0.0).overlaps(square) is False  # on an edge
     assert p.intersection(square) is None
+
+
+def test_polygon_distance_matches_a_dense_sampling_of_the_boundaries():
+    import math
+    import random
+
+    from mpc.geometry.polygon import ConvexPolygon, polygon_distance_m
+
+    rng = random.Random(3)
+    for _ in range(40):
+        a = ConvexPolygon.from_points((rng.uniform(-1, 1), rng.uniform(-1, 1)) for _ in range(6))
+        dx, dy = rng.uniform(-3, 3), rng.uniform(-3, 3)
+        b = ConvexPolygon.from_points(
+            (dx + rng.uniform(-1, 1), dy + rng.uniform(-1, 1)) for _ in range(6)
+        )
+
+        def boundary(poly, n=400):
+            pts = []
+            for p, q in poly.edges():
+                pts += [(p[0] + (q[0] - p[0]) * k / n, p[1] + (q[1] - p[1]) * k / n)
+                        for k in range(n)]  # fmt: skip
+            return pts
+
+        sampled = min(
+            math.hypot(p[0] - q[0], p[1] - q[1]) for p in boundary(a, 40) for q in boundary(b, 40)
+        )
+        got = polygon_distance_m(a, b)
+        if a.overlaps(b):
+            assert got == 0.0
+        else:
+            assert got <= sampled + 1e-12
+            assert sampled - got < 0.05  # the sampling's resolution

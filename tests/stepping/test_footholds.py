@@ -53,7 +53,7 @@ def test_the_biped_crosses_the_stones_at_0_3_mps(chooser):
 @settings(max_examples=6, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(
     seed=st.integers(0, 2**16),
-    gap_hi=st.floats(0.12, 0.20),
+    gap_hi=st.floats(0.12, 0.25),  # the range of gaps: 0.10-0.25 m
     length_lo=st.floats(0.25, 0.30),
     jitter=st.floats(0.0, 0.01),
 )
@@ -147,7 +147,7 @@ def test_each_foothold_solve_matches_an_independent_solver_and_keeps_the_stone()
     sim = walk_until(sc, push_t + 0.05)
     chooser = sim.controller.chooser
     mpc = chooser.mpc
-    options, firsts = chooser._foothold_options
+    options, _, firsts = chooser._foothold_options
     assert len(options) >= 3  # its own stone and its neighbours
     n_f = 2 * mpc.n_steps
     solved = 0

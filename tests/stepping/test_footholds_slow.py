@@ -1,5 +1,5 @@
 """On the stepping stones (LIPM), mechanical timing survives a larger mid-swing push than
-clock timing in 8 directions (marked slow: `pytest -m slow`; about 8 min on 2 cores)."""
+clock timing in 8 directions (marked slow: `pytest -m slow`; about 7 min in one process)."""
 
 import pytest
 
