@@ -12,8 +12,10 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
+from typing import TYPE_CHECKING
 
-from mpc.config.schema import ReachConfig, RobotConfig
+if TYPE_CHECKING:  # only types: the config validates stairs with this module's formula
+    from mpc.config.schema import ReachConfig, RobotConfig
 
 
 def horizontal_reach_scale(rise_m: float, leg_length_m: float, com_height_m: float) -> float:

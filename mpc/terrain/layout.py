@@ -10,11 +10,14 @@ file first), then the end pad.
 from __future__ import annotations
 
 import random
+from typing import TYPE_CHECKING
 
-from mpc.config.terrain import StairsConfig, SteppingStonesConfig, TerrainConfig
 from mpc.geometry.polygon import ConvexPolygon
 from mpc.pattern.footstep import FootSide, other_side, side_sign
 from mpc.terrain.foothold import Foothold
+
+if TYPE_CHECKING:  # only types: the config's checks lay the footholds out with this module
+    from mpc.config.terrain import StairsConfig, SteppingStonesConfig, TerrainConfig
 
 
 def footholds_of(terrain: TerrainConfig, first_swing: FootSide) -> tuple[Foothold, ...]:
