@@ -105,7 +105,7 @@ class Terrain:
         dist = [
             (f.distance_m(pos_world, heading_rad, hl, hw), f.index, f)
             for f in self.footholds
-            if not f.surely_farther_than(pos_world, radius_m)
+            if f.distance_lower_bound_m(pos_world) <= radius_m
         ]
         return [f for d, _, f in sorted(dist, key=lambda t: t[:2]) if d <= radius_m]
 

@@ -62,8 +62,10 @@ class MpcSolution:
 @dataclass(slots=True)
 class RegionOption:
     """One choice of free regions for the horizon's footsteps (the QP's ``free_a``,
-    ``free_b``), and, on footholds at other heights than the pattern's, the reach rows and
-    the first footstep's reach range and height that go with it (None: the pattern's)."""
+    ``free_b``); on footholds also where the first footstep must lie (a foothold's usable
+    region: the solution is put exactly into it, as into the reach range), and, for
+    footholds at other heights than the pattern's, the reach rows and the first footstep's
+    reach range and height that go with them (None: the pattern's)."""
 
     free_a: np.ndarray
     free_b: np.ndarray
@@ -71,6 +73,7 @@ class RegionOption:
     reach_hi: np.ndarray | None = None
     first_reach: FrameBox | None = None
     first_height_m: float | None = None
+    first_region: ConvexPolygon | None = None
 
 
 class FootstepMpc:
@@ -113,9 +116,6 @@ class FootstepMpc:
         self._plan_key: tuple | None = None
         self._regions_changed = False
         self._prev_feet: np.ndarray | None = None
-        # Where the first footstep must lie (a foothold's usable region; None: anywhere):
-        # the solution is put exactly into it, as into the reach range.
-        self.first_region: ConvexPolygon | None = None
         self._fill_constants()
         self._plan_reach = (self._p["reach_lo"].copy(), self._p["reach_hi"].copy())
         self._reach_box = self._first_reach = reach_box(
@@ -187,9 +187,11 @@ class FootstepMpc:
         plan: list[Footstep] | None = None,
         stance: Footstep | None = None,
         heights_m: list[float] | None = None,
+        first_region: ConvexPolygon | None = None,
     ) -> RegionOption:
         """The QP parameters for these regions (build once, set often); with ``plan``,
-        ``stance`` and per-footstep ``heights_m`` also the reach rows for those heights."""
+        ``stance`` and per-footstep ``heights_m`` also the reach rows for those heights;
+        ``first_region``: where the first footstep must lie (None: anywhere)."""
         free_a = np.zeros_like(self._p["free_a"])
         free_b = np.full_like(self._p["free_b"], INACTIVE_B)
         for j, (normals, offsets) in enumerate(regions[: self.n_steps]):
@@ -197,20 +199,21 @@ class FootstepMpc:
                 free_a[j, 2 * k : 2 * k + 2] = a
                 free_b[j, k] = b
         if plan is None or stance is None or heights_m is None:
-            return RegionOption(free_a, free_b)
+            return RegionOption(free_a, free_b, first_region=first_region)
         moved = [f.moved_to(f.pos_world, h) for f, h in zip(plan, heights_m, strict=False)]
         lo, hi = self._reach_rows(moved, stance)
         first_reach = reach_box(self._rise.at(heights_m[0] - stance.height_m), stance)
-        return RegionOption(free_a, free_b, lo, hi, first_reach, heights_m[0])
+        return RegionOption(free_a, free_b, lo, hi, first_reach, heights_m[0], first_region)
 
     def set_option(self, option: RegionOption | None) -> None:
         """Solve with these regions (None: none) from now on; P and A are refactorised
         only when the regions change (the reach rows are bounds only)."""
         self._option = option
-        free_a = self._p["free_a"] if option is None else option.free_a
-        free_b = self._p["free_b"] if option is None else option.free_b
         if option is None:
-            free_a, free_b = np.zeros_like(free_a), np.full_like(free_b, INACTIVE_B)
+            free_a = np.zeros_like(self._p["free_a"])
+            free_b = np.full_like(self._p["free_b"], INACTIVE_B)
+        else:
+            free_a, free_b = option.free_a, option.free_b
         if not (
             np.array_equal(free_a, self._p["free_a"]) and np.array_equal(free_b, self._p["free_b"])
         ):
@@ -367,8 +370,9 @@ class FootstepMpc:
         # OSQP is approximate: put the first footstep and the CoP exactly inside their sets
         # (reach last: the hard limit, as in the analytic chooser).
         first = (float(feet[0, 0]), float(feet[0, 1]))
-        if self.first_region is not None:
-            first = self.first_region.closest_point(first)
+        region = None if self._option is None else self._option.first_region
+        if region is not None:
+            first = region.closest_point(first)
         first = reachable_footstep(self._first_reach, request, first, remaining_s)
         e0, xi = self._e0, self._xi_now
         off_xi = self._xi_view[0]

@@ -71,7 +71,7 @@ class MpcStepChooser(StepChooser):
         self._foothold_key: tuple | None = None
         self._only_option: int | None = None  # the time search's foothold (an option's index)
         self._best_index = 0  # the option the last region search kept
-        self._foothold_options: tuple[list, list, list] = ([], [], [])
+        self._foothold_options: tuple[list, list] = ([], [])
 
     def start_tick(self) -> None:
         self.deadline.start()
@@ -216,51 +216,50 @@ class MpcStepChooser(StepChooser):
         if key != self._foothold_key:  # the options change with the plan only
             self._foothold_key = key
             self._foothold_options = self._foothold_regions(plan, request.stance)
-        options, loose, firsts = self._foothold_options
+        options, loose = self._foothold_options
         only = self._only_option
         if only is not None and only < len(options):
-            picked = [options[only]], [loose[only]], [firsts[only]]
-            solution = self._cheapest(request, remaining_s, picked[0], picked[2])
+            solution = self._cheapest(request, remaining_s, [options[only]])
             if solution is None:
-                solution = self._cheapest(request, remaining_s, picked[1], picked[2])
+                solution = self._cheapest(request, remaining_s, [loose[only]])
             self._best_index = only
             return solution
-        solution = self._cheapest(request, remaining_s, options, firsts)
+        solution = self._cheapest(request, remaining_s, options)
         if solution is None:
             # No option holds the whole horizon in walking order (the first footstep on a
             # pad that holds both feet, say): the first footstep on its foothold alone.
-            solution = self._cheapest(request, remaining_s, loose, firsts)
+            solution = self._cheapest(request, remaining_s, loose)
         return solution
 
-    def _foothold_regions(self, plan: list, stance) -> tuple[list, list, list]:
+    def _foothold_regions(self, plan: list, stance) -> tuple[list, list]:
         """Per candidate foothold of the first footstep: the QP's regions and reach rows
-        for the horizon (the footholds' heights), the same for the first footstep alone,
-        and the first footstep's usable region."""
+        for the horizon (the footholds' heights), and the same for the first footstep
+        alone; both hold the first footstep in the foothold's usable region."""
         terrain = self.terrain
         half = (terrain.half_length_m, terrain.half_width_m)
         last = len(terrain.footholds) - 1
         n = min(self.mpc.n_steps, len(plan))
         first = plan[0]
-        options, firsts = [], []
+        options, loose = [], []
         near = terrain.near_footholds(first.pos_world, first.heading_rad)
-        loose = []
         for hold in near[:MAX_FOOTHOLD_SOLVES]:
             regions, heights = [], []
             for j in range(n):
                 f = terrain.footholds[min(hold.index + j, last)]
                 regions.append(_split(f.halfplanes(plan[j].heading_rad, *half, REGION_CLEARANCE_M)))
                 heights.append(f.height_m)
-            options.append(self.mpc.region_option(regions, plan, stance, heights))
+            inner = hold.inner(first.heading_rad, *half)
+            options.append(self.mpc.region_option(regions, plan, stance, heights, inner))
             # The same with only the first footstep held (later ones keep the pattern's
             # heights): tried when no option holds the whole horizon.
             rest = [p.height_m for p in plan[1:n]]
-            loose.append(self.mpc.region_option(regions[:1], plan, stance, heights[:1] + rest))
-            firsts.append(hold.inner(first.heading_rad, *half))
-        return options, loose, firsts
+            loose.append(
+                self.mpc.region_option(regions[:1], plan, stance, heights[:1] + rest, inner)
+            )
+        return options, loose
 
-    def _cheapest(self, request, remaining_s, options, first_regions=None):
-        """The cheapest solve over region options (:class:`RegionOption`); the
-        first footstep put exactly into ``first_regions[i]`` when given. None if every
+    def _cheapest(self, request, remaining_s, options):
+        """The cheapest solve over region options (:class:`RegionOption`); None if every
         option fails."""
         best = None
         total_s = 0.0
@@ -269,7 +268,6 @@ class MpcStepChooser(StepChooser):
             if best is not None and not self._in_time(last_s):
                 break
             self.mpc.set_option(regions)
-            self.mpc.first_region = None if first_regions is None else first_regions[i]
             try:
                 sol = self.mpc.solve(request, remaining_s)
             except SolverError:
@@ -278,7 +276,6 @@ class MpcStepChooser(StepChooser):
             total_s += sol.wall_time_s
             if best is None or sol.objective < best.objective:
                 best, self._best_index = sol, i
-        self.mpc.first_region = None
         if best is not None:
             best = replace(best, wall_time_s=total_s)
         return best

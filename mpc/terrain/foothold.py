@@ -47,12 +47,6 @@ class Foothold:
         cx, cy, radius = self._disc
         return max(0.0, math.hypot(pos_world[0] - cx, pos_world[1] - cy) - radius)
 
-    def surely_farther_than(self, pos_world: Vec2, distance_m: float) -> bool:
-        """True when every point of the foothold is farther than ``distance_m`` from
-        ``pos_world`` (a bounding-disc test; False says nothing)."""
-        cx, cy, radius = self._disc
-        return math.hypot(pos_world[0] - cx, pos_world[1] - cy) - radius > distance_m
-
     def inner(self, heading_rad: float, half_length_m: float, half_width_m: float):
         """Where a sole of this heading may be centred, all of it on the foothold; None
         if the sole does not fit (cached per heading and size)."""

@@ -147,11 +147,12 @@ def test_each_foothold_solve_matches_an_independent_solver_and_keeps_the_stone()
     sim = walk_until(sc, push_t + 0.05)
     chooser = sim.controller.chooser
     mpc = chooser.mpc
-    options, _, firsts = chooser._foothold_options
+    options, _ = chooser._foothold_options
     assert len(options) >= 3  # its own stone and its neighbours
     n_f = 2 * mpc.n_steps
     solved = 0
-    for option, region in zip(options, firsts, strict=True):
+    for option in options:
+        region = option.first_region
         mpc.set_option(option)  # flat stones: the reach rows are the pattern's
         mpc._eval()
         mpc._solver.update(mpc._q, mpc._Px, mpc._Ax, mpc._l, mpc._u)
