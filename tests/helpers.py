@@ -8,6 +8,8 @@ import pytest
 from mpc.config.schema import ReachConfig, RobotConfig, Scenario
 from mpc.pattern.footstep import Footstep
 from mpc.run.runner import RunResult, build_simulation, run_scenario, run_simulation
+from mpc.terrain.foothold import Foothold, foothold_under
+from mpc.terrain.layout import footholds_of
 
 # A turn's end heading measured on each foot within this of the command. [rad]
 TURN_TOLERANCE_RAD = 0.1
@@ -111,3 +113,25 @@ def short_robot_scenario() -> Scenario:
     sc.gait.step_width_m = 0.14106587382377828
     sc.validate()
     return sc
+
+
+def scenario_footholds(sc: Scenario) -> tuple[Foothold, ...]:
+    return footholds_of(sc.terrain, sc.gait.first_swing)
+
+
+def half_sole(sc: Scenario) -> tuple[float, float]:
+    """Half the sole's length and width [m]."""
+    return 0.5 * sc.robot.foot_length_m, 0.5 * sc.robot.foot_width_m
+
+
+def foothold_of(sc: Scenario, holds, xy, heading: float) -> Foothold | None:
+    """The foothold a sole centred at ``xy`` stands on, all of it, or None."""
+    return foothold_under(holds, tuple(xy), heading, *half_sole(sc))
+
+
+def assert_every_footstep_on_a_foothold(sc: Scenario, result: RunResult) -> None:
+    holds = scenario_footholds(sc)
+    for td in result.touchdowns:
+        assert foothold_of(sc, holds, td.actual_xy, td.heading_rad) is not None, td
+    assert np.all(np.isfinite(result.log.column("cp_x_m")))
+    assert np.all(np.isfinite(result.log.column("cop_x_m")))

@@ -238,8 +238,9 @@ def scenario_from_dict(
     body bound to its model)."""
     try:
         scenario = build(Scenario, raw, "")
-        scenario.validate()
-        if scenario.simulator.backend == "mujoco":
+        on_mujoco = scenario.simulator.backend == "mujoco"
+        scenario.validate(body_pending=on_mujoco)
+        if on_mujoco:
             from mpc.multibody.body import bind_model_body  # loads the model
 
             given = set(raw.get("robot", {}) if isinstance(raw.get("robot"), dict) else ())

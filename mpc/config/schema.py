@@ -643,7 +643,10 @@ class Scenario:
     controller: ControllerConfig = field(default_factory=ControllerConfig)
     simulator: SimulatorConfig = field(default_factory=SimulatorConfig)
 
-    def validate(self) -> None:
+    def validate(self, body_pending: bool = False) -> None:
+        """Raise ConfigError naming the first bad field. ``body_pending``: the robot's body
+        is read from its model later (MuJoCo, :func:`mpc.multibody.body.bind_model_body`,
+        which validates again), so the terrain checks that need it wait."""
         check_ranges(self)
         _require(
             isinstance(self.name, str) and NAME_PATTERN.fullmatch(self.name) is not None,
@@ -662,7 +665,8 @@ class Scenario:
             _wrap(fault.validate, f"faults[{i}]")
         _wrap(self.controller.validate, "controller")
         _wrap(self.simulator.validate, "simulator")
-        self._validate_terrain_fits()
+        if not body_pending:
+            self._validate_terrain_fits()
         self._validate_pattern_fits_robot()
         self._validate_cop_offsets()
         self._validate_pushes_happen()
@@ -847,7 +851,6 @@ class Scenario:
                 (START_POS_WORLD_M[0], START_POS_WORLD_M[1] + s * half_width) for s in (1.0, -1.0)
             ],
             first_swing=self.gait.first_swing,
-            backend=self.simulator.backend,
             running=self.gait.flight_s > 0.0,
             has_obstacles=bool(self.obstacles),
         )

@@ -187,7 +187,6 @@ def validate_terrain_fits(
     reach_extent_m: float,
     start_feet_world: list[tuple[float, float]],
     first_swing: str,
-    backend: str,
     running: bool,
     has_obstacles: bool,
 ) -> None:
@@ -197,13 +196,6 @@ def validate_terrain_fits(
         return
     from mpc.terrain.layout import footholds_of
 
-    _require(
-        backend == "lipm",
-        "terrain",
-        "footholds run on the LIPM simulator only so far (MuJoCo terrain is not built yet); "
-        "add --sim lipm",
-        also=("simulator.backend",),
-    )
     _require(not running, "terrain", "a run (gait.flight_s > 0) needs flat ground")
     _require(
         not has_obstacles,

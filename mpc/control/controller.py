@@ -66,6 +66,7 @@ class ControllerStatus:
     threshold_world: Vec2 = NAN2  # threshold the timing fires on [m]
     pattern_threshold_world: Vec2 = NAN2  # the pattern's theta_0 [m]
     swing_target_world: Vec2 = NAN2  # where the swing foot is headed [m]
+    swing_target_height_m: float = 0.0  # the height it lands at (its foothold's) [m]
     time_to_threshold_s: float = math.inf
     adjusted: bool = False
     fallbacks: int = 0  # optimiser failures replaced by the analytic choice
@@ -474,6 +475,7 @@ class WalkingController:
                     contact_due_s=self._touchdown_due_s,
                 )
         st.swing_target_world = target.pos_world
+        st.swing_target_height_m = target.height_m
         if self._cop_override is not None:
             cop_cmd = self._cop_override
         else:

@@ -102,9 +102,10 @@ class FootstepPlanner:
             cmd = self._source.command(t, body)
             period = cmd.swing_period_s
             side = other_side(foot.side)
-            if holds is not None and hold is not None:
-                hold = holds.after(hold)
             if cmd.stop:
+                if holds is not None and hold is not None:
+                    alongside = self.footstep_at(body, side, period)
+                    hold = holds.next_for(hold, alongside)
                 steps.append(PlannedStep(self.stop_footstep(foot, period, hold), cmd))
                 break
             dyaw = cmd.yaw_rate_radps * period
@@ -120,6 +121,7 @@ class FootstepPlanner:
             stance_s = self._source.command(t + period, new_body).swing_period_s
             foot = self.footstep_at(new_body, side, stance_s)
             if holds is not None and hold is not None:
+                hold = holds.next_for(hold, foot)
                 foot = holds.place(foot, hold)
             steps.append(PlannedStep(foot, cmd))
             t += period

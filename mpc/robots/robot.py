@@ -5,6 +5,7 @@ fits the model (each failure a :class:`~mpc.errors.ConfigError` naming the field
 from __future__ import annotations
 
 import functools
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -41,6 +42,8 @@ SIDES: tuple[FootSide, FootSide] = ("left", "right")
 # The feet-cover check lowers the standing robot this far into the floor: every foot and
 # nothing else must then touch it. [m]
 COVER_PROBE_M = 0.001
+# Something that adds to a robot's scene before it is compiled (the terrain's blocks).
+SceneEdit = Callable[[mujoco.MjSpec], None]
 
 
 @dataclass(frozen=True)
@@ -63,17 +66,24 @@ class Robot:
     def gains(self) -> TsidGains:
         return self.description.wbc
 
-    def mujoco_model(self) -> mujoco.MjModel:
-        """A new MuJoCo model (the simulator changes its options and, for faults, masses)."""
-        return self._spec.compile()
+    def mujoco_model(
+        self, terrain: Callable[[mujoco.MjSpec], None] | None = None
+    ) -> mujoco.MjModel:
+        """A new MuJoCo model (the simulator changes its options and, for faults, masses);
+        ``terrain`` adds the scene's terrain to a copy of the robot's scene first."""
+        if terrain is None:
+            return self._spec.compile()
+        spec = self._spec.copy()
+        terrain(spec)
+        return spec.compile()
 
     def pinocchio_model(self) -> pin.Model:
         pm = pin.buildModelFromMJCF(str(self.mjcf_file))
         add_foot_frames(pm, self.feet)
         return pm
 
-    def multibody(self) -> MultibodyRobot:
-        return MultibodyRobot(self.mujoco_model(), self.pinocchio_model(), self.name)
+    def multibody(self, terrain: SceneEdit | None = None) -> MultibodyRobot:
+        return MultibodyRobot(self.mujoco_model(terrain), self.pinocchio_model(), self.name)
 
     def posture_weights(self, joint_names: list[str]) -> np.ndarray:
         """Posture weight of each joint [-]: the last pattern that matches, else the

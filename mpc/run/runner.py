@@ -140,7 +140,15 @@ def make_backend(
         from mpc.sim.mujoco_sim import MujocoSimulator  # imports MuJoCo and pinocchio
 
         return MujocoSimulator(
-            scenario.robot, sim, scenario.controller.rate_hz, left, right, scenario.seed, plant
+            scenario.robot,
+            sim,
+            scenario.controller.rate_hz,
+            left,
+            right,
+            scenario.seed,
+            plant,
+            footholds_of(scenario.terrain, scenario.gait.first_swing),
+            scenario.terrain.ground,
         )
     raise ValueError(f"unknown simulator backend {sim.backend!r}")  # validate() prevents this
 

@@ -8,7 +8,14 @@ time step. What the controller measures comes from pinocchio on the joint state 
 its velocity, hence the CP), never from simulator internals. Touchdown is confirmed by
 the normal force of each foot's contacts, and only once the foot was commanded down (or
 has swung for the maximum swing time). A fall: the base below ``FALL_HEIGHT_FRACTION``
-of its initial height, or any geom but a foot touching the floor.
+of its initial height above the stance ground, any geom but a foot touching the ground (the
+floor or a foothold's block), a foot in the pit when there is no ground between the
+footholds, or a landing whose sole centre is over no foothold.
+
+Terrain (:mod:`mpc.sim.terrain_scene`): the footholds are blocks in the scene. A swing foot
+lands at its footstep's height and clears the highest block on its way; the whole-body
+controller holds the CoM ``z0`` above the stance ground, ramped between stances
+(:mod:`mpc.wbc.ground_ramp`).
 
 Plant faults (:class:`~mpc.sim.faults.PlantFaults`) change the MuJoCo model only: the
 controller (state estimate, whole-body QP) keeps the pinocchio model of the same file,
@@ -50,6 +57,16 @@ from mpc.sim.backend import (
     percentiles_us,
 )
 from mpc.sim.faults import PlantFaults
+from mpc.sim.terrain_scene import add_terrain, floor_height_m, foothold_geom_name
+from mpc.terrain.foothold import Foothold, highest_top_along
+from mpc.wbc.com_path import (
+    ComPath,
+    aimed_path,
+    landed_path,
+    level_path,
+    slope_between,
+    stopped_path,
+)
 from mpc.wbc.swing import SwingSettings, SwingTrajectory
 from mpc.wbc.tsid import Tsid, TsidTargets
 
@@ -82,6 +99,8 @@ class MujocoSimulator(SimulatorBackend):
         left, right: initial planner footsteps (both in contact).
         seed: seeds the measurement noise.
         plant: plant faults (default: none).
+        footholds: blocks the feet stand on (built into the scene); none: flat floor.
+        ground: whether there is floor between the footholds (false: a pit).
     """
 
     def __init__(
@@ -93,8 +112,11 @@ class MujocoSimulator(SimulatorBackend):
         right: Footstep,
         seed: int = 0,
         plant: PlantFaults | None = None,
+        footholds: tuple[Foothold, ...] = (),
+        ground: bool = True,
     ) -> None:
         self._robot = robot
+        self._footholds = footholds
         self._plant = plant = plant or PlantFaults()
         described = load_robot(sim.model)
         self._layout = layout = described.layout
@@ -107,7 +129,9 @@ class MujocoSimulator(SimulatorBackend):
                 foot_length_m=2.0 * (layout.sole_half_m[0] - described.description.cop_margin_m),
                 foot_width_m=2.0 * (layout.sole_half_m[1] - described.description.cop_margin_m),
             )
-        self._mb = described.multibody()
+        self._mb = described.multibody(
+            (lambda spec: add_terrain(spec, footholds, ground)) if footholds else None
+        )
         m = self._mb.mj_model
         m.opt.timestep = 1.0 / sim.physics_rate_hz
         if plant.changes_model:
@@ -139,10 +163,27 @@ class MujocoSimulator(SimulatorBackend):
         self._act = joint_actuators(m, joints)
         self._foot_geoms = layout.foot_geoms
         self._floor = m.geom(FLOOR_GEOM).id
-        # Per geom id: may it touch the floor (a foot)? Index -1 (no floor contact): yes.
-        self._may_touch_floor = np.zeros(m.ngeom + 1, dtype=bool)
-        self._may_touch_floor[list(self._foot_geoms)] = True
-        self._may_touch_floor[-1] = True
+        block_geoms = [m.geom(foothold_geom_name(f.index)).id for f in footholds]
+        # Per geom id: is it ground (the floor, a block)? May it touch the ground (a foot)?
+        # Index -1 (a contact without the ground): no, and yes.
+        self._is_ground = np.zeros(m.ngeom + 1, dtype=bool)
+        self._is_ground[[self._floor, *block_geoms]] = True
+        self._may_touch_ground = np.zeros(m.ngeom + 1, dtype=bool)
+        self._may_touch_ground[list(self._foot_geoms)] = True
+        self._may_touch_ground[-1] = True
+        # With no ground between the footholds the floor is a pit: nothing may touch it.
+        self._pit = self._floor if footholds and not ground else -2
+        self._floor_z = floor_height_m(footholds, ground)
+        # The stance ground's height [m, world] and the path the WBC holds the CoM on
+        # (None on flat ground).
+        self._ground_z = 0.5 * (left.height_m + right.height_m)
+        self._com_path: ComPath | None = (
+            level_path(self._ground_z + robot.com_height_m) if footholds else None
+        )
+        self._path_aim: float | None = None  # target height the front plane slopes to [m]
+        # A planner foot's footprint (a pair of point feet: its virtual foot) [m].
+        self._sole_half_m = (0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m)
+        self._top_cache: tuple[tuple[float, float] | None, float | None] = (None, None)
         self._kinematics_t = math.nan  # time of the state the kinematics were computed for
         self._place(left, right)
         tau_max = np.array([m.actuator_ctrlrange[a, 1] for a in self._act])
@@ -165,7 +206,14 @@ class MujocoSimulator(SimulatorBackend):
         # Posture adjustment: joint offsets per metre of upper-body shift to the left.
         self._posture_rad_per_m = described.posture_adjustment(joints)
         self._posture_shift: Vec2 = (0.0, 0.0)
-        self._base_z0 = float(self._d.qpos[2])
+        self._base_z0 = float(self._d.qpos[2]) - self._ground_z
+        # Each foot site's height above the ground it stands on (a sole's bottom: about 0;
+        # a point foot's centre: its radius), from the standing start: a landing puts the
+        # site this far above the target's block.
+        self._site_above_ground_m = {
+            f.site: float(self._d.site_xpos[self._site[f.site], 2]) - self._ground_z
+            for f in layout.all_feet
+        }
         self._feet: dict[FootSide, Footstep] = {"left": left, "right": right}
         # Weight-bearing per model foot (a group's feet may land at different ticks).
         self._in_contact: dict[str, bool] = {f.site: True for f in layout.all_feet}
@@ -183,7 +231,7 @@ class MujocoSimulator(SimulatorBackend):
         self._tau_delay = round(plant.latency_s / self._dt_phys)
         self._tau_queue: deque[np.ndarray] = deque()
         self._timed_plant = bool(self._tau_delay or plant.torque or plant.friction)
-        self._friction_geoms = np.array([self._floor, *sorted(self._foot_geoms)])
+        self._friction_geoms = np.array([self._floor, *block_geoms, *sorted(self._foot_geoms)])
         self._friction0 = m.geom_friction[self._friction_geoms, 0].copy()
         self._tick = 0
         self.wbc_solve_s = array("d")  # per whole-body solve, 8 bytes each [s]
@@ -192,6 +240,7 @@ class MujocoSimulator(SimulatorBackend):
 
     def _place(self, left: Footstep, right: Footstep) -> None:
         self._d.qpos[:] = standing_qpos(self._m, left, right, self._layout)
+        self._d.qpos[2] += 0.5 * (left.height_m + right.height_m)  # on the start blocks
         self._d.qvel[:] = 0.0
         mujoco.mj_forward(self._m, self._d)
 
@@ -298,7 +347,7 @@ class MujocoSimulator(SimulatorBackend):
             for f, sid in zip(group, sids, strict=True):
                 swing = self._swings.get(f.site)
                 if swing is not None:
-                    height = max(height, float(xpos[sid, 2]) - swing.ground_z_m)
+                    height = max(height, float(xpos[sid, 2]) - swing.land_z_m)
         return FootState(pos, yaw, self._stance(side), vel, height)
 
     def apply_push(self, force_world_n: Vec2, duration_s: float) -> None:
@@ -329,6 +378,8 @@ class MujocoSimulator(SimulatorBackend):
                 command.swing_target.pos_world,
             )
             self._swing_target = command.swing_target.moved_to(target)
+            if self._com_path is not None:
+                self._aim_com_path(self._swing_target, t)
             if not self._commanded:
                 self._set_swing_targets(t)
         if self._swings and command.touchdown and not self._commanded:
@@ -403,9 +454,40 @@ class MujocoSimulator(SimulatorBackend):
         if target is None or side is None:
             return
         places = self._layout.foot_positions_world(side, target.pos_world, target.heading_rad)
+        top = self._top_along(side, target)
         for f, place in zip(self._layout.feet[side], places, strict=True):
-            if f.site in self._swings:
+            if f.site not in self._swings:
+                continue
+            if not self._footholds:  # flat: the foot lands at the height it lifted off
                 self._swings[f.site].set_target(t, np.array(place))
+                continue
+            above = self._site_above_ground_m[f.site]
+            self._swings[f.site].set_target(
+                t, np.array(place), target.height_m + above, None if top is None else top + above
+            )
+
+    def _top_along(self, side: FootSide, target: Footstep) -> float | None:
+        """The highest foothold top the swing foot passes over on its way to ``target``
+        [m, world] (None on flat ground); recomputed when the target moves."""
+        if not self._footholds:
+            return None
+        key = (round(target.pos_world[0], 3), round(target.pos_world[1], 3))
+        if self._top_cache[0] != key:
+            start = self._feet[side]
+            hl, hw = self._sole_half_m
+            self._top_cache = (
+                key,
+                highest_top_along(
+                    self._footholds,
+                    start.pos_world,
+                    start.heading_rad,
+                    target.pos_world,
+                    target.heading_rad,
+                    hl,
+                    hw,
+                ),
+            )
+        return self._top_cache[1]
 
     def _support_centre(self) -> Vec2:
         feet = [self._foot_state(s).pos_world for s in ("left", "right") if self._stance(s)]
@@ -442,6 +524,8 @@ class MujocoSimulator(SimulatorBackend):
             com_height_m=self._robot.com_height_m,
             torso_yaw_rad=circular_mean(yaws),
             stance=dict(self._in_contact),
+            com_path=self._com_path,
+            t_s=float(d.time),
         )
         if self._swings:
             heading = (
@@ -509,6 +593,10 @@ class MujocoSimulator(SimulatorBackend):
         # few mrad of measured yaw must not steer the pattern).
         landed = target.moved_to(fs.pos_world)
         self._feet[side] = landed
+        self._top_cache = (None, None)
+        if self._footholds:
+            self._check_landing(side, landed, t)
+            self._new_stance(landed, self._feet[other_side(side)], t)
         swing_s = t - self._liftoff_t
         self._swings, self._swing_side, self._commanded = {}, None, False
         early = self._early_clipped
@@ -540,35 +628,103 @@ class MujocoSimulator(SimulatorBackend):
         return out
 
     def _check_fall(self) -> bool:
+        """Contacts first (their reasons name what touched what), then the base's height."""
         d = self._d
         z = float(d.qpos[2])
         self.pelvis_min_m = min(self.pelvis_min_m, z)
         self.pelvis_max_m = max(self.pelvis_max_m, z)
-        if z < FALL_HEIGHT_FRACTION * self._base_z0:
-            self._record_fall(
-                f"{self._layout.base_frame} at {z:.3f} m, below {FALL_HEIGHT_FRACTION:.0%} of "
-                f"its initial height, at t={d.time:.3f} s"
-            )
-            return True
         if d.ncon:
-            # The geom in contact with the floor (-1: a contact without the floor), all
-            # contacts at once: a loop over MuJoCo's contact structs took ~3 us each.
+            # The geom in contact with the ground (-1: a contact without it), all contacts
+            # at once: a loop over MuJoCo's contact structs took ~3 us each.
             geom = d.contact.geom[: d.ncon]
             g1, g2 = geom[:, 0], geom[:, 1]
-            floor = self._floor
-            other = np.where(g1 == floor, g2, np.where(g2 == floor, g1, -1))
-            bad = ~self._may_touch_floor[other]
+            on1 = self._is_ground[g1]
+            other = np.where(on1, g2, np.where(self._is_ground[g2], g1, -1))
+            ground = np.where(on1, g1, g2)
+            bad = ~self._may_touch_ground[other] | ((ground == self._pit) & (other >= 0))
             if bad.any():
-                hit = int(other[int(np.argmax(bad))])
-                self._record_fall(
-                    f"{geom_label(self._m, hit)} touched the floor at t={d.time:.3f} s"
+                i = int(np.argmax(bad))
+                hit, what = int(other[i]), int(ground[i])
+                where = (
+                    f"the pit's floor ({self._floor_z:.2f} m: off every foothold)"
+                    if what == self._pit
+                    else "the floor"
+                    if what == self._floor
+                    else mujoco.mj_id2name(self._m, mujoco.mjtObj.mjOBJ_GEOM, what)
                 )
+                self._record_fall(f"{geom_label(self._m, hit)} touched {where} at t={d.time:.3f} s")
                 return True
+        above = z - self._ground_z
+        if above < FALL_HEIGHT_FRACTION * self._base_z0:
+            self._record_fall(
+                f"{self._layout.base_frame} {above:.3f} m above the stance ground, below "
+                f"{FALL_HEIGHT_FRACTION:.0%} of its initial height, at t={d.time:.3f} s"
+            )
+            return True
         # A sum is non-finite exactly when a term is (no state is near overflow).
         if not math.isfinite(float(d.qpos.sum())):
             self._record_fall(f"simulation diverged at t={d.time:.3f} s")
             return True
         return False
+
+    def _new_stance(self, landed: Footstep, other: Footstep, t: float) -> None:
+        """The CoM path of the stance that starts on ``landed``: its rear plane is the one
+        the last stance sloped to it; level between both feet, blended, when the robot
+        stops."""
+        assert self._com_path is not None
+        self._path_aim = None
+        z0 = self._robot.com_height_m
+        if not landed.is_stop:
+            self._ground_z = landed.height_m
+            self._com_path = landed_path(
+                self._com_path, (*landed.pos_world, landed.height_m), landed.heading_rad, z0
+            )
+            return
+        mid = 0.5 * (np.array(landed.pos_world) + np.array(other.pos_world))
+        self._ground_z = 0.5 * (landed.height_m + other.height_m)
+        self._sync_kinematics()
+        self._com_path = stopped_path(
+            self._com_path,
+            t,
+            self._d.subtree_com[0][:2].copy(),
+            (float(mid[0]), float(mid[1]), self._ground_z),
+            landed.heading_rad,
+            z0,
+            landed.stance_s,
+        )
+
+    def _aim_com_path(self, target: Footstep, t: float) -> None:
+        """Slope the CoM path's front plane from the stance foot to the swing target when
+        the target's height is new (the first target of a swing, or another block)."""
+        assert self._com_path is not None
+        if self._path_aim is not None and abs(self._path_aim - target.height_m) < 1e-9:
+            return
+        self._path_aim = target.height_m
+        stance = self._feet[other_side(self._swing_side)]
+        slope = slope_between(
+            (*stance.pos_world, stance.height_m),
+            (*target.pos_world, target.height_m),
+            self._com_path.heading_rad,
+        )
+        self._sync_kinematics()
+        self._com_path = aimed_path(
+            self._com_path, t, self._d.subtree_com[0][:2].copy(), slope, stance.stance_s
+        )
+
+    def _check_landing(self, side: FootSide, landed: Footstep, t: float) -> None:
+        """A fall if a landed model foot's centre is over no foothold (it stands on an edge
+        it cannot hold; the LIPM simulator asks the whole sole, MuJoCo's contacts decide
+        the rest)."""
+        xpos = self._d.site_xpos
+        for f in self._layout.feet[side]:
+            sid = self._site[f.site]
+            centre = (float(xpos[sid, 0]), float(xpos[sid, 1]))
+            if not any(h.polygon.contains(centre) for h in self._footholds):
+                self._record_fall(
+                    f"{f.site} landed at ({centre[0]:.3f}, {centre[1]:.3f}) m, over no "
+                    f"foothold, at t={t:.3f} s"
+                )
+                return
 
     def _advance_fallen(self) -> None:
         self._d.time += self._dt_ctrl

@@ -20,6 +20,9 @@ from mpc.geometry.polygon import ConvexPolygon, rectangle_support_m
 # A sole centre this close to the inner region counts as on the foothold (OSQP's
 # approximate solutions, rounding). [m]
 HOLD_TOLERANCE_M = 1e-6
+# A swinging sole passes over a foothold when its swept area overlaps it by more than this
+# (a toe that stops short of a riser's edge does not). [m]
+PASS_OVER_M = 0.002
 
 
 @dataclass(frozen=True)
@@ -108,3 +111,36 @@ def foothold_under(
         if f.holds(pos_world, heading_rad, half_length_m, half_width_m):
             return f
     return None
+
+
+def highest_top_along(
+    footholds: tuple[Foothold, ...] | list[Foothold],
+    start_world: Vec2,
+    start_heading_rad: float,
+    end_world: Vec2,
+    end_heading_rad: float,
+    half_length_m: float,
+    half_width_m: float,
+) -> float | None:
+    """The highest foothold top under a sole moving straight from ``start_world`` to
+    ``end_world`` (centres [m, world]) while turning between the two headings [rad]: the
+    footholds its swept area (the hull of the sole at both ends) overlaps by more than
+    ``PASS_OVER_M``; None if it passes over none."""
+    hl, hw = half_length_m - PASS_OVER_M, half_width_m - PASS_OVER_M
+    corners = []
+    for (x, y), heading in ((start_world, start_heading_rad), (end_world, end_heading_rad)):
+        c, s = math.cos(heading), math.sin(heading)
+        for sx in (-hl, hl):
+            for sy in (-hw, hw):
+                corners.append((x + c * sx - s * sy, y + s * sx + c * sy))
+    path = ConvexPolygon.hull_of(corners)
+    (ax, ay), (bx, by) = start_world, end_world
+    mid = (0.5 * (ax + bx), 0.5 * (ay + by))
+    reach = 0.5 * math.hypot(bx - ax, by - ay) + math.hypot(half_length_m, half_width_m)
+    top = None
+    for f in footholds:
+        if f.distance_lower_bound_m(mid) > reach:
+            continue
+        if path.overlaps(f.polygon) and (top is None or f.height_m > top):
+            top = f.height_m
+    return top

@@ -1,10 +1,11 @@
 """Footholds in walking order, for the footstep pattern and the step choosers.
 
-With footholds and no ground the pattern puts one footstep on each foothold in walking
-order (the one after the foothold the previous footstep stands on; the last foothold, an
-end pad, takes every footstep after), at the point of the foothold nearest the footstep
-the command asks for, kept :data:`PATTERN_MARGIN_M` inside its edges where the foothold
-allows. The pattern is re-anchored on the foothold the robot actually stands on, so a
+With footholds and no ground the pattern puts each footstep on the foothold the previous
+footstep stands on if that foothold holds the footstep the command asks for (a pad or a
+landing that both feet walk on), else on the next foothold in walking order (the last
+foothold, an end pad, takes every footstep after), at the point of the foothold nearest
+the footstep the command asks for, kept :data:`PATTERN_MARGIN_M` inside its edges where
+the foothold allows. The pattern is re-anchored on the foothold the robot actually stands on, so a
 push answered on another stone carries on from there.
 """
 
@@ -40,6 +41,17 @@ class FootholdSequence:
     def after(self, foothold: Foothold) -> Foothold:
         """The next foothold in walking order (the last one stays)."""
         return self.footholds[min(foothold.index + 1, len(self.footholds) - 1)]
+
+    def next_for(self, previous: Foothold, nominal: Footstep) -> Foothold:
+        """The foothold of the footstep after one on ``previous``: ``previous`` itself
+        if it holds the commanded footstep ``nominal`` (with the pattern's margin), else
+        the next in walking order."""
+        m = PATTERN_MARGIN_M
+        if previous.holds(
+            nominal.pos_world, nominal.heading_rad, self.half_length_m + m, self.half_width_m + m
+        ):
+            return previous
+        return self.after(previous)
 
     def region(self, foothold: Foothold, heading_rad: float) -> ConvexPolygon | None:
         """Where a sole centre may go on ``foothold``: the usable region, shrunk by

@@ -39,7 +39,14 @@ def _add(scene: mujoco.MjvScene) -> mujoco.MjvGeom | None:
     return g
 
 
-def add_point(scene: mujoco.MjvScene, xy: Vec2, rgba, radius_m: float = POINT_RADIUS_M) -> None:
+def add_point(
+    scene: mujoco.MjvScene,
+    xy: Vec2,
+    rgba,
+    radius_m: float = POINT_RADIUS_M,
+    ground_z_m: float = 0.0,
+) -> None:
+    """A sphere resting on the ground at ``ground_z_m`` [m, world] (a block's top)."""
     if not all(math.isfinite(c) for c in xy):
         return
     g = _add(scene)
@@ -49,13 +56,21 @@ def add_point(scene: mujoco.MjvScene, xy: Vec2, rgba, radius_m: float = POINT_RA
         g,
         mujoco.mjtGeom.mjGEOM_SPHERE,
         np.array([radius_m, 0.0, 0.0]),
-        np.array([xy[0], xy[1], MARKER_Z_M + radius_m]),
+        np.array([xy[0], xy[1], ground_z_m + MARKER_Z_M + radius_m]),
         np.eye(3).ravel(),
         np.array(rgba, dtype=np.float32),
     )
 
 
-def add_polyline(scene: mujoco.MjvScene, points: Sequence[Vec2], rgba, closed: bool = True) -> None:
+def add_polyline(
+    scene: mujoco.MjvScene,
+    points: Sequence[Vec2],
+    rgba,
+    closed: bool = True,
+    ground_z_m: float = 0.0,
+) -> None:
+    """Lines just above the ground at ``ground_z_m`` [m, world]."""
+    z = ground_z_m + MARKER_Z_M
     pts = [p for p in points if all(math.isfinite(c) for c in p)]
     pairs = list(zip(pts, pts[1:] + pts[:1] if closed else pts[1:], strict=False))
     for a, b in pairs:
@@ -74,14 +89,20 @@ def add_polyline(scene: mujoco.MjvScene, points: Sequence[Vec2], rgba, closed: b
             g,
             mujoco.mjtGeom.mjGEOM_CAPSULE,
             LINE_WIDTH_M,
-            np.array([a[0], a[1], MARKER_Z_M]),
-            np.array([b[0], b[1], MARKER_Z_M]),
+            np.array([a[0], a[1], z]),
+            np.array([b[0], b[1], z]),
         )
 
 
 def add_footprint(
-    scene: mujoco.MjvScene, xy: Vec2, heading_rad: float, half: tuple[float, float], rgba
+    scene: mujoco.MjvScene,
+    xy: Vec2,
+    heading_rad: float,
+    half: tuple[float, float],
+    rgba,
+    ground_z_m: float = 0.0,
 ) -> None:
+    """A sole's outline on the ground at ``ground_z_m`` [m, world] (its foothold's top)."""
     if not all(math.isfinite(c) for c in xy):
         return
     g = _add(scene)
@@ -93,7 +114,7 @@ def add_footprint(
         g,
         mujoco.mjtGeom.mjGEOM_BOX,
         np.array([half[0], half[1], FOOT_THICKNESS_M]),
-        np.array([xy[0], xy[1], MARKER_Z_M]),
+        np.array([xy[0], xy[1], ground_z_m + MARKER_Z_M]),
         rot.ravel(),
         np.array(rgba, dtype=np.float32),
     )
@@ -107,19 +128,24 @@ def draw_plan(
     st = controller.status
     robot = controller._robot
     half = (0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m)
-    add_point(scene, st.cp_est_world, RGBA_CP)
+    ground = controller.stance.height_m  # CP, threshold and regions: on the stance's block
+    add_point(scene, st.cp_est_world, RGBA_CP, ground_z_m=ground)
     if st.phase is not Phase.WALKING:
         return
-    add_point(scene, st.threshold_world, RGBA_THRESHOLD, 0.7 * POINT_RADIUS_M)
+    add_point(scene, st.threshold_world, RGBA_THRESHOLD, 0.7 * POINT_RADIUS_M, ground)
     for ps in controller.plan[:3]:
         f = ps.footstep
-        add_footprint(scene, f.pos_world, f.heading_rad, half, RGBA_PLAN)
+        add_footprint(scene, f.pos_world, f.heading_rad, half, RGBA_PLAN, f.height_m)
     heading = controller.plan[0].footstep.heading_rad if controller.plan else 0.0
-    add_footprint(scene, st.swing_target_world, heading, half, RGBA_TARGET)
+    add_footprint(
+        scene, st.swing_target_world, heading, half, RGBA_TARGET, st.swing_target_height_m
+    )
     add_polyline(
         scene,
         [tuple(v) for v in reach_polygon_world(robot.reach, controller.stance).vertices],
         RGBA_REACH,
+        ground_z_m=ground,
     )
     if snaps and snaps[-1].step_index == st.step_index and snaps[-1].region_polygon:
-        add_polyline(scene, [tuple(p) for p in snaps[-1].region_polygon], RGBA_REGION)
+        region = [tuple(p) for p in snaps[-1].region_polygon]
+        add_polyline(scene, region, RGBA_REGION, ground_z_m=ground)

@@ -131,7 +131,9 @@ class VideoRecorder:
         backend = self._sim.backend
         data = backend.data
         com = data.subtree_com[0]
-        self._cam.lookat[:] = (com[0], com[1], self._lookat_z_m)
+        # On terrain the camera rises and falls with the ground the robot stands on.
+        ground = self._sim.controller.stance.height_m
+        self._cam.lookat[:] = (com[0], com[1], ground + self._lookat_z_m)
         self._renderer.update_scene(data, self._cam, self._opt)
         # Software rendering: shadows and reflections cost most of the frame time (about
         # 16 fps with them, 100 fps without at 640x480; G1's meshes 4x slower still).

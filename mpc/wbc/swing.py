@@ -6,6 +6,12 @@ moves (re-planning a quintic from its own state with unchanged end conditions re
 it, so updates are smooth). Vertical: up to the clearance by ``rise_fraction`` of the
 nominal swing, held there, and down to the ground when touchdown is commanded, arriving at
 the commanded contact time with a small downward speed so contact is made for sure.
+
+Over terrain the foot lands at its target's height, and the clearance is counted from the
+highest ground along the way (the lift-off, the landing, any block the sole passes over).
+When that ground is above the lift-off height (a step up), the foot rises before it moves:
+the horizontal motion starts once the foot is ``edge_clearance_m`` above it, so the toe
+cannot catch a riser's edge.
 """
 
 from __future__ import annotations
@@ -26,6 +32,13 @@ MIN_SEGMENT_S = 0.03
 # A target closer than this to the last one is the same target (numpy's allclose). [m], [-]
 TARGET_ATOL_M = 1e-6
 TARGET_RTOL = 1e-5
+# Shortest time the foot is given to go down from its swing height to hover (a step
+# down lowers it only once it is over its target). [s]
+MIN_LOWERING_S = 0.1
+# Over a step down the foot goes down once this close to its target (horizontally). [m]
+STEP_DOWN_NEAR_M = 0.02
+# Halvings of the rise segment that find when the sole passes a height (1e-6 of it). [-]
+BISECTION_STEPS = 20
 
 
 Quintic = tuple[float, float, float, float, float, float]
@@ -76,6 +89,9 @@ class SwingSettings:
     # The sole reaches its target above ground by this fraction of the nominal swing (or
     # the landing time, if sooner), so an early touchdown lands close to it. [-]
     arrive_fraction: float = 0.7
+    # The same over a step down: sooner, as the foot goes down only once it is over its
+    # target (and the touchdown may come before it has). [-]
+    step_down_arrive_fraction: float = 0.5
     # A foot commanded down while still above its hover height by more than
     # ``EARLY_LANDING_MARGIN_M`` (an early touchdown, as after a push) lands at this speed
     # instead, if faster: a slow final approach from high up left the tracked foot up to
@@ -85,6 +101,9 @@ class SwingSettings:
     # moved late is reached a little after contact rather than by a jerk (the robot's
     # ``swing_max_accel_mps2``, which the controller plans with). [m/s^2]
     max_accel_mps2: float = DEFAULT_SWING_MAX_ACCEL_MPS2
+    # Over a step up, the sole is this far above the highest ground on its way before it
+    # moves toward the target. [m]
+    edge_clearance_m: float = 0.02
 
 
 class SwingTrajectory:
@@ -104,6 +123,9 @@ class SwingTrajectory:
         self._vel = np.zeros(3)
         self._acc = np.zeros(3)
         self._ground_z = float(start_world[2])
+        self._land_z = self._ground_z  # where the sole lands [m, world]
+        self._top_z = self._ground_z  # highest ground on the way [m, world]
+        self._xy_from_t = t0_s  # the horizontal motion starts no earlier [s]
         self._land_t = t0_s + nominal_s
         self._descending = False
         self._lowering = False
@@ -121,12 +143,38 @@ class SwingTrajectory:
         """Height of the ground the foot lifted off from [m, world]."""
         return self._ground_z
 
-    def set_target(self, t_s: float, target_xy: np.ndarray) -> None:
-        """A (possibly new) landing point; re-plans the horizontal motion if it moved."""
+    @property
+    def land_z_m(self) -> float:
+        """Height the foot lands at [m, world] (its lift-off height until told)."""
+        return self._land_z
+
+    def set_target(
+        self,
+        t_s: float,
+        target_xy: np.ndarray,
+        land_z_m: float | None = None,
+        top_z_m: float | None = None,
+    ) -> None:
+        """A (possibly new) landing point; re-plans the horizontal motion if it moved.
+
+        ``land_z_m``: the sole's height there [m, world] (default: unchanged);
+        ``top_z_m``: the highest ground the sole passes over [m, world] (default: the
+        higher of lift-off and landing). A changed height re-plans the vertical motion
+        while the foot still rises or hovers.
+        """
         target = (float(target_xy[0]), float(target_xy[1]))
-        if _close(target, self._target):
+        land = self._land_z if land_z_m is None else float(land_z_m)
+        top = max(self._ground_z, land, land if top_z_m is None else float(top_z_m))
+        heights_moved = abs(land - self._land_z) > TARGET_ATOL_M or (
+            abs(top - self._top_z) > TARGET_ATOL_M
+        )
+        if _close(target, self._target) and not heights_moved:
             return
         self._sync(t_s)
+        if heights_moved and not self._descending:
+            self._land_z, self._top_z = land, top
+            self._plan_z(t_s)
+            self._xy_from_t = self._time_above(top + self.s.edge_clearance_m, t_s)
         self._target = target
         self._plan_xy(t_s)
 
@@ -140,7 +188,7 @@ class SwingTrajectory:
         self._land_t = t_s + max(contact_in_s, MIN_SEGMENT_S)
         self._descending = True
         height = self._pos[2] if measured_z_m is None else max(self._pos[2], measured_z_m)
-        if height - self._ground_z > self.s.hover_m + EARLY_LANDING_MARGIN_M:
+        if height - self._land_z > self.s.hover_m + EARLY_LANDING_MARGIN_M:
             self._landing_speed = max(self.s.landing_speed_mps, self.s.early_landing_speed_mps)
         self._plan_z(t_s)
         self._plan_xy(t_s)
@@ -163,10 +211,10 @@ class SwingTrajectory:
         tz = t_s - self._z_t0
         if tz <= self._z_T:
             pz, vz, az = evaluate(self._z, tz)
-        elif not self._descending and not self._lowering:
+        elif not self._descending and not self._lowering and self._may_lower():
             # Risen: go down to the hover height, ready for an early or late touchdown.
             self._lowering = True
-            self._plan_z(self._z_t0 + self._z_T)
+            self._plan_z(self._z_t0 + self._z_T if not self._steps_down() else t_s)
             self._sync(t_s)
             return
         else:  # past the segment's end: hold (hover) or keep moving down slowly (descent)
@@ -176,8 +224,42 @@ class SwingTrajectory:
             az = 0.0
         self._pos[2], self._vel[2], self._acc[2] = float(pz), float(vz), float(az)
 
+    def _may_lower(self) -> bool:
+        """Whether the risen foot may start down to its hover height (called past the
+        rise's end): at once, or over a step down (landing below the highest ground on
+        the way) once it is within ``STEP_DOWN_NEAR_M`` of its target, so the heel does
+        not catch the edge it steps down from."""
+        if not self._steps_down():
+            return True
+        dx, dy = self._target[0] - self._pos[0], self._target[1] - self._pos[1]
+        return dx * dx + dy * dy <= STEP_DOWN_NEAR_M**2
+
+    def _steps_down(self) -> bool:
+        """Whether the foot lands below the highest ground on its way."""
+        return self._land_z < self._top_z - TARGET_ATOL_M
+
+    def _time_above(self, z_m: float, t_s: float) -> float:
+        """When the rising sole reaches ``z_m`` [m, world] (``t_s`` if it is there or does
+        not rise above the lift-off ground to it; the rise's end if it never does)."""
+        if z_m <= self._ground_z + self.s.edge_clearance_m or self._pos[2] >= z_m:
+            return t_s
+        if self._lowering or self._descending:
+            return t_s
+        lo, hi = 0.0, self._z_T
+        if evaluate(self._z, hi)[0] < z_m:
+            return self._z_t0 + hi
+        for _ in range(BISECTION_STEPS):  # the rise is monotone
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if evaluate(self._z, mid)[0] < z_m else (lo, mid)
+        return self._z_t0 + hi
+
     def _plan_xy(self, t_s: float) -> None:
-        arrive = min(self._land_t, self._t0 + self.s.arrive_fraction * self._nominal)
+        # Held in place until the sole is above the ground it must pass over.
+        t_s = max(t_s, self._xy_from_t)
+        fraction = (
+            self.s.step_down_arrive_fraction if self._steps_down() else self.s.arrive_fraction
+        )
+        arrive = min(self._land_t, self._t0 + fraction * self._nominal)
         if arrive < t_s + MIN_SEGMENT_S:
             # Past the arrival time: spread a late correction over the time left to contact.
             arrive = self._land_t
@@ -196,12 +278,12 @@ class SwingTrajectory:
         s = self.s
         if self._descending:
             T = max(self._land_t - t_s, MIN_SEGMENT_S)
-            goal, vgoal = self._ground_z, -self._landing_speed
+            goal, vgoal = self._land_z, -self._landing_speed
         elif self._lowering:
-            T = max(self._t0 + s.hover_fraction * self._nominal - t_s, MIN_SEGMENT_S)
-            goal, vgoal = self._ground_z + s.hover_m, 0.0
+            T = max(self._t0 + s.hover_fraction * self._nominal - t_s, MIN_LOWERING_S)
+            goal, vgoal = self._land_z + s.hover_m, 0.0
         else:
             T = max(self._t0 + s.rise_fraction * self._nominal - t_s, MIN_SEGMENT_S)
-            goal, vgoal = self._ground_z + s.clearance_m, 0.0
+            goal, vgoal = self._top_z + s.clearance_m, 0.0
         self._z_t0, self._z_T = t_s, T
         self._z = quintic(self._pos[2], self._vel[2], self._acc[2], goal, vgoal, 0.0, T)

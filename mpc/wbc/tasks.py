@@ -53,7 +53,8 @@ def yaw_rotation(yaw: float) -> np.ndarray:
 
 class ComTask:
     """CoM acceleration: horizontal from the LIPM with the commanded CoP
-    (``w^2 (c - p)``), vertical a PD to the commanded height."""
+    (``w^2 (c - p)``), vertical a PD to the commanded height: ``com_height_m``, or over
+    terrain the stance's path (:mod:`mpc.wbc.com_path`, with feed-forward)."""
 
     def __init__(self, gains: TsidGains) -> None:
         self.g = gains
@@ -63,7 +64,11 @@ class ComTask:
         w0 = omega(tg.com_height_m)
         acc = np.zeros(3)
         acc[:2] = w0 * w0 * (tick.com[:2] - tg.cop_world)
-        acc[2] = g.com_kp * (tg.com_height_m - tick.com[2]) - g.com_kd * tick.vcom[2]
+        if tg.com_path is None:
+            z, vz, az = tg.com_height_m, 0.0, 0.0
+        else:
+            z, vz, az = tg.com_path.reference(tg.t_s, tick.com[:2], tick.vcom[:2], acc[:2])
+        acc[2] = az + g.com_kp * (z - tick.com[2]) + g.com_kd * (vz - tick.vcom[2])
         return TaskRows(tick.Jcom, tick.com_drift, acc, g.w_com)
 
 

@@ -33,6 +33,7 @@ from scipy import sparse
 from mpc.errors import SolverError
 from mpc.multibody.model import MultibodyRobot
 from mpc.qp.solvers import BackedUpSolver, OsqpSolver, QpSolver, make_solver
+from mpc.wbc.com_path import ComPath
 from mpc.wbc.gains import TsidGains
 from mpc.wbc.tasks import (
     LWA,
@@ -59,7 +60,7 @@ class TsidTargets:
     """What the WBC tracks this tick (world frame)."""
 
     cop_world: np.ndarray  # (2,) desired CoP [m]
-    com_height_m: float  # [m]
+    com_height_m: float  # the LIPM's z0, above the stance foot [m]
     torso_yaw_rad: float
     stance: dict[str, bool]  # per foot name: bears weight
     swing_pos: dict[str, np.ndarray] = field(default_factory=dict)  # (3,) [m]
@@ -67,6 +68,10 @@ class TsidTargets:
     swing_acc: dict[str, np.ndarray] = field(default_factory=dict)  # (3,) [m/s^2]
     swing_yaw_rad: dict[str, float] = field(default_factory=dict)
     landing: dict[str, bool] = field(default_factory=dict)  # swing foot told to touch down
+    # The CoM height over terrain (None: com_height_m above z = 0) and the time it is
+    # evaluated at [s].
+    com_path: ComPath | None = None
+    t_s: float = 0.0
 
 
 @dataclass(frozen=True)

@@ -44,10 +44,11 @@ PAD = "    - {vertices: [[-0.3, -0.2], [0.2, -0.2], [0.2, 0.2], [-0.3, 0.2]]}\n"
         ),
         (STONES + "  stones: {}\n", "terrain", "stepping_stones"),  # unknown key lists the allowed
         ("terrain:\n  ground: false\n", "terrain.ground", "needs footholds"),
-        (
-            STONES + "  stepping_stones: {}\nsimulator: {backend: mujoco}\n",
-            "terrain",
-            "LIPM simulator only",
+        (  # on MuJoCo the body is the model's: the standing biped (CoM 0.80 m, leg 0.89 m)
+            # cannot span a 0.10 m rise (biped_low can)
+            STONES + "  stairs: {rise_m: 0.1}\nsimulator: {backend: mujoco, model: biped}\n",
+            "terrain.stairs.rise_m",
+            "beyond the robot's reach",
         ),
         (  # a rise the leg cannot span: CoM 0.85 m + 0.2 m > leg 1.0 m
             STONES + "  stairs: {rise_m: 0.2}\n",

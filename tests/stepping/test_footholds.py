@@ -11,28 +11,12 @@ from hypothesis import strategies as st
 
 from mpc.config.loader import load_scenario
 from mpc.run.runner import run_scenario
-from mpc.terrain.foothold import foothold_under
-from mpc.terrain.layout import footholds_of
-
-
-def _footholds(sc):
-    return footholds_of(sc.terrain, sc.gait.first_swing)
-
-
-def _half(sc):
-    return 0.5 * sc.robot.foot_length_m, 0.5 * sc.robot.foot_width_m
-
-
-def _foothold_of(sc, holds, xy, heading):
-    return foothold_under(holds, tuple(xy), heading, *_half(sc))
-
-
-def assert_every_footstep_on_a_foothold(sc, result) -> None:
-    holds = _footholds(sc)
-    for td in result.touchdowns:
-        assert _foothold_of(sc, holds, td.actual_xy, td.heading_rad) is not None, td
-    assert np.all(np.isfinite(result.log.column("cp_x_m")))
-    assert np.all(np.isfinite(result.log.column("cop_x_m")))
+from tests.helpers import (
+    assert_every_footstep_on_a_foothold,
+    foothold_of,
+    half_sole,
+    scenario_footholds,
+)
 
 
 @pytest.mark.parametrize("chooser", ["mpc", "analytic"])
@@ -41,8 +25,8 @@ def test_the_biped_crosses_the_stones_at_0_3_mps(chooser):
     result = run_scenario(sc)
     assert not result.fell, result.fall_reason
     assert_every_footstep_on_a_foothold(sc, result)
-    holds = _footholds(sc)
-    on = [_foothold_of(sc, holds, td.actual_xy, td.heading_rad).index for td in result.touchdowns]
+    holds = scenario_footholds(sc)
+    on = [foothold_of(sc, holds, td.actual_xy, td.heading_rad).index for td in result.touchdowns]
     # Every stone is stepped on, in walking order, and the robot stops on the end pad.
     assert on[: len(holds) - 1] == list(range(1, len(holds)))
     assert on[-1] == len(holds) - 1
@@ -75,17 +59,17 @@ def test_a_push_the_planned_stone_cannot_absorb_is_answered_on_another_stone():
     result = run_scenario(sc)
     assert not result.fell, result.fall_reason
     assert_every_footstep_on_a_foothold(sc, result)
-    holds = _footholds(sc)
+    holds = scenario_footholds(sc)
     push_t = result.pushes[0].t_s
     after = [td for td in result.touchdowns if td.t >= push_t]
     pushed = after[0]
-    planned = _foothold_of(sc, holds, pushed.planned_xy, pushed.heading_rad)
-    actual = _foothold_of(sc, holds, pushed.actual_xy, pushed.heading_rad)
+    planned = foothold_of(sc, holds, pushed.planned_xy, pushed.heading_rad)
+    actual = foothold_of(sc, holds, pushed.actual_xy, pushed.heading_rad)
     assert planned is not None and actual is not None
     assert actual.index != planned.index  # backward push: back onto the stone it left
     assert actual.index < planned.index
     # It walks on to the end pad.
-    last = _foothold_of(sc, holds, result.touchdowns[-1].actual_xy, 0.0)
+    last = foothold_of(sc, holds, result.touchdowns[-1].actual_xy, 0.0)
     assert last.index == len(holds) - 1
     assert len(after) >= 6
 
@@ -94,14 +78,14 @@ def test_the_same_push_on_flat_ground_needs_no_other_stone():
     """Control: the footstep the push calls for lies off the planned stone (the reason
     another stone is needed), measured as the distance from the stone on flat ground."""
     sc = copy.deepcopy(load_scenario("stones_push"))
-    holds = _footholds(sc)
+    holds = scenario_footholds(sc)
     sc.terrain.stepping_stones, sc.terrain.ground = None, True
     result = run_scenario(sc)
     assert not result.fell
     push_t = result.pushes[0].t_s
     pushed = next(td for td in result.touchdowns if td.t >= push_t)
-    planned = min(holds, key=lambda f: f.distance_m(tuple(pushed.planned_xy), 0.0, *_half(sc)))
-    assert planned.distance_m(tuple(pushed.actual_xy), 0.0, *_half(sc)) > 0.05
+    planned = min(holds, key=lambda f: f.distance_m(tuple(pushed.planned_xy), 0.0, *half_sole(sc)))
+    assert planned.distance_m(tuple(pushed.actual_xy), 0.0, *half_sole(sc)) > 0.05
 
 
 def test_a_push_on_the_stones_is_in_the_summary_footholds(tmp_path):
@@ -180,11 +164,11 @@ def test_the_biped_climbs_and_descends_the_stairs(name, rise):
     result = run_scenario(sc)
     assert not result.fell, result.fall_reason
     assert_every_footstep_on_a_foothold(sc, result)
-    holds = _footholds(sc)
+    holds = scenario_footholds(sc)
     for td in result.touchdowns:  # each foot lands on the top of the tread under it
-        hold = _foothold_of(sc, holds, td.actual_xy, td.heading_rad)
+        hold = foothold_of(sc, holds, td.actual_xy, td.heading_rad)
         assert td.height_m == pytest.approx(hold.height_m)
-    on = [_foothold_of(sc, holds, td.actual_xy, 0.0).index for td in result.touchdowns]
+    on = [foothold_of(sc, holds, td.actual_xy, 0.0).index for td in result.touchdowns]
     assert on == sorted(on)  # never a step back down (or up)
     assert on[-1] == len(holds) - 1  # stops on the landing
     assert result.touchdowns[-1].height_m == pytest.approx(6 * rise)

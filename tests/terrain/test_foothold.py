@@ -4,11 +4,12 @@ definition: a sole centre is in it exactly when all four sole corners lie in the
 import math
 
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from mpc.geometry.polygon import ConvexPolygon
-from mpc.terrain.foothold import Foothold, foothold_under
+from mpc.terrain.foothold import PASS_OVER_M, Foothold, foothold_under, highest_top_along
 
 HALF_L, HALF_W = 0.11, 0.05
 
@@ -89,3 +90,65 @@ def test_foothold_under_names_the_stone_a_sole_stands_on():
     assert foothold_under((a, b), (0.65, 0.02), 0.0, HALF_L, HALF_W) is b
     assert foothold_under((a, b), (0.40, 0.0), 0.0, HALF_L, HALF_W) is None  # the gap
     assert foothold_under((a, b), (0.25, 0.0), 0.0, HALF_L, HALF_W) is None  # over a's edge
+
+
+# -- the highest block under a swinging sole ----------------------------------------------
+
+
+def _stairs(n: int = 4, rise: float = 0.1, run: float = 0.3) -> list[Foothold]:
+    """An approach (x < 0) and ``n`` treads, each ``rise`` higher, ``run`` deep."""
+    out = [Foothold(ConvexPolygon.rectangle(-1.0, 0.0, -0.4, 0.4), 0.0, "approach", 0)]
+    for k in range(n):
+        box = ConvexPolygon.rectangle(k * run, (k + 1) * run, -0.4, 0.4)
+        out.append(Foothold(box, (k + 1) * rise, f"tread {k + 1}", k + 1))
+    return out
+
+
+def test_a_stride_over_a_tread_rises_to_the_landing_tread():
+    stairs = _stairs()
+    # From the middle of tread 1 to the middle of tread 3: the highest is tread 3.
+    top = highest_top_along(stairs, (0.15, 0.1), 0.0, (0.75, 0.1), 0.0, HALF_L, HALF_W)
+    assert top == pytest.approx(0.3)
+    # Down the same way: the highest is where it starts.
+    top = highest_top_along(stairs, (0.75, 0.1), 0.0, (0.15, 0.1), 0.0, HALF_L, HALF_W)
+    assert top == pytest.approx(0.3)
+    # On the approach, the toe stopping 1 cm short of the first riser passes over nothing
+    # higher than the approach.
+    end = (-HALF_L - 0.01, 0.0)
+    assert highest_top_along(stairs, (-0.6, 0.0), 0.0, end, 0.0, HALF_L, HALF_W) == 0.0
+    # Over the pit between two blocks: nothing.
+    assert highest_top_along(stairs, (0.2, 1.0), 0.0, (0.6, 1.0), 0.0, HALF_L, HALF_W) is None
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    st.lists(
+        st.tuples(
+            st.floats(-1.0, 1.0), st.floats(-1.0, 1.0), st.floats(0.05, 0.4), st.floats(-0.3, 0.3)
+        ),
+        min_size=1,
+        max_size=6,
+    ),
+    st.tuples(st.floats(-1.0, 1.0), st.floats(-1.0, 1.0)),
+    st.tuples(st.floats(-1.0, 1.0), st.floats(-1.0, 1.0)),
+    st.floats(-math.pi, math.pi),
+)
+def test_the_highest_top_is_never_below_any_block_the_sole_passes_over(blocks, a, b, heading):
+    """Dense samples of the sole along its straight path (the same heading throughout):
+    every block a sample point lies on (deeper than the pass-over tolerance) is at most as
+    high as the computed top."""
+    footholds = [
+        Foothold(ConvexPolygon.rectangle(x, x + size, y, y + size), h, f"b{i}", i)
+        for i, (x, y, size, h) in enumerate(blocks)
+    ]
+    top = highest_top_along(footholds, a, heading, b, heading, HALF_L, HALF_W)
+    c, s = math.cos(heading), math.sin(heading)
+    inner_l, inner_w = HALF_L - 2 * PASS_OVER_M, HALF_W - 2 * PASS_OVER_M
+    for t in np.linspace(0.0, 1.0, 25):
+        cx, cy = a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])
+        for lx in np.linspace(-inner_l, inner_l, 9):
+            for ly in np.linspace(-inner_w, inner_w, 5):
+                p = (cx + c * lx - s * ly, cy + s * lx + c * ly)
+                for f in footholds:
+                    if f.polygon.signed_distance(p) < -PASS_OVER_M:
+                        assert top is not None and f.height_m <= top + 1e-12, (f.name, p)

@@ -1,5 +1,7 @@
 """Swing-foot trajectory: quintic boundary conditions, smooth re-planning, landing."""
 
+import math
+
 import numpy as np
 import pytest
 from hypothesis import given, settings
@@ -127,3 +129,50 @@ def test_a_late_target_move_asks_no_more_than_the_acceleration_limit(jump, t_mov
     traj.touch_down(t_move, 0.04)
     # The foot is at rest when the target moves, so the rest-to-rest bound holds exactly.
     assert _peak_horizontal_accel(traj, t_move, t_move + 0.5) <= s.max_accel_mps2 * 1.001
+
+
+# -- over terrain ----------------------------------------------------------------------------
+
+# Treads 0.30 m deep, 0.10 m apart in height: tread k spans x in [0.3 k, 0.3 (k + 1)].
+TREAD_RUN_M, TREAD_RISE_M, SOLE_HALF_M = 0.30, 0.10, 0.11
+
+
+def _ground_under_sole(x: float, rise: float) -> float:
+    """The highest tread top under a sole centred at ``x`` (a flight of treads ``rise``
+    apart) [m]."""
+    lo, hi = x - SOLE_HALF_M, x + SOLE_HALF_M
+    first, last = math.floor(lo / TREAD_RUN_M), math.floor(hi / TREAD_RUN_M)
+    return max(k * rise for k in range(first, last + 1))
+
+
+@pytest.mark.parametrize("rise", [TREAD_RISE_M, -TREAD_RISE_M])
+@pytest.mark.parametrize("touchdown_at", [0.45, 0.62])
+def test_over_a_flight_the_sole_never_goes_into_a_tread_and_lands_at_its_height(rise, touchdown_at):
+    """A stride from tread 0 to tread 2 (up or down), the touchdown early or on time: at
+    every millisecond the reference sole is above every tread it is over, and it reaches
+    the landing tread's height at the contact time."""
+    start = np.array([0.5 * TREAD_RUN_M, 0.1, 0.0])
+    target = (2.5 * TREAD_RUN_M, 0.1)
+    land, top = 2 * rise, max(0.0, rise, 2 * rise)
+    traj = SwingTrajectory(0.0, start, 0.7)
+    contact_t = touchdown_at + 0.08
+    for t in np.arange(0.0, contact_t + 1e-9, 0.001):
+        traj.set_target(t, np.array(target), land, top)
+        if abs(t - touchdown_at) < 5e-4:
+            traj.touch_down(t, contact_t - t)
+        p, _, _ = traj.reference(t)
+        assert np.all(np.isfinite(p))
+        assert p[2] >= _ground_under_sole(p[0], rise) - 1e-9, (t, p)
+    p, _, _ = traj.reference(contact_t)
+    assert p[2] == pytest.approx(land, abs=1e-9)
+    assert p[0] == pytest.approx(target[0], abs=1e-3)
+
+
+def test_a_step_up_rises_before_it_moves():
+    traj = SwingTrajectory(0.0, np.array([0.15, 0.1, 0.0]), 0.7)
+    settings = traj.s
+    for t in np.arange(0.0, 0.3, 0.001):
+        traj.set_target(t, np.array([0.75, 0.1]), 0.2, 0.2)
+        p, v, _ = traj.reference(t)
+        if p[2] < 0.2 + settings.edge_clearance_m - 1e-6:
+            assert p[0] == pytest.approx(0.15, abs=1e-12) and v[0] == 0.0, t
