@@ -15,7 +15,7 @@ from mpc.config.schema import ReachConfig
 from mpc.geometry.frames import Vec2
 from mpc.geometry.keepout import KeepOut, push_out
 from mpc.geometry.leg_reach import LegReach
-from mpc.geometry.regions import FrameBox, clip_to_reach
+from mpc.geometry.regions import FrameBox, clip_to_reach, reach_polygon_world
 from mpc.geometry.swing_reach import SwingReach
 from mpc.lipm.estimator import CpRay
 from mpc.pattern.footstep import Footstep
@@ -111,14 +111,25 @@ class Terrain:
 
     def _near_stance(
         self, stance: Footstep, heading_rad: float, reach: ReachConfig
-    ) -> list[Foothold]:
-        """Footholds within the reach range's extent of the stance foot, nearest first
-        (cached for the last stance: the analytic chooser asks once per candidate time)."""
+    ) -> tuple[list[Foothold], list[Foothold]]:
+        """Footholds within the reach range's extent of the stance foot, nearest first,
+        split into those whose usable region meets the reach range (only they can hold a
+        reachable footstep) and the rest (cached for the last stance: the analytic chooser
+        asks once per candidate time)."""
         key = (stance.pos_world, heading_rad, reach)
         cached = self._cache.get("near_stance")
         if cached is None or cached[0] != key:
             radius = math.hypot(max(reach.forward_m, reach.backward_m), reach.lateral_max_m)
-            cached = (key, self.near_footholds(stance.pos_world, heading_rad, radius))
+            near = self.near_footholds(stance.pos_world, heading_rad, radius)
+            box = reach_polygon_world(reach, stance)
+            hl, hw = self.half_length_m, self.half_width_m
+            meets = []
+            for f in near:
+                inner = f.inner(heading_rad, hl, hw)
+                meets.append(inner is not None and inner.overlaps(box))
+            reachable = [f for f, ok in zip(near, meets, strict=True) if ok]
+            rest = [f for f, ok in zip(near, meets, strict=True) if not ok]
+            cached = (key, (reachable, rest))
             self._cache["near_stance"] = cached
         return cached[1]
 
@@ -146,27 +157,21 @@ class Terrain:
     ) -> tuple[Vec2, bool]:
         """The reachable point on a foothold near the stance foot nearest ``foot``
         (footholds in the order of a cheap lower bound on their distance, so the search
-        stops at the first that cannot beat the best found)."""
+        stops at the first that cannot beat the best found); if none holds one, the
+        nearest point of any nearby foothold, clipped to reach, and False."""
         hl, hw = self.half_length_m, self.half_width_m
+        reachable, rest = self._near_stance(stance, heading_rad, reach)
         bounded = sorted(
-            ((f.distance_lower_bound_m(foot), f.index, f) for f in self._near_stance(
-                stance, heading_rad, reach
-            )),
-            key=lambda t: t[:2],
-        )  # fmt: skip
-        best, best_d, nearest, nearest_d = None, math.inf, None, math.inf
+            ((f.distance_lower_bound_m(foot), f.index, f) for f in reachable), key=lambda t: t[:2]
+        )
+        best, best_d = None, math.inf
         for bound, _, f in bounded:
             if bound >= best_d:
                 break
             inner = f.inner(heading_rad, hl, hw)
-            if inner is None:
-                continue
             q = inner.closest_point(foot)
-            d = math.hypot(q[0] - foot[0], q[1] - foot[1])
-            if d < nearest_d:
-                nearest, nearest_d = q, d
-            if d >= best_d:  # clipping only moves a point further
-                continue
+            if math.hypot(q[0] - foot[0], q[1] - foot[1]) >= best_d:
+                continue  # clipping only moves a point further
             on, _ = clip_to_reach(reach, stance, q)
             if f.holds(on, heading_rad, hl, hw):
                 d_on = math.hypot(on[0] - foot[0], on[1] - foot[1])
@@ -174,6 +179,15 @@ class Terrain:
                     best, best_d = on, d_on
         if best is not None:
             return best, True
+        nearest, nearest_d = None, math.inf
+        for f in reachable + rest:
+            inner = f.inner(heading_rad, hl, hw)
+            if inner is None:
+                continue
+            q = inner.closest_point(foot)
+            d = math.hypot(q[0] - foot[0], q[1] - foot[1])
+            if d < nearest_d:
+                nearest, nearest_d = q, d
         if nearest is not None:
             return clip_to_reach(reach, stance, nearest)[0], False
         return foot, False

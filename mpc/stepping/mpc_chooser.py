@@ -17,6 +17,7 @@ from dataclasses import replace
 from mpc.config.schema import MpcConfig, RobotConfig, Scenario
 from mpc.errors import SolverError
 from mpc.geometry.keepout import keepouts_of
+from mpc.geometry.regions import reach_polygon_world
 from mpc.geometry.rise_reach import RiseReach
 from mpc.lipm.estimator import PushedCpRay
 from mpc.qp.solvers import QpSolver
@@ -59,6 +60,7 @@ class MpcStepChooser(StepChooser):
         terrain: Terrain = NO_TERRAIN,
     ) -> None:
         self.mpc = FootstepMpc(robot, config, solver)
+        self._reach = robot.reach
         self._adjusted_tol_m = adjusted_tolerance_m(robot.reach)
         self.fallback = fallback
         self.terrain = terrain
@@ -241,7 +243,14 @@ class MpcStepChooser(StepChooser):
         n = min(self.mpc.n_steps, len(plan))
         first = plan[0]
         options, loose = [], []
-        near = terrain.near_footholds(first.pos_world, first.heading_rad)
+        # Only footholds whose usable region meets the stance foot's reach range (the flat
+        # one: a superset of a height change's): a solve for any other is infeasible.
+        reach = reach_polygon_world(self._reach, stance)
+        near = [
+            h
+            for h in terrain.near_footholds(first.pos_world, first.heading_rad)
+            if (inner := h.inner(first.heading_rad, *half)) is not None and inner.overlaps(reach)
+        ]
         for hold in near[:MAX_FOOTHOLD_SOLVES]:
             regions, heights = [], []
             for j in range(n):

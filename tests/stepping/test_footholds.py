@@ -132,7 +132,9 @@ def test_each_foothold_solve_matches_an_independent_solver_and_keeps_the_stone()
     chooser = sim.controller.chooser
     mpc = chooser.mpc
     options, _ = chooser._foothold_options
-    assert len(options) >= 3  # its own stone and its neighbours
+    # The stones of its file within reach (the one it left and the planned one); those
+    # whose usable region misses the reach range get no solve.
+    assert len(options) >= 2
     n_f = 2 * mpc.n_steps
     solved = 0
     for option in options:
