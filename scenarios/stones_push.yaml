@@ -3,7 +3,7 @@
 # need a step beyond its far edge), so the footstep MPC puts the foot on the next stone of
 # its file instead, the touchdown still CP-triggered, and the robot walks on.
 extends: stepping_stones
-description: LIPM biped on 14 stepping stones, a forward push mid-swing answered by stepping to another stone
+description: LIPM biped on 14 stepping stones, a backward push mid-swing answered by stepping to another stone
 pushes:
   - {step: 6, phase: 0.5, direction: backward, magnitude_n: 250.0, duration_s: 0.1}
 # The step back costs a step: stop later, so the robot still stops on the end pad.

@@ -14,8 +14,8 @@ footholds, or a landing whose sole centre is over no foothold.
 
 Terrain (:mod:`mpc.sim.terrain_scene`): the footholds are blocks in the scene. A swing foot
 lands at its footstep's height and clears the highest block on its way; the whole-body
-controller holds the CoM ``z0`` above the stance ground, ramped between stances
-(:mod:`mpc.wbc.ground_ramp`).
+controller holds the CoM on planes ``z0`` above the stance foot, sloped to the footsteps
+before and after it (:mod:`mpc.wbc.com_path`).
 
 Plant faults (:class:`~mpc.sim.faults.PlantFaults`) change the MuJoCo model only: the
 controller (state estimate, whole-body QP) keeps the pinocchio model of the same file,
