@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from mpc.errors import MpcError
 from mpc.geometry.frames import Vec2, from_frame
@@ -86,6 +86,11 @@ class ConvexPolygon:
     """
 
     vertices: tuple[Vec2, ...]
+    # Per edge: its unit outward normal and offset ``(nx, ny, n . a)``, computed once (the
+    # terrain searches ask a polygon for distances thousands of times a second).
+    _rows: tuple[tuple[float, float, float], ...] | None = field(
+        default=None, init=False, repr=False, compare=False
+    )
 
     @staticmethod
     def from_points(points: Iterable[Vec2]) -> ConvexPolygon:
@@ -134,14 +139,22 @@ class ConvexPolygon:
         if self.is_degenerate:
             q = self._closest_of_degenerate(p)
             return math.hypot(q[0] - p[0], q[1] - p[1])
-        worst = -math.inf
-        for a, b in self.edges():
-            ex, ey = b[0] - a[0], b[1] - a[1]
-            length = math.hypot(ex, ey)
-            # Outward normal of a CCW edge is (ey, -ex) / length.
-            d = ((p[0] - a[0]) * ey - (p[1] - a[1]) * ex) / length
-            worst = max(worst, d)
-        return worst
+        px, py = p[0], p[1]
+        return max(nx * px + ny * py - c for nx, ny, c in self._edge_rows())
+
+    def _edge_rows(self) -> tuple[tuple[float, float, float], ...]:
+        rows = self._rows
+        if rows is None:
+            out = []
+            for a, b in self.edges():
+                ex, ey = b[0] - a[0], b[1] - a[1]
+                length = math.hypot(ex, ey)
+                # Outward normal of a CCW edge is (ey, -ex) / length.
+                nx, ny = ey / length, -ex / length
+                out.append((nx, ny, nx * a[0] + ny * a[1]))
+            rows = tuple(out)
+            object.__setattr__(self, "_rows", rows)
+        return rows
 
     def contains(self, p: Vec2, tol_m: float = EDGE_TOLERANCE_M) -> bool:
         """True when ``p`` is inside or within ``tol_m`` of the polygon."""
