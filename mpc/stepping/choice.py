@@ -109,6 +109,23 @@ class Terrain:
         ]
         return [f for d, _, f in sorted(dist, key=lambda t: t[:2]) if d <= radius_m]
 
+    def within_reach(
+        self,
+        footholds: list[Foothold],
+        heading_rad: float,
+        reach: ReachConfig,
+        stance: Footstep,
+    ) -> list[Foothold]:
+        """Those of ``footholds`` whose usable region (a sole of this heading) meets the
+        reach range of ``stance``: only they can hold a reachable footstep (order kept)."""
+        box = reach_polygon_world(reach, stance)
+        hl, hw = self.half_length_m, self.half_width_m
+        return [
+            f
+            for f in footholds
+            if (inner := f.inner(heading_rad, hl, hw)) is not None and inner.overlaps(box)
+        ]
+
     def _near_stance(
         self, stance: Footstep, heading_rad: float, reach: ReachConfig
     ) -> tuple[list[Foothold], list[Foothold]]:
@@ -121,14 +138,8 @@ class Terrain:
         if cached is None or cached[0] != key:
             radius = math.hypot(max(reach.forward_m, reach.backward_m), reach.lateral_max_m)
             near = self.near_footholds(stance.pos_world, heading_rad, radius)
-            box = reach_polygon_world(reach, stance)
-            hl, hw = self.half_length_m, self.half_width_m
-            meets = []
-            for f in near:
-                inner = f.inner(heading_rad, hl, hw)
-                meets.append(inner is not None and inner.overlaps(box))
-            reachable = [f for f, ok in zip(near, meets, strict=True) if ok]
-            rest = [f for f, ok in zip(near, meets, strict=True) if not ok]
+            reachable = self.within_reach(near, heading_rad, reach, stance)
+            rest = [f for f in near if f not in reachable]
             cached = (key, (reachable, rest))
             self._cache["near_stance"] = cached
         return cached[1]

@@ -17,7 +17,6 @@ from dataclasses import replace
 from mpc.config.schema import MpcConfig, RobotConfig, Scenario
 from mpc.errors import SolverError
 from mpc.geometry.keepout import keepouts_of
-from mpc.geometry.regions import reach_polygon_world
 from mpc.geometry.rise_reach import RiseReach
 from mpc.lipm.estimator import PushedCpRay
 from mpc.qp.solvers import QpSolver
@@ -245,12 +244,12 @@ class MpcStepChooser(StepChooser):
         options, loose = [], []
         # Only footholds whose usable region meets the stance foot's reach range (the flat
         # one: a superset of a height change's): a solve for any other is infeasible.
-        reach = reach_polygon_world(self._reach, stance)
-        near = [
-            h
-            for h in terrain.near_footholds(first.pos_world, first.heading_rad)
-            if (inner := h.inner(first.heading_rad, *half)) is not None and inner.overlaps(reach)
-        ]
+        near = terrain.within_reach(
+            terrain.near_footholds(first.pos_world, first.heading_rad),
+            first.heading_rad,
+            self._reach,
+            stance,
+        )
         for hold in near[:MAX_FOOTHOLD_SOLVES]:
             regions, heights = [], []
             for j in range(n):

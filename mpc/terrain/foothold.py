@@ -127,13 +127,12 @@ def highest_top_along(
     footholds its swept area (the hull of the sole at both ends) overlaps by more than
     ``PASS_OVER_M``; None if it passes over none."""
     hl, hw = half_length_m - PASS_OVER_M, half_width_m - PASS_OVER_M
-    corners = []
-    for (x, y), heading in ((start_world, start_heading_rad), (end_world, end_heading_rad)):
-        c, s = math.cos(heading), math.sin(heading)
-        for sx in (-hl, hl):
-            for sy in (-hw, hw):
-                corners.append((x + c * sx - s * sy, y + s * sx + c * sy))
-    path = ConvexPolygon.hull_of(corners)
+    sole = ConvexPolygon.rectangle(-hl, hl, -hw, hw)
+    path = ConvexPolygon.hull_of(
+        v
+        for pos, heading in ((start_world, start_heading_rad), (end_world, end_heading_rad))
+        for v in sole.transformed(pos, heading).vertices
+    )
     (ax, ay), (bx, by) = start_world, end_world
     mid = (0.5 * (ax + bx), 0.5 * (ay + by))
     reach = 0.5 * math.hypot(bx - ax, by - ay) + math.hypot(half_length_m, half_width_m)

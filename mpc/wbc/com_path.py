@@ -135,15 +135,7 @@ def aimed_path(
     """``old`` with the front plane's slope ``slope_front`` [-] from ``t_s``; the
     difference between the two paths at the CoM ``com_xy`` is blended away over
     ``blend_s`` [s]."""
-    new = replace(old, slope_front=slope_front, blend_s=0.0)
-    bz, bv, ba = old.blend_at(t_s)
-    offset = old.height_m(com_xy) + bz - new.height_m(com_xy)
-    return replace(
-        new,
-        blend_t0_s=t_s,
-        blend_s=blend_s,
-        blend=quintic(offset, bv, ba, 0.0, 0.0, 0.0, blend_s),
-    )
+    return _blended_from(old, replace(old, slope_front=slope_front), t_s, com_xy, blend_s)
 
 
 def stopped_path(
@@ -159,6 +151,15 @@ def stopped_path(
     height), the difference from ``old`` at the CoM blended away over ``blend_s`` [s]."""
     cx, cy, ch = centre_world
     new = ComPath(origin_world=(cx, cy, ch + com_height_m), heading_rad=heading_rad)
+    return _blended_from(old, new, t_s, com_xy, blend_s)
+
+
+def _blended_from(
+    old: ComPath, new: ComPath, t_s: float, com_xy: np.ndarray, blend_s: float
+) -> ComPath:
+    """``new`` plus a blend from ``t_s`` that starts at ``old``'s height at the CoM
+    ``com_xy`` (with the rate and acceleration of ``old``'s own blend) and decays to 0
+    over ``blend_s`` [s]."""
     bz, bv, ba = old.blend_at(t_s)
     offset = old.height_m(com_xy) + bz - new.height_m(com_xy)
     return replace(

@@ -139,11 +139,6 @@ class SwingTrajectory:
         return self._descending
 
     @property
-    def ground_z_m(self) -> float:
-        """Height of the ground the foot lifted off from [m, world]."""
-        return self._ground_z
-
-    @property
     def land_z_m(self) -> float:
         """Height the foot lands at [m, world] (its lift-off height until told)."""
         return self._land_z
