@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 from hypothesis import strategies as st
 
 from mpc.wbc.com_path import (
@@ -28,13 +28,16 @@ slopes = st.floats(-0.6, 0.6)
 
 @settings(max_examples=200, deadline=None)
 @given(slopes, slopes, st.floats(-0.3, 0.3))
+@example(0.0, 0.5, KINK_HALF_M)  # on the kink's end (found by hypothesis in CI)
 def test_the_profile_is_continuous_and_its_derivatives_match_finite_differences(k1, k2, u):
     path = ComPath(slope_rear=k1, slope_front=k2)
     z, dz, ddz = path.profile(u)
     zp, dzp, _ = path.profile(u + FD_H)
     zm, dzm, _ = path.profile(u - FD_H)
-    assert dz == pytest.approx((zp - zm) / (2 * FD_H), abs=1e-6)
-    if abs(abs(u) - KINK_HALF_M) > 2 * FD_H:  # d2z/du2 jumps at the kink's ends
+    # d2z/du2 jumps at the kink's ends: a difference across one is off by O(FD_H) there.
+    if abs(abs(u) - KINK_HALF_M) > FD_H:
+        assert dz == pytest.approx((zp - zm) / (2 * FD_H), abs=1e-6)
+    if abs(abs(u) - KINK_HALF_M) > 2 * FD_H:
         assert ddz == pytest.approx((dzp - dzm) / (2 * FD_H), abs=1e-5)
     # Outside the kink each side is its line through the origin.
     if u <= -KINK_HALF_M:
