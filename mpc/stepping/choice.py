@@ -15,6 +15,7 @@ from mpc.config.schema import ReachConfig
 from mpc.geometry.frames import Vec2
 from mpc.geometry.keepout import KeepOut, push_out
 from mpc.geometry.leg_reach import LegReach
+from mpc.geometry.polygon import ConvexPolygon
 from mpc.geometry.regions import FrameBox, clip_to_reach, reach_polygon_world
 from mpc.geometry.swing_reach import SwingReach
 from mpc.lipm.estimator import CpRay
@@ -128,19 +129,28 @@ class Terrain:
 
     def _near_stance(
         self, stance: Footstep, heading_rad: float, reach: ReachConfig
-    ) -> tuple[list[Foothold], list[Foothold]]:
-        """Footholds within the reach range's extent of the stance foot, nearest first,
-        split into those whose usable region meets the reach range (only they can hold a
-        reachable footstep) and the rest (cached for the last stance: the analytic chooser
-        asks once per candidate time)."""
-        key = (stance.pos_world, heading_rad, reach)
+    ) -> tuple[list[tuple[Foothold, ConvexPolygon]], list[Foothold]]:
+        """Footholds within the reach range's extent of the stance foot, split into those
+        whose usable region meets the reach range, each with that intersection (where a
+        sole of this heading may be centred on it within reach), and the rest. Cached for
+        the last stance: the analytic chooser asks once per candidate time."""
+        key = (stance.pos_world, stance.heading_rad, stance.side, heading_rad, reach)
         cached = self._cache.get("near_stance")
         if cached is None or cached[0] != key:
             radius = math.hypot(max(reach.forward_m, reach.backward_m), reach.lateral_max_m)
             near = self.near_footholds(stance.pos_world, heading_rad, radius)
-            reachable = self.within_reach(near, heading_rad, reach, stance)
-            rest = [f for f in near if f not in reachable]
-            cached = (key, (reachable, rest))
+            box = reach_polygon_world(reach, stance)
+            hl, hw = self.half_length_m, self.half_width_m
+            usable: list[tuple[Foothold, ConvexPolygon]] = []
+            rest: list[Foothold] = []
+            for f in near:
+                inner = f.inner(heading_rad, hl, hw)
+                both = None if inner is None else inner.intersection(box)
+                if both is None:
+                    rest.append(f)
+                else:
+                    usable.append((f, both))
+            cached = (key, (usable, rest))
             self._cache["near_stance"] = cached
         return cached[1]
 
@@ -166,32 +176,22 @@ class Terrain:
     def _on_foothold(
         self, foot: Vec2, heading_rad: float, reach: ReachConfig, stance: Footstep
     ) -> tuple[Vec2, bool]:
-        """The reachable point on a foothold near the stance foot nearest ``foot``
-        (footholds in the order of a cheap lower bound on their distance, so the search
-        stops at the first that cannot beat the best found); if none holds one, the
-        nearest point of any nearby foothold, clipped to reach, and False."""
-        hl, hw = self.half_length_m, self.half_width_m
-        reachable, rest = self._near_stance(stance, heading_rad, reach)
-        bounded = sorted(
-            ((f.distance_lower_bound_m(foot), f.index, f) for f in reachable), key=lambda t: t[:2]
-        )
-        best, best_d = None, math.inf
-        for bound, _, f in bounded:
-            if bound >= best_d:
-                break
-            inner = f.inner(heading_rad, hl, hw)
-            q = inner.closest_point(foot)
-            if math.hypot(q[0] - foot[0], q[1] - foot[1]) >= best_d:
-                continue  # clipping only moves a point further
-            on, _ = clip_to_reach(reach, stance, q)
-            if f.holds(on, heading_rad, hl, hw):
-                d_on = math.hypot(on[0] - foot[0], on[1] - foot[1])
-                if d_on < best_d:
-                    best, best_d = on, d_on
+        """The point nearest ``foot`` where a sole lies on a foothold within the stance
+        foot's reach (the nearest point of each foothold's usable region cut by the reach
+        range, a convex polygon); if no foothold meets the reach range, the nearest point
+        of any nearby foothold, clipped to reach, and False."""
+        usable, rest = self._near_stance(stance, heading_rad, reach)
+        best, best_d2 = None, math.inf
+        for _, region in usable:
+            q = region.closest_point(foot)
+            d2 = (q[0] - foot[0]) ** 2 + (q[1] - foot[1]) ** 2
+            if d2 < best_d2:
+                best, best_d2 = q, d2
         if best is not None:
             return best, True
+        hl, hw = self.half_length_m, self.half_width_m
         nearest, nearest_d = None, math.inf
-        for f in reachable + rest:
+        for f in rest:
             inner = f.inner(heading_rad, hl, hw)
             if inner is None:
                 continue
