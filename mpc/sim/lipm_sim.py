@@ -44,7 +44,9 @@ from mpc.sim.backend import (
     TouchdownEvent,
 )
 from mpc.sim.faults import PlantFaults
+from mpc.sim.swing_clearance import SwingClearance
 from mpc.terrain.foothold import Foothold
+from mpc.wbc.swing import SwingSettings
 
 # A sole corner this far past a foothold's edge still counts as on it (rounding). [m]
 FOOTHOLD_EDGE_TOLERANCE_M = 1e-6
@@ -63,7 +65,9 @@ class LipmSimulator(SimulatorBackend):
         keepouts: patches a foot must not land on (landing on one is a fall).
         plant: plant faults (default: none).
         footholds: where the feet may stand (non-empty: there is no ground, and a foot
-            that lands not wholly on one of them is a fall).
+            that lands not wholly on one of them is a fall; a swing sole, moved along the
+            multibody robots' swing trajectory, that runs into one is a fall too).
+        swing: that swing trajectory's settings (default: the robot's swing limits).
     """
 
     def __init__(
@@ -78,9 +82,20 @@ class LipmSimulator(SimulatorBackend):
         keepouts: list[KeepOut] | None = None,
         plant: PlantFaults | None = None,
         footholds: tuple[Foothold, ...] = (),
+        swing: SwingSettings | None = None,
     ) -> None:
         self._robot = robot
         self._footholds = footholds
+        self._swing_sole = (
+            SwingClearance(
+                footholds,
+                0.5 * robot.foot_length_m,
+                0.5 * robot.foot_width_m,
+                swing or SwingSettings(max_accel_mps2=robot.swing_max_accel_mps2),
+            )
+            if footholds
+            else None
+        )
         self._rise = RiseReach.of(robot)
         self._plant = plant = plant or PlantFaults()
         self._keepouts = keepouts or []
@@ -134,6 +149,11 @@ class LipmSimulator(SimulatorBackend):
     @property
     def push_force_world_n(self) -> Vec2:
         return self._push.force_at(self._t)
+
+    @property
+    def swing_sole_checks(self) -> int:
+        """Ticks the swing sole was checked against the blocks (0 without footholds)."""
+        return 0 if self._swing_sole is None else self._swing_sole.checks
 
     def com_state(self) -> tuple[Vec2, Vec2]:
         """True CoM position [m] and velocity [m/s] (for tests and logs)."""
@@ -198,11 +218,16 @@ class LipmSimulator(SimulatorBackend):
             command = self._delayed(command)
         self._handle_liftoff(command)
         swing = self._swing_side()
+        sole = self._swing_sole
         if swing is not None:
             if command.swing_target is not None:
                 self._swing_target = command.swing_target
+                if sole is not None:
+                    sole.aim(self._t, command.swing_target)
             if command.touchdown and self._touchdown_at is None:
                 self._schedule_touchdown(command.touchdown_in_s)
+                if sole is not None and self._touchdown_at is not None:
+                    sole.touch_down(self._t, self._touchdown_at - self._t)
         self._cop = self._clip_cop(command.cop_world)
         slips = bool(self._plant.friction)
         for _ in range(self._n_sub):
@@ -213,6 +238,10 @@ class LipmSimulator(SimulatorBackend):
             self._integrate()
             if self._check_fall() or (slips and self._check_slip()):
                 break
+        if sole is not None and not self.fell:
+            reason = sole.check(self._t)
+            if reason is not None:
+                self._record_fall(reason)
         return events
 
     # -- internals ----------------------------------------------------------------------
@@ -234,6 +263,9 @@ class LipmSimulator(SimulatorBackend):
         self._contact[side] = False
         self._liftoff_t = self._t
         self._swing_target = command.swing_target
+        if self._swing_sole is not None:
+            nominal_s = self._feet[other_side(side)].stance_s
+            self._swing_sole.lift_off(self._t, self._feet[side], nominal_s)
 
     def _schedule_touchdown(self, delay_s: float) -> None:
         assert self._liftoff_t is not None
@@ -274,11 +306,16 @@ class LipmSimulator(SimulatorBackend):
         self._contact[swing] = True
         self._touchdown_at = None
         self._swing_target = None
+        sole = self._swing_sole
+        if sole is not None:
+            sole.landed()
         if landed.is_stop:
             self._liftoff_t = None  # both feet stay down
         else:
             self._contact[other_side(swing)] = False
             self._liftoff_t = self._t
+            if sole is not None:
+                sole.lift_off(self._t, self._feet[other_side(swing)], landed.stance_s)
         self._cop = self._clip_cop(landed.cop_world)
         for k in self._keepouts:
             if k.overlaps_foot(self._robot, landed.pos_world, landed.heading_rad):

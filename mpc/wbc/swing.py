@@ -131,6 +131,7 @@ class SwingTrajectory:
         self._lowering = False
         self._landing_speed = self.s.landing_speed_mps  # of this swing's descent [m/s]
         self._target = (float(self._pos[0]), float(self._pos[1]))
+        self._land_xy_t = t0_s  # the horizontal move's end [s]
         self._plan_z(t0_s)
         self._plan_xy(t0_s)
 
@@ -256,8 +257,15 @@ class SwingTrajectory:
         )
         arrive = min(self._land_t, self._t0 + fraction * self._nominal)
         if arrive < t_s + MIN_SEGMENT_S:
-            # Past the arrival time: spread a late correction over the time left to contact.
-            arrive = self._land_t
+            if t_s < self._land_xy_t:
+                # Still on its way: keep the arrival. Stretching a decelerating move to the
+                # contact carried its braking on and took the foot back (2.6 cm measured
+                # over a step down, the toe back over the edge it steps from).
+                arrive = min(max(self._land_xy_t, t_s + MIN_SEGMENT_S), self._land_t)
+            else:
+                # At rest past the arrival time: spread a late correction over the time
+                # left to contact.
+                arrive = self._land_t
         # No faster than the acceleration a leg can give (peak of a rest-to-rest quintic
         # over distance h in time T: QUINTIC_PEAK_ACCEL h / T^2).
         dist = float(np.hypot(self._target[0] - self._pos[0], self._target[1] - self._pos[1]))

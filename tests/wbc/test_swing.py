@@ -131,6 +131,24 @@ def test_a_late_target_move_asks_no_more_than_the_acceleration_limit(jump, t_mov
     assert _peak_horizontal_accel(traj, t_move, t_move + 0.5) <= s.max_accel_mps2 * 1.001
 
 
+@pytest.mark.parametrize("land_z", [0.0, -0.1])
+def test_a_target_that_creeps_as_the_foot_arrives_does_not_take_the_foot_back(land_z):
+    """Re-aimed every 3 ms tick at a target creeping back 10 um a tick (as the footstep
+    MPC's answer moves), flat and over a step down: once past its arrival time the foot
+    stays within 1 mm of the target. (Stretching the braking move to the contact once
+    took it 2.6 cm back.)"""
+    nominal_s, tick_s, creep_m = 0.7, 0.003, 1e-5
+    traj = SwingTrajectory(0.0, np.array([0.0, 0.0, 0.0]), nominal_s, SwingSettings())
+    arrive_s = SwingSettings().arrive_fraction * nominal_s
+    for k in range(round(nominal_s / tick_s)):
+        t = k * tick_s
+        target_x = 0.57 - creep_m * k
+        traj.set_target(t, np.array([target_x, 0.0]), land_z)
+        p, _, _ = traj.reference(t)
+        if t >= arrive_s:
+            assert abs(p[0] - target_x) <= 1e-3, t
+
+
 # -- over terrain ----------------------------------------------------------------------------
 
 # Treads 0.30 m deep, 0.10 m apart in height: tread k spans x in [0.3 k, 0.3 (k + 1)].
