@@ -20,7 +20,9 @@ robot:
 gait:
   speed_mps: 0.43
   swing_period_s: 0.7
-  stop_s: 8.0
+  # later than biped_stairs_up's 8 s: down the flight the biped puts both feet on some
+  # treads (three of six, measured 2026-12-18) and needs the time to reach the landing
+  stop_s: 9.0
 terrain:
   ground: false
   stairs: {count: 6, rise_m: -0.10, run_m: 0.30, start_x_m: 1.05, approach_m: 1.6}

@@ -132,6 +132,33 @@ def foothold_of(sc: Scenario, holds, xy, heading: float) -> Foothold | None:
 def assert_every_footstep_on_a_foothold(sc: Scenario, result: RunResult) -> None:
     holds = scenario_footholds(sc)
     for td in result.touchdowns:
-        assert foothold_of(sc, holds, td.actual_xy, td.heading_rad) is not None, td
+        hold = foothold_of(sc, holds, td.actual_xy, td.heading_rad)
+        assert hold is not None, td
+        assert td.height_m == pytest.approx(hold.height_m, abs=1e-9), td  # on its top
     assert np.all(np.isfinite(result.log.column("cp_x_m")))
     assert np.all(np.isfinite(result.log.column("cop_x_m")))
+
+
+def assert_every_footstep_on_a_block_or_the_floor(sc: Scenario, result: RunResult) -> list:
+    """Blocks on the floor: each footstep wholly on a block at its top, or wholly off every
+    block at height 0 (its sole clear of them); no NaN. Returns per touchdown its block (None:
+    the floor)."""
+    from mpc.geometry.polygon import ConvexPolygon
+
+    holds = scenario_footholds(sc)
+    hl, hw = half_sole(sc)
+    on = []
+    for td in result.touchdowns:
+        hold = foothold_of(sc, holds, td.actual_xy, td.heading_rad)
+        if hold is not None:
+            assert td.height_m == pytest.approx(hold.height_m, abs=1e-9), td
+        else:
+            tol = 1e-6  # a sole that grazes an edge (OSQP's accuracy) is not over it
+            sole = ConvexPolygon.rectangle(-hl + tol, hl - tol, -hw + tol, hw - tol)
+            sole = sole.transformed(tuple(td.actual_xy), td.heading_rad)
+            assert not any(sole.overlaps(f.polygon) for f in holds), td  # not over an edge
+            assert td.height_m == 0.0, td
+        on.append(hold)
+    assert np.all(np.isfinite(result.log.column("cp_x_m")))
+    assert np.all(np.isfinite(result.log.column("cop_x_m")))
+    return on

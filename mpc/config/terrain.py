@@ -75,12 +75,16 @@ class SteppingStonesConfig:
     first swing foot, then alternating), between a start pad under the standing robot and
     an end pad. Each stone's length and the gap before it (to the previous stone of its
     file) are drawn uniformly from their ranges with ``seed``; the first stone of each file
-    lies the least gap after the pad (the first steps start from standing)."""
+    lies the least gap after the pad (the first steps start from standing). Each stone's
+    top is drawn from ``height_m`` with the same seed, in a stream of its own (a layout
+    keeps its stones when heights are added)."""
 
     count: int = bounded(12, 1, MAX_STONES)  # stones between the pads
     length_m: list[float] = bounded_items(0.05, 2.0, default=lambda: [0.25, 0.35])  # along x
     width_m: float = bounded(0.16, 0.02, 2.0)  # across the path [m]
     gap_m: list[float] = bounded_items(0.0, 2.0, default=lambda: [0.10, 0.25])  # in a file [m]
+    # Each stone's top drawn from this range (the pads stay at 0) [m]
+    height_m: list[float] = bounded_items(-0.5, 0.5, default=lambda: [0.0, 0.0])
     file_offset_m: float = bounded(0.10, 0.0, 1.0)  # each file's centre from the path's [m]
     lateral_jitter_m: float = bounded(0.0, 0.0, 0.5)  # stones' centres moved up to this [m]
     start_pad_end_m: float = bounded(0.15, 0.0, 10.0)  # x where the start pad ends [m]
@@ -91,6 +95,7 @@ class SteppingStonesConfig:
         check_ranges(self)
         _check_range_pair(self.length_m, "length_m")
         _check_range_pair(self.gap_m, "gap_m")
+        _check_range_pair(self.height_m, "height_m")
         _require(
             2.0 * self.file_offset_m >= self.width_m + 2.0 * self.lateral_jitter_m,
             "file_offset_m",
@@ -128,7 +133,8 @@ class TerrainConfig:
     footholds: list[FootholdConfig] = field(default_factory=list)
     stepping_stones: SteppingStonesConfig | None = None
     stairs: StairsConfig | None = None
-    # A floor at height 0 around the footholds; false: a foot off every foothold is a fall
+    # A floor at height 0 around the footholds (then blocks standing on it: the pads and
+    # a flight's approach are the floor itself); false: a foot off every foothold is a fall
     ground: bool = True
 
     @property
@@ -167,13 +173,36 @@ class TerrainConfig:
             "ground: false needs footholds, stepping_stones or stairs to stand on",
             also=("footholds", "stepping_stones", "stairs"),
         )
-        _require(
-            not self.ground or not self.has_footholds,
-            "ground",
-            "footholds with ground between them are not built yet; give ground: false (the "
-            "feet stand on the footholds only)",
-            also=("footholds", "stepping_stones", "stairs"),
+        if self.ground and self.has_footholds:
+            self._validate_blocks_on_ground()
+
+    def _validate_blocks_on_ground(self) -> None:
+        """With ground the footholds are blocks standing on it: their tops above it."""
+        why = (
+            "with ground: true the footholds are blocks standing on the ground, so {what} "
+            "must be above it (> 0 m); give ground: false for a course at or below the ground"
         )
+        for i, foothold in enumerate(self.footholds):
+            _require(
+                foothold.height_m > 0.0,
+                f"footholds[{i}].height_m",
+                why.format(what=f"its top ({foothold.height_m:g} m)"),
+                also=("ground",),
+            )
+        if self.stairs is not None:
+            _require(
+                self.stairs.rise_m > 0.0,
+                "stairs.rise_m",
+                why.format(what=f"the treads ({self.stairs.rise_m:g} m a step)"),
+                also=("ground",),
+            )
+        if self.stepping_stones is not None:
+            _require(
+                self.stepping_stones.height_m[0] > 0.0,
+                "stepping_stones.height_m",
+                why.format(what=f"the stones' tops ({self.stepping_stones.height_m} m)"),
+                also=("ground",),
+            )
 
 
 def validate_terrain_fits(
@@ -200,8 +229,8 @@ def validate_terrain_fits(
     _require(
         not has_obstacles,
         "obstacles",
-        "keep-out patches lie on the ground; with footholds (ground: false) give the "
-        "footholds' shapes instead",
+        "keep-out patches and footholds do not mix: with footholds give the shapes the "
+        "feet may stand on (with ground: true, the blocks on it)",
         also=("terrain",),
     )
     footholds = footholds_of(terrain, first_swing)  # type: ignore[arg-type]
@@ -222,8 +251,17 @@ def validate_terrain_fits(
             )
     if terrain.stairs is not None:
         _validate_stairs_reach(terrain.stairs, leg_length_m, com_height_m, forward_reach_m)
-    _validate_steps_reach(footholds, names, half_length_m, half_width_m, reach_extent_m)
+    if terrain.ground:
+        _validate_blocks_reach(footholds, names, leg_length_m, com_height_m)
+    else:
+        _validate_steps_reach(
+            footholds, names, half_length_m, half_width_m, reach_extent_m, leg_length_m,
+            com_height_m,
+        )  # fmt: skip
     for pos in start_feet_world:
+        if terrain.ground:
+            _validate_start_off_edges(pos, footholds, names, half_length_m, half_width_m)
+            continue
         _require(
             any(f.holds(pos, 0.0, half_length_m, half_width_m) for f in footholds),
             "terrain",
@@ -234,23 +272,69 @@ def validate_terrain_fits(
         )
 
 
-def _validate_steps_reach(footholds, names, half_length_m, half_width_m, extent_m) -> None:
-    """Each foothold within a step of the one before it in walking order: the nearest
-    points of their usable regions no farther apart than the reach range's extent."""
+def _validate_blocks_reach(footholds, names, leg_length_m, com_height_m) -> None:
+    """Blocks on the ground: the leg spans each one's height from the ground."""
+    for f in footholds:
+        _require(
+            com_height_m + f.height_m < leg_length_m,
+            names[f.index],
+            f"{f.name} stands {f.height_m:g} m above the ground, beyond the robot's reach: "
+            f"the CoM {com_height_m:g} m above the stance foot plus that must be less than "
+            f"the leg's length {leg_length_m:g} m",
+            also=("robot.com_height_m", "robot.leg_length_m"),
+        )
+
+
+def _validate_start_off_edges(pos, footholds, names, half_length_m, half_width_m) -> None:
+    """With ground, a standing foot is wholly on a block or wholly on the floor."""
+    from mpc.geometry.polygon import ConvexPolygon
+
+    sole = ConvexPolygon.rectangle(-half_length_m, half_length_m, -half_width_m, half_width_m)
+    sole = sole.transformed(pos, 0.0)
+    for f in footholds:
+        _require(
+            f.holds(pos, 0.0, half_length_m, half_width_m) or not sole.overlaps(f.polygon),
+            names[f.index],
+            f"the robot starts with a foot at ({pos[0]:g}, {pos[1]:g}) m on the edge of "
+            f"{f.name} (it stands at the origin facing +x, feet half gait.step_width_m to "
+            "the sides); move the block or the feet",
+            also=("gait.step_width_m",),
+        )
+
+
+def _validate_steps_reach(
+    footholds, names, half_length_m, half_width_m, extent_m, leg_length_m, com_height_m
+) -> None:
+    """Each foothold within a step of the one before it in walking order: the leg spans
+    the height change, and the nearest points of their usable regions are no farther apart
+    than the reach range's extent, shortened by that change (docs/math.md, "Steps up and
+    down")."""
     from mpc.geometry.polygon import polygon_distance_m
+    from mpc.geometry.rise_reach import horizontal_reach_scale
 
     for prev, nxt in itertools.pairwise(footholds):
+        rise = nxt.height_m - prev.height_m
+        _require(
+            com_height_m + abs(rise) < leg_length_m,
+            names[nxt.index],
+            f"{nxt.name} is {rise:+.3f} m from {prev.name} in height, beyond the robot's "
+            f"reach: the CoM {com_height_m:g} m above the stance foot plus the height change "
+            f"must be less than the leg's length {leg_length_m:g} m",
+            also=("robot.com_height_m", "robot.leg_length_m"),
+        )
         a = prev.inner(0.0, half_length_m, half_width_m)
         b = nxt.inner(0.0, half_length_m, half_width_m)
         if a is None or b is None:
             continue  # too small: reported on its own
         gap = polygon_distance_m(a, b)
+        reach = extent_m * horizontal_reach_scale(rise, leg_length_m, com_height_m)
         _require(
-            gap <= extent_m,
+            gap <= reach,
             names[nxt.index],
             f"{nxt.name} is {gap:.3f} m from {prev.name} (sole centre to sole centre at the "
-            f"nearest), beyond a step's reach {extent_m:.3f} m (robot.reach); footholds in "
-            "walking order must each be within a step of the one before",
+            f"nearest), beyond a step's reach {reach:.3f} m (robot.reach, shortened by the "
+            f"height change {rise:+.3f} m); footholds in walking order must each be within a "
+            "step of the one before",
             also=("robot.reach",),
         )
 

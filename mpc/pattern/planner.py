@@ -63,13 +63,18 @@ class FootstepPlanner:
         )
 
     def stop_footstep(
-        self, stance: Footstep, period_s: float, foothold: Foothold | None = None
+        self,
+        stance: Footstep,
+        period_s: float,
+        foothold: Foothold | None = None,
+        placed: bool = False,
     ) -> Footstep:
-        """The other foot set down alongside ``stance`` (on ``foothold`` if given) to
-        stand: a stop footstep, its target CoP midway between the feet."""
+        """The other foot set down alongside ``stance`` to stand: a stop footstep, its
+        target CoP midway between the feet. ``placed``: put on ``foothold`` (None: on the
+        floor, where there is ground around the footholds)."""
         body = self.body_of(stance)
         nxt = self.footstep_at(body, other_side(stance.side), period_s)
-        if foothold is not None and self._footholds is not None:
+        if self._footholds is not None and (placed or foothold is not None):
             nxt = self._footholds.place(nxt, foothold)
         mid_foot = to_frame(
             (
@@ -103,10 +108,11 @@ class FootstepPlanner:
             period = cmd.swing_period_s
             side = other_side(foot.side)
             if cmd.stop:
-                if holds is not None and hold is not None:
+                if holds is not None:
                     alongside = self.footstep_at(body, side, period)
                     hold = holds.next_for(hold, alongside)
-                steps.append(PlannedStep(self.stop_footstep(foot, period, hold), cmd))
+                stop = self.stop_footstep(foot, period, hold, placed=holds is not None)
+                steps.append(PlannedStep(stop, cmd))
                 break
             dyaw = cmd.yaw_rate_radps * period
             advance = rotate(
@@ -120,7 +126,7 @@ class FootstepPlanner:
             # The stance on the new foot lasts the swing period in force when it lands.
             stance_s = self._source.command(t + period, new_body).swing_period_s
             foot = self.footstep_at(new_body, side, stance_s)
-            if holds is not None and hold is not None:
+            if holds is not None:
                 hold = holds.next_for(hold, foot)
                 foot = holds.place(foot, hold)
             steps.append(PlannedStep(foot, cmd))

@@ -26,8 +26,12 @@ def plot_terrain(data: RunData, path: Path) -> None:
     holds = data.summary["footholds"]
     touchdowns = data.summary["touchdowns"]
     z0 = data.scenario["robot"]["com_height_m"]
-    floor = min(f["height_m"] for f in holds) - BLOCK_DEPTH_M
+    on_floor = bool(data.scenario.get("terrain", {}).get("ground", True))
+    # Blocks on the floor stand on it; without ground they are drawn down a little way.
+    floor = 0.0 if on_floor else min(f["height_m"] for f in holds) - BLOCK_DEPTH_M
     fig, ax = plt.subplots(figsize=FIG_SIZE_IN, dpi=DPI)
+    if on_floor:
+        ax.axhline(0.0, color="0.35", lw=1.2, label="floor")
     for i, f in enumerate(holds):
         xs = [v[0] for v in f["vertices"]]
         ax.add_patch(

@@ -135,6 +135,7 @@ def make_backend(
             keepouts_of(scenario.obstacles),
             plant,
             footholds_of(scenario.terrain, scenario.gait.first_swing),
+            ground=scenario.terrain.ground,
         )
     if sim.backend == "mujoco":
         from mpc.sim.mujoco_sim import MujocoSimulator  # imports MuJoCo and pinocchio
@@ -169,7 +170,12 @@ def build_simulation(scenario: Scenario) -> Simulation:
     footholds = footholds_of(scenario.terrain, scenario.gait.first_swing)
     robot = scenario.robot
     sequence = (
-        FootholdSequence(footholds, 0.5 * robot.foot_length_m, 0.5 * robot.foot_width_m)
+        FootholdSequence(
+            footholds,
+            0.5 * robot.foot_length_m,
+            0.5 * robot.foot_width_m,
+            scenario.terrain.ground,
+        )
         if footholds
         else None
     )

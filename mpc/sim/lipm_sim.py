@@ -46,6 +46,7 @@ from mpc.sim.backend import (
 from mpc.sim.faults import PlantFaults
 from mpc.sim.swing_clearance import SwingClearance
 from mpc.terrain.foothold import Foothold
+from mpc.terrain.sequence import GROUND_HEIGHT_M
 from mpc.wbc.swing import SwingSettings
 
 # A sole corner this far past a foothold's edge still counts as on it (rounding). [m]
@@ -64,10 +65,12 @@ class LipmSimulator(SimulatorBackend):
         seed: seeds the measurement noise.
         keepouts: patches a foot must not land on (landing on one is a fall).
         plant: plant faults (default: none).
-        footholds: where the feet may stand (non-empty: there is no ground, and a foot
-            that lands not wholly on one of them is a fall; a swing sole, moved along the
-            multibody robots' swing trajectory, that runs into one is a fall too).
+        footholds: where the feet may stand (non-empty: a foot that lands not wholly on
+            one of them is a fall; a swing sole, moved along the multibody robots' swing
+            trajectory, that runs into one is a fall too).
         swing: that swing trajectory's settings (default: the robot's swing limits).
+        ground: a floor at height 0 around the footholds (blocks on it): a foot may
+            also land wholly on the floor, but not over a block's edge.
     """
 
     def __init__(
@@ -83,9 +86,11 @@ class LipmSimulator(SimulatorBackend):
         plant: PlantFaults | None = None,
         footholds: tuple[Foothold, ...] = (),
         swing: SwingSettings | None = None,
+        ground: bool = False,
     ) -> None:
         self._robot = robot
         self._footholds = footholds
+        self._ground = ground
         self._swing_sole = (
             SwingClearance(
                 footholds,
@@ -289,9 +294,11 @@ class LipmSimulator(SimulatorBackend):
         target = self._swing_target or self._feet[swing]
         reach = self._rise.at(target.height_m - stance.height_m)
         pos, clipped = clip_to_reach(reach, stance, target.pos_world)
-        # The sole lands on the top of the foothold under it (the ground without any).
+        # The sole lands on the top of the foothold under it (the floor off them, or the
+        # target's height without footholds).
         hold = self._foothold_under(pos, target.heading_rad)
-        landed = target.moved_to(pos, target.height_m if hold is None else hold.height_m)
+        floor_m = GROUND_HEIGHT_M if self._footholds and self._ground else target.height_m
+        landed = target.moved_to(pos, floor_m if hold is None else hold.height_m)
         event = TouchdownEvent(
             t_s=self._t,
             side=swing,
@@ -324,16 +331,24 @@ class LipmSimulator(SimulatorBackend):
                 )
         if self._footholds and not self._on_foothold(landed):
             x, y = landed.pos_world
-            self._record_fall(
-                f"{swing} foot landed at ({x:.3f}, {y:.3f}) m, not wholly on any foothold, at "
-                f"t={self._t:.3f} s"
-            )
+            if not self._ground:
+                self._record_fall(
+                    f"{swing} foot landed at ({x:.3f}, {y:.3f}) m, not wholly on any foothold, "
+                    f"at t={self._t:.3f} s"
+                )
+            elif hold is not None:  # partly on a block: over its edge
+                self._record_fall(
+                    f"{swing} foot landed at ({x:.3f}, {y:.3f}) m over the edge of {hold.name}, "
+                    f"at t={self._t:.3f} s"
+                )
         return event
 
     def _foothold_under(self, pos_world: Vec2, heading_rad: float) -> Foothold | None:
         """The foothold whose top the sole centred there lands on (the highest of those
         it overlaps), or None."""
         sole = foot_polygon_world(self._robot, pos_world, heading_rad)
+        if not sole.is_degenerate:  # a sole that only grazes an edge is not over it
+            sole = sole.shrunk([FOOTHOLD_EDGE_TOLERANCE_M] * len(sole.vertices)) or sole
         under = [f for f in self._footholds if f.polygon.overlaps(sole)]
         return max(under, key=lambda f: f.height_m) if under else None
 

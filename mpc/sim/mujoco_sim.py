@@ -173,6 +173,7 @@ class MujocoSimulator(SimulatorBackend):
         self._may_touch_ground[-1] = True
         # With no ground between the footholds the floor is a pit: nothing may touch it.
         self._pit = self._floor if footholds and not ground else -2
+        self._floor_between = ground  # blocks on the floor: a foot may land beside them
         self._floor_z = floor_height_m(footholds, ground)
         # The stance ground's height [m, world] and the path the WBC holds the CoM on
         # (None on flat ground).
@@ -714,7 +715,9 @@ class MujocoSimulator(SimulatorBackend):
     def _check_landing(self, side: FootSide, landed: Footstep, t: float) -> None:
         """A fall if a landed model foot's centre is over no foothold (it stands on an edge
         it cannot hold; the LIPM simulator asks the whole sole, MuJoCo's contacts decide
-        the rest)."""
+        the rest). With a floor around the blocks, a foot beside them is on it."""
+        if self._floor_between:
+            return
         xpos = self._d.site_xpos
         for f in self._layout.feet[side]:
             sid = self._site[f.site]

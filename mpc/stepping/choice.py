@@ -21,6 +21,7 @@ from mpc.geometry.swing_reach import SwingReach
 from mpc.lipm.estimator import CpRay
 from mpc.pattern.footstep import Footstep
 from mpc.terrain.foothold import Foothold, foothold_under
+from mpc.terrain.sequence import GROUND_HEIGHT_M
 
 # A footstep moved from the pattern by more than this fraction of the forward reach counts
 # as adjusted: a step adjustment, not the few centimetres an optimiser moves a step on a
@@ -71,32 +72,60 @@ class StepRequest:
 
 @dataclass(frozen=True)
 class Terrain:
-    """Keep-out patches, footholds (non-empty: there is no ground, every footstep must lie
-    on one) and the sole's half-sizes [m] (to keep the whole sole off a patch, or on a
-    foothold)."""
+    """Keep-out patches, footholds and the sole's half-sizes [m] (to keep the whole sole
+    off a patch, or on a foothold). Footholds without ``ground``: every footstep must lie
+    on one; with ``ground``: they are blocks on a floor at ``GROUND_HEIGHT_M``, and a
+    footstep lies wholly on one or wholly on the floor, never over a block's edge."""
 
     keepouts: tuple[KeepOut, ...] = ()
     half_length_m: float = 0.0
     half_width_m: float = 0.0
     footholds: tuple[Foothold, ...] = ()
+    ground: bool = False
     _cache: dict = field(default_factory=dict, compare=False, repr=False)
 
     def blocks(self, footstep: Footstep) -> bool:
         pos, heading = footstep.pos_world, footstep.heading_rad
         hl, hw = self.half_length_m, self.half_width_m
-        if self.footholds and foothold_under(self.footholds, pos, heading, hl, hw) is None:
+        off_footholds = (
+            self.footholds and foothold_under(self.footholds, pos, heading, hl, hw) is None
+        )
+        if off_footholds and (not self.ground or self.over_a_block(pos, heading)):
             return True
         return any(k.blocks(pos, heading, hl, hw) for k in self.keepouts)
 
     def height_at(self, pos_world: Vec2, heading_rad: float, default_m: float) -> float:
-        """The height of the foothold a sole centred at ``pos_world`` stands on, or
-        ``default_m`` off the footholds (or without any) [m]."""
+        """The height of the foothold a sole centred at ``pos_world`` stands on; off the
+        footholds the floor's with ground, else ``default_m`` (also without footholds)
+        [m]."""
         if not self.footholds:
             return default_m
         hold = foothold_under(
             self.footholds, pos_world, heading_rad, self.half_length_m, self.half_width_m
         )
-        return default_m if hold is None else hold.height_m
+        if hold is not None:
+            return hold.height_m
+        return GROUND_HEIGHT_M if self.ground else default_m
+
+    @property
+    def block_keepouts(self) -> tuple[KeepOut, ...]:
+        """The footholds as patches a footstep on the floor keeps off (built once)."""
+        cached = self._cache.get("block_keepouts")
+        if cached is None:
+            cached = tuple(KeepOut(f.polygon, f.name) for f in self.footholds)
+            self._cache["block_keepouts"] = cached
+        return cached
+
+    def _near_a_block(self, pos_world: Vec2) -> bool:
+        """Whether a sole centred at ``pos_world``, of any heading, may touch a block (a
+        cheap bound: within the sole's half-diagonal of a block's bounding disc)."""
+        radius = math.hypot(self.half_length_m, self.half_width_m)
+        return any(f.distance_lower_bound_m(pos_world) < radius for f in self.footholds)
+
+    def over_a_block(self, pos_world: Vec2, heading_rad: float) -> bool:
+        """Whether a sole centred at ``pos_world`` would touch a foothold's block."""
+        hl, hw = self.half_length_m, self.half_width_m
+        return any(k.blocks(pos_world, heading_rad, hl, hw) for k in self.block_keepouts)
 
     def near_footholds(
         self, pos_world: Vec2, heading_rad: float, radius_m: float = NEAR_FOOTHOLD_M
@@ -160,18 +189,35 @@ class Terrain:
         """A reachable foot position off every patch near ``foot`` (on a foothold, where
         there are footholds); False if none found."""
         if self.footholds:
-            return self._on_foothold(foot, heading_rad, reach, stance)
+            on, on_ok = self._on_foothold(foot, heading_rad, reach, stance)
+            if not self.ground:
+                return on, on_ok
+            # Blocks on the floor: the nearer of a point on a block and one on the floor.
+            if not self._near_a_block(foot):
+                return foot, True
+            off, off_ok = self._off(self.block_keepouts, foot, heading_rad, reach, stance)
+            if on_ok and (not off_ok or _dist2(on, foot) < _dist2(off, foot)):
+                return on, True
+            return off, off_ok
         if not self.keepouts:
             return foot, True
-        out, moved = push_out(
-            list(self.keepouts), foot, heading_rad, self.half_length_m, self.half_width_m
-        )
+        return self._off(self.keepouts, foot, heading_rad, reach, stance)
+
+    def _off(
+        self,
+        keepouts: tuple[KeepOut, ...],
+        foot: Vec2,
+        heading_rad: float,
+        reach: ReachConfig,
+        stance: Footstep,
+    ) -> tuple[Vec2, bool]:
+        """``foot`` pushed off the patches near it and back into reach; False if it still
+        touches one."""
+        hl, hw = self.half_length_m, self.half_width_m
+        out, moved = push_out(list(keepouts), foot, heading_rad, hl, hw)
         if moved:
             out, _ = clip_to_reach(reach, stance, out)
-        ok = not any(
-            k.blocks(out, heading_rad, self.half_length_m, self.half_width_m) for k in self.keepouts
-        )
-        return out, ok
+        return out, not any(k.blocks(out, heading_rad, hl, hw) for k in keepouts)
 
     def _on_foothold(
         self, foot: Vec2, heading_rad: float, reach: ReachConfig, stance: Footstep
@@ -205,6 +251,10 @@ class Terrain:
 
 
 NO_TERRAIN = Terrain()
+
+
+def _dist2(a: Vec2, b: Vec2) -> float:
+    return (a[0] - b[0]) ** 2 + (a[1] - b[1]) ** 2
 
 
 def reachable_footstep(

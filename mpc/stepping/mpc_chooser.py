@@ -17,6 +17,7 @@ from dataclasses import replace
 from mpc.config.schema import MpcConfig, RobotConfig, Scenario
 from mpc.errors import SolverError
 from mpc.geometry.keepout import keepouts_of
+from mpc.geometry.regions import reach_polygon_world
 from mpc.geometry.rise_reach import RiseReach
 from mpc.lipm.estimator import PushedCpRay
 from mpc.qp.solvers import QpSolver
@@ -32,6 +33,7 @@ from mpc.stepping.choice import (
 from mpc.stepping.deadline import TickDeadline
 from mpc.stepping.footstep_mpc import FootstepMpc
 from mpc.terrain.layout import footholds_of
+from mpc.terrain.sequence import GROUND_HEIGHT_M
 
 # Keep-outs closer than this to a pattern footstep constrain it. [m]
 NEAR_KEEPOUT_M = 0.6
@@ -264,7 +266,34 @@ class MpcStepChooser(StepChooser):
             loose.append(
                 self.mpc.region_option(regions[:1], plan, stance, heights[:1] + rest, inner)
             )
+        if terrain.ground:
+            # Blocks on the floor, in no order: the first footstep on a block or on the
+            # floor off them, later ones where the pattern has them.
+            both = loose + self._floor_options(plan, stance, n)
+            return both, both
         return options, loose
+
+    def _floor_options(self, plan: list, stance, n: int) -> list:
+        """The first footstep on the floor: one option per free region off the blocks
+        near it (a free half-plane of each; at most MAX_REGION_SOLVES), later footsteps
+        at the pattern's heights."""
+        terrain = self.terrain
+        half = (terrain.half_length_m, terrain.half_width_m)
+        first = plan[0]
+        heights = [GROUND_HEIGHT_M] + [p.height_m for p in plan[1:n]]
+        # Only half-planes that meet the reach range: a solve in any other is infeasible.
+        reach = reach_polygon_world(self._reach, stance).vertices
+        combos: list[list] = [[]]
+        for k in terrain.block_keepouts:
+            if not _near(k, first.pos_world):
+                continue
+            planes = [
+                _leq(h)
+                for h in k.free_halfplanes(first.heading_rad, *half)
+                if max(h.margin(v) for v in reach) > 0.0
+            ]
+            combos = [[*c, pl] for c in combos for pl in planes][:MAX_REGION_SOLVES]
+        return [self.mpc.region_option([_split(c)], plan, stance, heights) for c in combos]
 
     def _cheapest(self, request, remaining_s, options):
         """The cheapest solve over region options (:class:`RegionOption`); None if every
@@ -317,6 +346,7 @@ def make_step_chooser(scenario: Scenario) -> StepChooser:
         0.5 * robot.foot_length_m,
         0.5 * robot.foot_width_m,
         footholds_of(scenario.terrain, scenario.gait.first_swing),
+        scenario.terrain.ground,
     )
     analytic = AnalyticStepChooser(robot.reach, terrain, RiseReach.of(robot))
     if scenario.controller.step_chooser == "mpc":

@@ -21,7 +21,8 @@ if TYPE_CHECKING:  # only types: the config's checks lay the footholds out with 
 
 
 def footholds_of(terrain: TerrainConfig, first_swing: FootSide) -> tuple[Foothold, ...]:
-    """Every foothold of the terrain, ``index`` its place in the walking order."""
+    """Every foothold of the terrain, ``index`` its place in the walking order (with
+    ground, the blocks above it)."""
     shapes: list[tuple[ConvexPolygon, float, str]] = [
         (ConvexPolygon.from_points((v[0], v[1]) for v in f.vertices), f.height_m, f.name)
         for f in terrain.footholds
@@ -30,6 +31,9 @@ def footholds_of(terrain: TerrainConfig, first_swing: FootSide) -> tuple[Foothol
         shapes += stepping_stones(terrain.stepping_stones, first_swing)
     if terrain.stairs is not None:
         shapes += stairs(terrain.stairs)
+    if terrain.ground:
+        # Blocks on the floor: the generated pads and approach (height 0) are the floor.
+        shapes = [shape for shape in shapes if shape[1] > 0.0]
     return tuple(
         Foothold(polygon, height, name or f"foothold {i}", i)
         for i, (polygon, height, name) in enumerate(shapes)
@@ -39,8 +43,10 @@ def footholds_of(terrain: TerrainConfig, first_swing: FootSide) -> tuple[Foothol
 def stepping_stones(
     cfg: SteppingStonesConfig, first_swing: FootSide
 ) -> list[tuple[ConvexPolygon, float, str]]:
-    """Start pad, stones in walking order, end pad (world frame, height 0)."""
+    """Start pad, stones in walking order, end pad (world frame; the pads at height 0)."""
     rng = random.Random(cfg.seed)
+    # A stream of its own for the heights: the same seed keeps its layout with them.
+    heights = random.Random(f"{cfg.seed}:heights")
     half_w = 0.5 * cfg.width_m
     pad_half_w = cfg.file_offset_m + half_w
     out = [
@@ -69,8 +75,9 @@ def stepping_stones(
         jitter = rng.uniform(-cfg.lateral_jitter_m, cfg.lateral_jitter_m)
         x0 = file_start[side] + gap
         y = side_sign(side) * cfg.file_offset_m + jitter
+        top = heights.uniform(*cfg.height_m)
         out.append(
-            (ConvexPolygon.rectangle(x0, x0 + length, y - half_w, y + half_w), 0.0, f"stone {k}")
+            (ConvexPolygon.rectangle(x0, x0 + length, y - half_w, y + half_w), top, f"stone {k}")
         )
         file_start[side] = x0 + length
         side = other_side(side)

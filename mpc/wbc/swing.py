@@ -37,6 +37,9 @@ TARGET_RTOL = 1e-5
 MIN_LOWERING_S = 0.1
 # Over a step down the foot goes down once this close to its target (horizontally). [m]
 STEP_DOWN_NEAR_M = 0.02
+# A target this close to where the ending move goes waits for the move to end (a larger
+# one, a step adjustment, is re-planned at once). [m]
+DEFER_MAX_M = 0.01
 # Halvings of the rise segment that find when the sole passes a height (1e-6 of it). [-]
 BISECTION_STEPS = 20
 
@@ -132,6 +135,7 @@ class SwingTrajectory:
         self._landing_speed = self.s.landing_speed_mps  # of this swing's descent [m/s]
         self._target = (float(self._pos[0]), float(self._pos[1]))
         self._land_xy_t = t0_s  # the horizontal move's end [s]
+        self._xy_deferred = False  # a re-plan waits for the ending move to end
         self._plan_z(t0_s)
         self._plan_xy(t0_s)
 
@@ -197,6 +201,16 @@ class SwingTrajectory:
     # -- internals ----------------------------------------------------------------------
     def _sync(self, t_s: float) -> None:
         """Advance the desired state to ``t_s`` along the current segments."""
+        if self._xy_deferred and t_s >= self._land_xy_t:
+            # The move that was ending has ended, at rest: now re-plan toward the target.
+            self._xy_deferred = False
+            end = self._land_xy_t
+            self._sync_xy(end)
+            self._plan_xy(end)
+        self._sync_xy(t_s)
+        self._sync_z(t_s)
+
+    def _sync_xy(self, t_s: float) -> None:
         txy = max(min(t_s, self._land_xy_t) - self._xy_t0, 0.0)
         moving = t_s <= self._land_xy_t
         pos, vel, acc = self._pos, self._vel, self._acc
@@ -204,6 +218,8 @@ class SwingTrajectory:
             p, v, a = evaluate(c, txy)
             pos[axis] = p
             vel[axis], acc[axis] = (v, a) if moving else (0.0, 0.0)
+
+    def _sync_z(self, t_s: float) -> None:
         tz = t_s - self._z_t0
         if tz <= self._z_T:
             pz, vz, az = evaluate(self._z, tz)
@@ -257,15 +273,17 @@ class SwingTrajectory:
         )
         arrive = min(self._land_t, self._t0 + fraction * self._nominal)
         if arrive < t_s + MIN_SEGMENT_S:
-            if t_s < self._land_xy_t:
-                # Still on its way: keep the arrival. Stretching a decelerating move to the
-                # contact carried its braking on and took the foot back (2.6 cm measured
-                # over a step down, the toe back over the edge it steps from).
-                arrive = min(max(self._land_xy_t, t_s + MIN_SEGMENT_S), self._land_t)
-            else:
-                # At rest past the arrival time: spread a late correction over the time
-                # left to contact.
-                arrive = self._land_t
+            if t_s < self._land_xy_t <= min(t_s + MIN_SEGMENT_S, self._land_t) and (
+                self._end_offset_m() <= DEFER_MAX_M
+            ):
+                # The move ends within MIN_SEGMENT_S, before contact: let it end and
+                # re-plan from rest then. Stretching a braking move to the contact carried
+                # its braking on and took the foot back (2.6 cm measured over a step
+                # down, the toe back over the edge it steps from).
+                self._xy_deferred = True
+                return
+            # Past the arrival time: spread a late correction over the time left to contact.
+            arrive = self._land_t
         # No faster than the acceleration a leg can give (peak of a rest-to-rest quintic
         # over distance h in time T: QUINTIC_PEAK_ACCEL h / T^2).
         dist = float(np.hypot(self._target[0] - self._pos[0], self._target[1] - self._pos[1]))
@@ -276,6 +294,12 @@ class SwingTrajectory:
             quintic(self._pos[k], self._vel[k], self._acc[k], self._target[k], 0.0, 0.0, end - t_s)
             for k in (0, 1)
         )
+
+    def _end_offset_m(self) -> float:
+        """How far the target is from where the current horizontal move ends [m]."""
+        T = self._land_xy_t - self._xy_t0
+        ex, ey = (evaluate(c, T)[0] for c in self._xy)
+        return math.hypot(self._target[0] - ex, self._target[1] - ey)
 
     def _plan_z(self, t_s: float) -> None:
         s = self.s

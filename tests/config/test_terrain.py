@@ -7,6 +7,14 @@ from mpc.config.loader import load_scenario
 
 STONES = "terrain:\n  ground: false\n"
 PAD = "    - {vertices: [[-0.3, -0.2], [0.2, -0.2], [0.2, 0.2], [-0.3, 0.2]]}\n"
+BLOCKS = "terrain:\n  ground: true\n  footholds:\n"
+
+
+def _block(height: float, x0: float, x1: float) -> str:
+    return (
+        f"    - {{height_m: {height}, vertices: [[{x0}, -0.4], [{x1}, -0.4], [{x1}, 0.4], "
+        f"[{x0}, 0.4]]}}\n"
+    )
 
 
 @pytest.mark.parametrize(
@@ -66,6 +74,36 @@ PAD = "    - {vertices: [[-0.3, -0.2], [0.2, -0.2], [0.2, 0.2], [-0.3, 0.2]]}\n"
             "terrain.footholds[1]",
             "beyond a step's reach",
         ),
+        (  # a stone 0.2 m above the pad: CoM 0.85 m + 0.2 m > leg 1.0 m
+            STONES + "  stepping_stones: {height_m: [0.2, 0.2]}\n",
+            "terrain.stepping_stones",
+            "in height, beyond the robot's reach",
+        ),
+        (
+            STONES + "  stepping_stones: {height_m: [0.1, -0.1]}\n",
+            "terrain.stepping_stones.height_m",
+            "low <= high",
+        ),
+        (  # blocks on the floor stand above it
+            BLOCKS + _block(0.0, 0.5, 0.9),
+            "terrain.footholds[0].height_m",
+            "must be above it",
+        ),
+        (  # a flight down needs a pit, not a floor
+            "terrain:\n  ground: true\n  stairs: {rise_m: -0.1}\n",
+            "terrain.stairs.rise_m",
+            "must be above it",
+        ),
+        (  # a standing foot over a block's edge
+            BLOCKS + _block(0.05, 0.05, 0.5),
+            "terrain.footholds[0]",
+            "on the edge of",
+        ),
+        (  # a block the leg cannot step onto: CoM 0.85 m + 0.2 m > leg 1.0 m
+            BLOCKS + _block(0.2, 0.5, 0.9),
+            "terrain.footholds[0]",
+            "beyond the robot's reach",
+        ),
         (
             STONES + "  stairs: {}\n  stepping_stones: {}\n",
             "terrain.stairs",
@@ -88,3 +126,9 @@ def test_bad_terrain_exits_2_naming_the_field(tmp_path, capsys, text, field, nee
 def test_the_terrain_scenarios_load(name):
     sc = load_scenario(name)
     assert sc.terrain.has_footholds and sc.terrain.ground is False
+
+
+@pytest.mark.parametrize("name", ["blocks", "biped_blocks"])
+def test_the_blocks_scenarios_load_with_ground(name):
+    sc = load_scenario(name)
+    assert sc.terrain.has_footholds and sc.terrain.ground is True

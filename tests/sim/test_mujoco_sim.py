@@ -76,8 +76,11 @@ RUN_ELSEWHERE = {
 
 
 # Running has no MuJoCo backend (docs/math.md): its scenarios run on the LIPM only
-# (tests/run/test_running.py). Nor has terrain yet (tests/stepping/test_footholds.py).
-LIPM_ONLY = {"run", "run_push", "stepping_stones", "stones_push", "stairs_up", "stairs_down"}
+# (tests/run/test_running.py). The LIPM terrain scenarios set a body the MuJoCo models do
+# not have; their MuJoCo counterparts are the biped_* ones (tests/sim/test_mujoco_terrain.py).
+LIPM_ONLY = {
+    "run", "run_push", "stepping_stones", "stones_push", "stairs_up", "stairs_down", "blocks",
+}  # fmt: skip
 
 
 @pytest.mark.parametrize(

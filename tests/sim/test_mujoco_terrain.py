@@ -11,7 +11,12 @@ from mpc.config.loader import load_scenario
 from mpc.run.runner import build_simulation, run_scenario
 from mpc.sim.backend import Command
 from mpc.sim.terrain_scene import PIT_DEPTH_M
-from tests.helpers import assert_every_footstep_on_a_foothold, foothold_of, scenario_footholds
+from tests.helpers import (
+    assert_every_footstep_on_a_block_or_the_floor,
+    assert_every_footstep_on_a_foothold,
+    foothold_of,
+    scenario_footholds,
+)
 
 # The flights' treads rise (or fall) this much each. [m]
 RISE_M = 0.10
@@ -93,6 +98,17 @@ def _fall_after_moving(dx_m: float, dz_m: float) -> str:
         if backend.fell:
             return backend.fall_reason
     raise AssertionError("no fall")
+
+
+def test_the_biped_walks_over_blocks_on_the_floor():
+    sc = load_scenario("biped_blocks")
+    result = run_scenario(sc)
+    assert not result.fell, result.fall_reason  # nothing but a foot touched anything
+    assert result.extra["wbc_failures"] == 0
+    assert result.extra["simulator_warnings"] == {}
+    on = assert_every_footstep_on_a_block_or_the_floor(sc, result)
+    assert {f.name for f in on if f is not None} == {"low box", "step", "box"}
+    assert None in on
 
 
 def test_a_foot_in_the_pit_is_a_fall():

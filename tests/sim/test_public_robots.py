@@ -44,8 +44,15 @@ def test_the_default_scenario_is_g1_taking_its_pushes_and_stopping(tmp_path):
 def test_g1_walks_30_steps_at_0_4_metres_per_second():
     sc = load_scenario("g1_walk", ["gait.stop_s=null", "duration_s=15.0"])
     result = assert_walks_steadily(sc, 30, 0.4, G1_PELVIS_BAND_M)
+    # CP-triggered, not clock-timed: on this steady walk each swing ends when the CP
+    # reaches its threshold, the same time each step, about 20 ms before a clock-timed
+    # swing ends (measured 2026-12-18: 0.420 s against 0.439 s).
+    clock = run_scenario(
+        load_scenario("g1_walk", ["gait.stop_s=null", "duration_s=6.0", "controller.timing=clock"])
+    )
     swings = [td.swing_duration_s for td in result.touchdowns[2:-1]]
-    assert max(swings) - min(swings) > 0.005  # CP-triggered, not clock-timed
+    clock_swings = [td.swing_duration_s for td in clock.touchdowns[2:-1]]
+    assert abs(np.mean(swings) - np.mean(clock_swings)) > 0.01
 
 
 def test_g1_turns_90_degrees():

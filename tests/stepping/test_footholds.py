@@ -40,12 +40,16 @@ def test_the_biped_crosses_the_stones_at_0_3_mps(chooser):
     gap_hi=st.floats(0.12, 0.25),  # the issue's range of gaps: 0.10-0.25 m
     length_lo=st.floats(0.25, 0.30),
     jitter=st.floats(0.0, 0.01),
+    height=st.floats(0.0, 0.04),
 )
-def test_no_footstep_off_a_stone_over_random_layouts(seed, gap_hi, length_lo, jitter):
+def test_no_footstep_off_a_stone_over_random_layouts(seed, gap_hi, length_lo, jitter, height):
+    """Random layouts (stone tops up to +-4 cm apart from the pads): every footstep on a
+    stone at its top, every swing clear of the stones (the simulator's check), no fall."""
     sc = copy.deepcopy(load_scenario("stepping_stones"))
     stones = sc.terrain.stepping_stones
     stones.seed, stones.gap_m, stones.length_m = seed, [0.10, gap_hi], [length_lo, 0.35]
     stones.lateral_jitter_m = jitter
+    stones.height_m = [-height, height]
     sc.duration_s = 8.0
     sc.validate()
     result = run_scenario(sc)

@@ -43,6 +43,19 @@ def test_lengths_and_gaps_lie_in_their_ranges_and_the_seed_repeats_them():
     assert [f.polygon for f in other] != [f.polygon for f in holds]
 
 
+def test_stone_heights_lie_in_their_range_and_keep_the_layout():
+    flat = _stones(count=16, seed=4)
+    raised = _stones(count=16, seed=4, height_m=[-0.05, 0.08])
+    assert [f.polygon for f in raised] == [f.polygon for f in flat]  # a stream of its own
+    tops = [f.height_m for f in raised[1:-1]]
+    assert all(-0.05 <= h <= 0.08 for h in tops)
+    assert len(set(tops)) == len(tops)  # drawn per stone
+    assert raised[0].height_m == raised[-1].height_m == 0.0  # the pads
+    assert all(f.height_m == 0.0 for f in flat)
+    again = _stones(count=16, seed=4, height_m=[-0.05, 0.08])
+    assert [f.height_m for f in again] == [f.height_m for f in raised]
+
+
 def test_the_files_must_not_overlap():
     from mpc.errors import ConfigError
 
