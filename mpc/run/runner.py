@@ -14,8 +14,9 @@ import numpy as np
 from mpc.config.schema import START_HEADING_RAD, START_POS_WORLD_M, Scenario
 from mpc.control.controller import Phase, WalkingController, initial_feet
 from mpc.control.timing import Rule
+from mpc.errors import MpcError
 from mpc.geometry.keepout import keepouts_of
-from mpc.pattern.commands import BodyPose, command_source
+from mpc.pattern.commands import BodyPose, CommandSource, command_source
 from mpc.pattern.footstep import Footstep, side_sign
 from mpc.pattern.planner import FootstepPlanner
 from mpc.run.log import (
@@ -154,14 +155,18 @@ def make_backend(
     raise ValueError(f"unknown simulator backend {sim.backend!r}")  # validate() prevents this
 
 
-def build_simulation(scenario: Scenario) -> Simulation:
+def build_simulation(scenario: Scenario, commands: CommandSource | None = None) -> Simulation:
     """Controller and backend for a validated scenario, the robot standing at the origin.
 
     In MuJoCo the robot's body (mass, CoM height, leg length, feet, least touchdown
     latency) is the model's (:func:`~mpc.multibody.body.bind_model_body`; a scenario value
-    that disagrees with the model is a ConfigError).
+    that disagrees with the model is a ConfigError). ``commands``: where the velocity
+    command comes from (default: the scenario's schedule or waypoints); a
+    :class:`~mpc.pattern.live.LiveCommands` lets a program steer the robot as it walks.
     """
     if scenario.gait.flight_s > 0.0:
+        if commands is not None:
+            raise MpcError("a run (gait.flight_s > 0) follows its orbit: no command source")
         return _build_running(scenario)
     if scenario.simulator.backend == "mujoco":
         from mpc.multibody.body import bind_model_body
@@ -179,7 +184,8 @@ def build_simulation(scenario: Scenario) -> Simulation:
         if footholds
         else None
     )
-    planner = FootstepPlanner(scenario.gait, command_source(scenario.gait, START_POSE), sequence)
+    source = command_source(scenario.gait, START_POSE) if commands is None else commands
+    planner = FootstepPlanner(scenario.gait, source, sequence)
     left, right = initial_feet(planner, START_POSE, scenario.gait.swing_period_s)
     controller = WalkingController(
         scenario, planner, left, right, chooser=make_step_chooser(scenario)
@@ -321,9 +327,15 @@ def _chooser_stats(ctrl: WalkingController) -> dict[str, Any]:
     return stats
 
 
-def run_scenario(scenario: Scenario, progress: Callable[[float], None] | None = None) -> RunResult:
-    """Build and run a validated scenario."""
-    return run_simulation(build_simulation(scenario), progress)
+def run_scenario(
+    scenario: Scenario,
+    progress: Callable[[float], None] | None = None,
+    commands: CommandSource | None = None,
+    observer: Callable[[float], None] | None = None,
+) -> RunResult:
+    """Build and run a validated scenario (``commands``: as :func:`build_simulation`;
+    ``observer(t)`` after every tick, as :func:`run_simulation`)."""
+    return run_simulation(build_simulation(scenario, commands), progress, observer=observer)
 
 
 def _tick_budget_us(scenario: Scenario) -> float:

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from mpc.control.cop import posture_shift, sideways_correction_cop, sideways_error
@@ -50,3 +50,54 @@ def test_posture_shift_points_back_across_the_ray_and_is_bounded(err, gain, max_
     assert shift[0] == pytest.approx(0.0, abs=1e-12)
     assert abs(shift[1]) <= max_m + 1e-12
     assert shift[1] == pytest.approx(max(-max_m, min(max_m, -gain * err)), abs=1e-12)
+
+
+def _rk4_cp(cp0, cop, w: float, t_s: float, steps: int = 500) -> np.ndarray:
+    """The CP under a CoP law ``cop(cp)`` by RK4: xi' = w (xi - p(xi))."""
+    xi = np.array(cp0, dtype=float)
+    h = t_s / steps
+
+    def f(x):
+        return w * (x - np.array(cop(tuple(x))))
+
+    for _ in range(steps):
+        k1 = f(xi)
+        k2 = f(xi + 0.5 * h * k1)
+        k3 = f(xi + 0.5 * h * k2)
+        k4 = f(xi + h * k3)
+        xi = xi + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return xi
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    cp=st.tuples(coord, coord),
+    target=st.tuples(coord, coord),
+    gain=st.floats(0.5, 10.0),
+    z=st.floats(0.3, 1.0),
+    t=st.floats(0.05, 1.0),
+)
+def test_regulation_cop_makes_the_cp_error_decay_at_its_rate(cp, target, gain, z, t):
+    """Integrated with the CoP re-evaluated along the way (RK4), the error is e0 exp(-k t)."""
+    from mpc.control.cop import regulation_cop
+
+    w = omega(z)
+    xi = _rk4_cp(cp, lambda c: regulation_cop(c, target, w, gain), w, t)
+    expected = np.array(target) + (np.array(cp) - np.array(target)) * math.exp(-gain * t)
+    np.testing.assert_allclose(xi, expected, atol=1e-8)
+
+
+@settings(max_examples=40, deadline=None)
+@given(
+    cp=st.tuples(coord, coord),
+    target=st.tuples(coord, coord),
+    z=st.floats(0.3, 1.0),
+    t=st.floats(0.05, 1.0),
+)
+def test_reaching_cop_held_constant_takes_the_cp_to_the_target_on_time(cp, target, z, t):
+    from mpc.control.cop import reaching_cop
+
+    w = omega(z)
+    p = reaching_cop(cp, target, w, t)
+    xi = _rk4_cp(cp, lambda c: p, w, t)  # held from the start, not re-evaluated
+    np.testing.assert_allclose(xi, target, atol=1e-7 * (1.0 + float(np.max(np.abs(p)))))
