@@ -617,6 +617,25 @@ class MujocoSimulator(SimulatorBackend):
             early_clipped=early,
         )
 
+    def measured_cop_world(self) -> Vec2 | None:
+        """The CoP the ground's contact forces make [m, world]: the normal forces'
+        weighted mean of the contact points (exact for MuJoCo's point contacts on a flat
+        top); None when nothing bears weight."""
+        d = self._d
+        total = px = py = 0.0
+        for i in range(d.ncon):
+            mujoco.mj_contactForce(self._m, d, i, self._force6)
+            fn = float(self._force6[0])  # along the contact normal (frame row 0)
+            if fn <= 0.0:
+                continue
+            pos = d.contact.pos[i]
+            total += fn
+            px += fn * float(pos[0])
+            py += fn * float(pos[1])
+        if total <= 0.0:
+            return None
+        return (px / total, py / total)
+
     def _foot_forces_n(self) -> dict[str, float]:
         """Normal force on each swinging model foot, summed over its contacts [N]."""
         d = self._d

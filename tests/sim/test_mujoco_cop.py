@@ -1,0 +1,59 @@
+"""The CoP the MuJoCo ground actually exerts (``MujocoSimulator.measured_cop_world``, the
+contact forces' weighted mean) and the CoP the controller commands (patent claim 6,
+issue 16 item 3)."""
+
+import math
+
+import mujoco
+import numpy as np
+import pytest
+
+from mpc.config.loader import load_scenario
+from mpc.run.runner import build_simulation, run_simulation
+
+# Standing still, the CoP is under the CoM (static equilibrium, a slowly settling robot). [m]
+STATIC_TOLERANCE_M = 0.003
+# Claim 6: the commanded stance CoP achieved during single support, median error [m].
+SINGLE_SUPPORT_COP_TOLERANCE_M = 0.02
+
+
+def test_the_measured_cop_of_a_standing_robot_is_under_its_com():
+    sim = build_simulation(load_scenario("walk", ["gait.start_s=2.0", "pushes=[]"]))
+    run_simulation(sim, until_s=0.5)
+    backend = sim.backend
+    com = backend.measure().com_world
+    cop = backend.measured_cop_world()
+    assert cop is not None
+    assert math.dist(cop, com) <= STATIC_TOLERANCE_M
+    # With the feet in the air there is no CoP.
+    backend.data.qpos[2] += 0.5
+    mujoco.mj_forward(backend.model, backend.data)
+    assert backend.measured_cop_world() is None
+
+
+@pytest.mark.xfail(
+    strict=True,
+    reason="claim 6 not met yet: in single support the ground's CoP is 9.5 cm (median) from "
+    "the commanded one on the biped's walk (measured 2026-12-18): the whole-body controller "
+    "tracks the LIPM's CoM acceleration for the commanded CoP, and the swing leg's and torso's "
+    "angular momentum moves the real CoP toward the heel or toe",
+)
+def test_the_whole_body_controller_achieves_the_commanded_stance_cop():
+    sim = build_simulation(
+        load_scenario("walk", ["gait.stop_s=null", "duration_s=6.0", "pushes=[]"])
+    )
+    backend = sim.backend
+    errors: list[float] = []
+
+    def observe(t_s: float) -> None:
+        m = backend.measure()
+        if t_s < 2.0 or m.left.in_contact == m.right.in_contact:
+            return  # single support of the steady walk only
+        cop = backend.measured_cop_world()
+        if cop is not None:
+            errors.append(math.dist(cop, backend.cop_world))
+
+    result = run_simulation(sim, observer=observe)
+    assert not result.fell
+    assert len(errors) > 500
+    assert float(np.median(errors)) <= SINGLE_SUPPORT_COP_TOLERANCE_M
