@@ -100,6 +100,19 @@ class LiveCommands:
             self.changes += 1
 
     @property
+    def moving(self) -> bool:
+        """False after :meth:`stop` until :meth:`start`."""
+        with self._lock:
+            return self._moving
+
+    @property
+    def current_velocity(self) -> tuple[float, float, float]:
+        """The velocity set (forward [m/s], lateral [m/s], yaw rate [rad/s]), also while
+        stopped."""
+        with self._lock:
+            return (self._speed, self._lateral, self._yaw)
+
+    @property
     def current(self) -> VelocityCommand:
         with self._lock:
             return self._current()

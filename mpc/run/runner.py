@@ -26,6 +26,7 @@ from mpc.run.log import (
     WALKING_CODE,
     TimeSeriesLog,
 )
+from mpc.run.perturbations import PerturbationRecorder
 from mpc.run.pushes import AppliedPush, PushSchedule, push_when, start_push
 from mpc.sim.backend import SimulatorBackend, TouchdownEvent, percentiles_us
 from mpc.sim.faults import SensorFaults, plant_faults
@@ -262,6 +263,7 @@ def run_simulation(
     t = 0.0
     sensors = simulation.sensors
     regions = simulation.regions
+    person = PerturbationRecorder(mass)
     for tick in range(n_ticks):
         raw = sim.measure()
         meas = sensors.apply(raw)
@@ -273,6 +275,9 @@ def run_simulation(
             regions.observe(ctrl.disturbed_tick)
         for push in schedule.due(t, status):
             applied.append(start_push(push, status, sim, t, mass))
+        pushed_by_person = person.observe(t, sim.user_force_world_n, dt, status.step_index)
+        if pushed_by_person is not None:
+            applied.append(pushed_by_person)
         _log_tick(log, raw, meas.cp_world, status, sim, controller_us)
         for event in sim.step(command):
             touchdowns.append(_touchdown_record(event, ctrl, adjusted_tol))
@@ -285,6 +290,9 @@ def run_simulation(
             progress(t)
     wall = time.perf_counter() - wall0
     sim_time = sim.measure().t_s
+    still_pushed = person.finish(sim_time)
+    if still_pushed is not None:
+        applied.append(still_pushed)
     return RunResult(
         scenario=scenario,
         log=log,
@@ -363,7 +371,8 @@ def _log_tick(
     sensor fault), the controller's status and its time this tick [us]."""
     cp = sim.true_cp_world
     cop = sim.cop_world
-    push = sim.push_force_world_n
+    scripted, by_person = sim.push_force_world_n, sim.user_force_world_n
+    push = (scripted[0] + by_person[0], scripted[1] + by_person[1])
     th, pth, tgt = status.threshold_world, status.pattern_threshold_world, status.swing_target_world
     walking = status.phase is Phase.WALKING
     log.append(

@@ -185,6 +185,12 @@ class SimulatorBackend(ABC):
     def push_force_world_n(self) -> Vec2:
         """The push force acting now [N]."""
 
+    @property
+    def user_force_world_n(self) -> Vec2:
+        """A push a person applies now, outside the scenario (the viewer's mouse) [N,
+        world]; (0, 0) on a backend without one."""
+        return (0.0, 0.0)
+
     def stats(self) -> dict:
         """Backend figures for ``summary.json`` (e.g. solver timing, simulator warnings)."""
         return {}

@@ -157,6 +157,8 @@ class MujocoSimulator(SimulatorBackend):
             early_landing_speed_mps=described.description.early_landing_speed_mps,
         )
         self._torso = m.body(layout.pushed_body).id
+        self._user_body = -1  # a body a person pushes (the viewer's perturbation), or -1
+        self._user_wrench = np.zeros(6)
         self._base = m.body(layout.base_frame).id
         pm = self._mb.pin_model
         joints = [pm.names[j] for j in range(2, pm.njoints)]
@@ -575,8 +577,32 @@ class MujocoSimulator(SimulatorBackend):
 
     def _apply_push_force(self) -> None:
         fx, fy = self.push_force_world_n
-        self._d.xfrc_applied[self._torso, 0] = fx
-        self._d.xfrc_applied[self._torso, 1] = fy
+        xfrc = self._d.xfrc_applied
+        # Written whole every step: the scripted push on the torso, and a person's
+        # perturbation (the viewer's mouse) on the body it grabbed.
+        xfrc[:] = 0.0
+        xfrc[self._torso, 0] = fx
+        xfrc[self._torso, 1] = fy
+        if self._user_body >= 0:
+            xfrc[self._user_body] += self._user_wrench
+
+    def set_user_force(self, body_id: int, wrench_world: np.ndarray | None) -> None:
+        """A force and torque ``(fx, fy, fz, tx, ty, tz)`` [N, N m, world] on body
+        ``body_id`` from now on, as the viewer's mouse perturbation applies it (None: none);
+        applied at every physics step, on top of a scripted push."""
+        if wrench_world is None or body_id < 0:
+            self._user_body = -1
+            self._user_wrench = np.zeros(6)
+            return
+        self._user_body = int(body_id)
+        self._user_wrench = np.array(wrench_world, dtype=float).reshape(6)
+
+    @property
+    def user_force_world_n(self) -> Vec2:
+        """The horizontal part of a person's perturbation [N, world] ((0, 0): none)."""
+        if self._user_body < 0:
+            return (0.0, 0.0)
+        return (float(self._user_wrench[0]), float(self._user_wrench[1]))
 
     def _detect_touchdown(self) -> TouchdownEvent | None:
         side = self._swing_side
