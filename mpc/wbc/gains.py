@@ -37,6 +37,10 @@ class TsidGains:
     # Every joint's posture weight unless the description's posture_weights says more.
     w_posture: float = bounded(0.01, 0.0, MAX_WEIGHT)
     w_force: float = bounded(1e-5, 0.0, MAX_WEIGHT)  # contact force regulariser
+    # The contact forces' CoP on the commanded one (patent claim 6: the stance leg's
+    # actuators shift the CoP), its error in metres weighted by this; 0: no CoP task (the
+    # CoP then follows from the CoM task through the LIPM alone). [-]
+    w_cop: float = bounded(0.0, 0.0, MAX_WEIGHT)
     friction: float = bounded(0.7, 0.05, 2.0)  # pyramid coefficient (inside the floor's) [-]
     # Least normal force per stance contact point (keeps soles flat) [N]
     min_normal_n: float = bounded(15.0, 0.0, 1000.0)

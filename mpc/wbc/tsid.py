@@ -31,6 +31,7 @@ import pinocchio as pin
 from scipy import sparse
 
 from mpc.errors import SolverError
+from mpc.lipm.model import GRAVITY_MPS2
 from mpc.multibody.model import MultibodyRobot
 from mpc.qp.solvers import BackedUpSolver, OsqpSolver, QpSolver, make_solver
 from mpc.wbc.com_path import ComPath
@@ -148,6 +149,7 @@ class Tsid:
         self._diag_v = (diag[: self.nv], diag[: self.nv])
         # Lower bounds of the stance corners' forces: free tangentially, a least normal force.
         self._force_floor = np.tile([-INF, -INF, self.g.min_normal_n], self.nc)
+        self._weight_n = pin.computeTotalMass(self.model) * GRAVITY_MPS2  # the CoP task scale [N]
         self.last_solve_s = 0.0
         weights = (
             np.full(self.na, self.g.w_posture)
@@ -260,6 +262,8 @@ class Tsid:
                 lo[fric], hi[fric] = -INF, INF
         H[self._diag_f] += g.w_force
         H[self._diag_v] += ACC_REGULARISATION
+        if g.w_cop > 0.0:
+            self._add_cop_task(H, data, targets)
 
         # Dynamics: M a + h = S^T tau + Jc^T f.
         A[self.rows_dyn, :nv] = M[:6]
@@ -285,6 +289,24 @@ class Tsid:
         return TsidResult(
             np.clip(tau, -self.tau_max, self.tau_max), f.reshape(-1, 3), a, self.last_solve_s
         )
+
+    def _add_cop_task(self, H: np.ndarray, data: pin.Data, targets: TsidTargets) -> None:
+        """``w_cop |sum_k (p_k - cop) f_z,k / (m g)|^2`` over the stance contact points
+        (horizontal, world): the contact forces' CoP on the commanded one, in metres of
+        error at the robot's weight."""
+        B = np.zeros((2, self.n))
+        cop = targets.cop_world
+        nv, nc = self.nv, self.nc
+        for i, (name, fid) in enumerate(zip(self.feet, self.foot_ids, strict=True)):
+            if not targets.stance[name]:
+                continue
+            placement = data.oMf[fid]
+            for k, corner in enumerate(self.corners_local):
+                p = placement.translation + placement.rotation @ corner
+                col = nv + 3 * (nc * i + k) + 2  # this point's normal force
+                B[0, col] = (p[0] - cop[0]) / self._weight_n
+                B[1, col] = (p[1] - cop[1]) / self._weight_n
+        H += self.g.w_cop * (B.T @ B)
 
     def _qp(self, H, c, A, lo, hi) -> np.ndarray:
         sol = self._run(H, c, A, lo, hi, allow_backup=False)

@@ -6,15 +6,17 @@ import math
 
 import mujoco
 import numpy as np
-import pytest
 
 from mpc.config.loader import load_scenario
 from mpc.run.runner import build_simulation, run_simulation
 
 # Standing still, the CoP is under the CoM (static equilibrium, a slowly settling robot). [m]
 STATIC_TOLERANCE_M = 0.003
-# Claim 6: the commanded stance CoP achieved during single support, median error [m].
-SINGLE_SUPPORT_COP_TOLERANCE_M = 0.02
+# Claim 6: the commanded stance CoP achieved during single support [m]: median and 95th
+# percentile of the error (measured 2026-12-18 with the biped's wbc.w_cop 1e6: 1.9 and 3.7
+# cm; without the CoP task, the CoP following from the CoM task alone: 9.5 and 11 cm).
+SINGLE_SUPPORT_COP_MEDIAN_M = 0.025
+SINGLE_SUPPORT_COP_P95_M = 0.05
 
 
 def test_the_measured_cop_of_a_standing_robot_is_under_its_com():
@@ -31,14 +33,9 @@ def test_the_measured_cop_of_a_standing_robot_is_under_its_com():
     assert backend.measured_cop_world() is None
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="claim 6 not met yet: in single support the ground's CoP is 9.5 cm (median) from "
-    "the commanded one on the biped's walk (measured 2026-12-18): the whole-body controller "
-    "tracks the LIPM's CoM acceleration for the commanded CoP, and the swing leg's and torso's "
-    "angular momentum moves the real CoP toward the heel or toe",
-)
 def test_the_whole_body_controller_achieves_the_commanded_stance_cop():
+    """The stance leg's actuators put the ground's CoP where the controller asks (the
+    whole-body QP's CoP task on the contact forces, mpc/wbc/tsid.py)."""
     sim = build_simulation(
         load_scenario("walk", ["gait.stop_s=null", "duration_s=6.0", "pushes=[]"])
     )
@@ -56,4 +53,5 @@ def test_the_whole_body_controller_achieves_the_commanded_stance_cop():
     result = run_simulation(sim, observer=observe)
     assert not result.fell
     assert len(errors) > 500
-    assert float(np.median(errors)) <= SINGLE_SUPPORT_COP_TOLERANCE_M
+    assert float(np.median(errors)) <= SINGLE_SUPPORT_COP_MEDIAN_M
+    assert float(np.percentile(errors, 95)) <= SINGLE_SUPPORT_COP_P95_M
