@@ -19,6 +19,4 @@ standing_pose_rad:
   r_knee: 1.0
   r_ankle_pitch: -0.5
 # The whole-body gains' defaults were tuned on this robot (docs/mujoco.md).
-# The CoP task on (patent claim 6): in single support the ground's CoP comes within 1.9 cm
-# (median) of the commanded one, against 9.5 cm with the CoM task alone (docs/mujoco.md).
-wbc: {w_cop: 1000000}
+wbc: {}

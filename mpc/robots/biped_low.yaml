@@ -21,6 +21,4 @@ standing_pose_rad:
   r_hip_pitch: -0.70
   r_knee: 1.4
   r_ankle_pitch: -0.70
-# The CoP task on (patent claim 6): in single support the ground's CoP comes within 1.9 cm
-# (median) of the commanded one, against 9.5 cm with the CoM task alone (docs/mujoco.md).
-wbc: {w_cop: 1000000}
+wbc: {}

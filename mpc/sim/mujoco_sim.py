@@ -25,6 +25,7 @@ differences between what it believes and what the robot does.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import random
 from array import array
@@ -67,6 +68,7 @@ from mpc.wbc.com_path import (
     slope_between,
     stopped_path,
 )
+from mpc.wbc.gains import TsidGains
 from mpc.wbc.swing import SwingSettings, SwingTrajectory
 from mpc.wbc.tsid import Tsid, TsidTargets
 
@@ -280,6 +282,21 @@ class MujocoSimulator(SimulatorBackend):
     @property
     def push_force_world_n(self) -> Vec2:
         return self._push.force_at(float(self._d.time))
+
+    @property
+    def wbc_gains(self) -> TsidGains:
+        """The whole-body QP's gains and weights in force (the description's, shared with
+        every simulation of that robot: change them with :meth:`set_wbc_gains`)."""
+        return self._wbc.g
+
+    def set_wbc_gains(self, **changes: float) -> None:
+        """This simulation's whole-body QP weights with ``changes`` (a copy: the
+        description's own stay as they are), e.g. ``set_wbc_gains(w_cop=1e6)``. The QP
+        reads ``w_cop`` and ``w_force`` each tick; the tasks keep the gains they were built
+        with."""
+        gains = dataclasses.replace(self._wbc.g, **changes)
+        gains.validate()
+        self._wbc.g = gains
 
     @property
     def data(self) -> mujoco.MjData:
