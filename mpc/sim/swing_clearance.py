@@ -67,6 +67,8 @@ class SwingClearance:
         )
         self._half = (half_length_m, half_width_m)
         self._settings = settings
+        # The highest top: a sole above it cannot be in any block (the check's fast path).
+        self._highest_top_m = max((f.height_m for f in footholds), default=-math.inf)
         self._swing: SwingTrajectory | None = None
         self._start: Footstep | None = None
         self._target: Footstep | None = None
@@ -80,6 +82,8 @@ class SwingClearance:
         )
         self._start = foot
         self._target = None
+        self._top_key: tuple[float, float] | None = None
+        self._top_m: float | None = None
 
     def aim(self, t_s: float, target: Footstep) -> None:
         """Toward ``target`` (re-planned only when it moves)."""
@@ -88,17 +92,22 @@ class SwingClearance:
         if self._target is not None and self._target.pos_world == target.pos_world:
             return
         self._target = target
-        hl, hw = self._half
-        top = highest_top_along(
-            self._footholds,
-            self._start.pos_world,
-            self._start.heading_rad,
-            target.pos_world,
-            target.heading_rad,
-            hl,
-            hw,
-        )
-        self._swing.set_target(t_s, np.array(target.pos_world), target.height_m, top)
+        # The highest block on the way, recomputed when the target moves by a millimetre
+        # (the MPC moves it by micrometres every tick), as the MuJoCo backend does.
+        key = (round(target.pos_world[0], 3), round(target.pos_world[1], 3))
+        if self._top_key != key:
+            hl, hw = self._half
+            self._top_key = key
+            self._top_m = highest_top_along(
+                self._footholds,
+                self._start.pos_world,
+                self._start.heading_rad,
+                target.pos_world,
+                target.heading_rad,
+                hl,
+                hw,
+            )
+        self._swing.set_target(t_s, np.array(target.pos_world), target.height_m, self._top_m)
 
     def touch_down(self, t_s: float, contact_in_s: float) -> None:
         """Contact is due ``contact_in_s`` [s] from ``t_s``: the sole starts down."""
@@ -115,6 +124,8 @@ class SwingClearance:
             return None
         self.checks += 1
         pos, _, _ = self._swing.reference(t_s)
+        if float(pos[2]) + BLOCK_CLEARANCE_TOLERANCE_M >= self._highest_top_m:
+            return None  # above every block
         heading = self._heading_at((float(pos[0]), float(pos[1])))
         sole = self._sole.transformed((float(pos[0]), float(pos[1])), heading)
         hit = block_hit(self._footholds, sole, float(pos[2]))

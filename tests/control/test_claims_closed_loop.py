@@ -48,8 +48,9 @@ def test_lipm_pushes_update_the_threshold_and_the_cp_returns_within_two_steps(na
 
 
 @pytest.mark.parametrize(
-    "direction, force_n", [("forward", 300.0), ("inward", 150.0), ("outward", 120.0)]
-)  # 0.5, 0.25 and 0.2 m/s on the 60 kg biped
+    "direction, force_n",
+    [("forward", 300.0), ("outward", 120.0), pytest.param("inward", 150.0, marks=pytest.mark.slow)],
+)  # 0.5, 0.2 and 0.25 m/s on the 60 kg biped
 def test_mujoco_pushes_update_the_threshold_and_the_cp_returns_within_two_steps(direction, force_n):
     push = (
         f"pushes=[{{step: 8, phase: 0.5, direction: {direction}, magnitude_n: {force_n}, "

@@ -45,7 +45,9 @@ def _speed_after(result, t0: float, t1: float) -> float:
     return (b.actual_xy[0] - a.actual_xy[0]) / (b.t - a.t)
 
 
-@pytest.mark.parametrize("sim", ["lipm", "mujoco"])
+@pytest.mark.parametrize(
+    "sim", ["lipm", pytest.param("mujoco", marks=pytest.mark.slow)]
+)  # the MuJoCo run is 24 s of walking: the slow suite
 def test_the_walk_follows_a_live_source_through_changes_a_stop_and_a_restart(sim):
     sc, result = _scripted_run(sim)
     spans = [(0.0, 4.0, sc.gait.speed_mps), (4.0, 8.0, 0.3), (8.0, 12.0, 0.2)]

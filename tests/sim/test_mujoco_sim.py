@@ -72,6 +72,7 @@ def test_stops_and_starts_again():
 RUN_ELSEWHERE = {
     "trot", "trot_turn", "trot_speed_change", "g1_walk", "g1_turn", "g1_speed_change",
     "g1_push", "spot_trot", "spot_turn", "spot_speed_change",
+    "biped_blocks",  # tests/sim/test_mujoco_terrain.py, with the footsteps checked too
 }  # fmt: skip
 
 

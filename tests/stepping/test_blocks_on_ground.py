@@ -104,6 +104,7 @@ def test_the_step_choosers_terrain_query_is_on_a_block_or_clear_of_them(specs, f
         assert found == foot  # a free foot stays where it is
 
 
+@pytest.mark.slow  # five 10 s runs
 @settings(max_examples=5, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(
     st.lists(
