@@ -64,11 +64,12 @@ class LiveCommands:
         self.limits = CommandLimits.of(scenario)
         self._period_s = gait.swing_period_s
         self._lock = threading.Lock()
-        self._speed = self._lateral = self._yaw = 0.0
+        lim = self.limits
+        self._speed = _held(gait.speed_mps, 0.0, lim.speed_mps, "forward_mps")
+        self._lateral = _held(gait.lateral_speed_mps, 0.0, lim.lateral_speed_mps, "lateral_mps")
+        self._yaw = _held(gait.yaw_rate_radps, 0.0, lim.yaw_rate_radps, "yaw_rate_radps")
         self._moving = moving
         self.changes = 0  # how many times the command was set (stops and starts too)
-        self.set_velocity(gait.speed_mps, gait.lateral_speed_mps, gait.yaw_rate_radps)
-        self.changes = 0
 
     # -- what a program calls --------------------------------------------------------------
     def set_velocity(

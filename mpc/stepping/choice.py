@@ -20,7 +20,7 @@ from mpc.geometry.regions import FrameBox, clip_to_reach, reach_polygon_world
 from mpc.geometry.swing_reach import SwingReach
 from mpc.lipm.estimator import CpRay
 from mpc.pattern.footstep import Footstep
-from mpc.terrain.foothold import Foothold, foothold_under
+from mpc.terrain.foothold import Foothold, block_keepouts, foothold_under
 from mpc.terrain.sequence import GROUND_HEIGHT_M
 
 # A footstep moved from the pattern by more than this fraction of the forward reach counts
@@ -112,8 +112,7 @@ class Terrain:
         """The footholds as patches a footstep on the floor keeps off (built once)."""
         cached = self._cache.get("block_keepouts")
         if cached is None:
-            cached = tuple(KeepOut(f.polygon, f.name) for f in self.footholds)
-            self._cache["block_keepouts"] = cached
+            cached = self._cache["block_keepouts"] = block_keepouts(self.footholds)
         return cached
 
     def _near_a_block(self, pos_world: Vec2) -> bool:
@@ -189,12 +188,12 @@ class Terrain:
         """A reachable foot position off every patch near ``foot`` (on a foothold, where
         there are footholds); False if none found."""
         if self.footholds:
+            if self.ground and not self._near_a_block(foot):
+                return foot, True  # on the floor, clear of every block
             on, on_ok = self._on_foothold(foot, heading_rad, reach, stance)
             if not self.ground:
                 return on, on_ok
             # Blocks on the floor: the nearer of a point on a block and one on the floor.
-            if not self._near_a_block(foot):
-                return foot, True
             off, off_ok = self._off(self.block_keepouts, foot, heading_rad, reach, stance)
             if on_ok and (not off_ok or _dist2(on, foot) < _dist2(off, foot)):
                 return on, True

@@ -15,6 +15,7 @@ import math
 from dataclasses import dataclass, field
 
 from mpc.geometry.frames import Vec2
+from mpc.geometry.keepout import KeepOut
 from mpc.geometry.polygon import ConvexPolygon, rectangle_support_m
 
 # A sole centre this close to the inner region counts as on the foothold (OSQP's
@@ -97,6 +98,12 @@ def sole_margins(
     """Per edge of ``polygon``: the sole's support along its outward normal [m]."""
     normals, _ = polygon.halfspaces()
     return [rectangle_support_m(n, heading_rad, half_length_m, half_width_m) for n in normals]
+
+
+def block_keepouts(footholds: tuple[Foothold, ...] | list[Foothold]) -> tuple[KeepOut, ...]:
+    """The footholds as keep-out patches: blocks on the floor that a footstep on the floor
+    keeps its whole sole off."""
+    return tuple(KeepOut(f.polygon, f.name) for f in footholds)
 
 
 def foothold_under(

@@ -23,7 +23,7 @@ from mpc.geometry.frames import Vec2
 from mpc.geometry.keepout import KeepOut, push_out
 from mpc.geometry.polygon import ConvexPolygon
 from mpc.pattern.footstep import Footstep
-from mpc.terrain.foothold import Foothold, foothold_under
+from mpc.terrain.foothold import Foothold, block_keepouts, foothold_under
 
 # The pattern's footsteps stay this far inside a foothold's usable region (where it is
 # that large), so a small error does not put the sole over an edge. [m]
@@ -123,9 +123,7 @@ class FootholdSequence:
         """The blocks as patches the floor's footsteps keep off (built once)."""
         cached = self._cache.get("keepouts")
         if cached is None:
-            cached = self._cache["keepouts"] = tuple(
-                KeepOut(f.polygon, f.name) for f in self.footholds
-            )
+            cached = self._cache["keepouts"] = block_keepouts(self.footholds)
         return cached
 
     def _off_blocks(self, pos_world: Vec2, heading_rad: float) -> Vec2:
