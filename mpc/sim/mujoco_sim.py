@@ -38,7 +38,7 @@ import numpy as np
 from mpc.config.schema import RobotConfig, SimulatorConfig
 from mpc.errors import SolverError
 from mpc.geometry.frames import Vec2, circular_mean, wrap_angle
-from mpc.geometry.polygon import polygon_union_hull
+from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
 from mpc.geometry.regions import clip_to_reach, foot_polygon_world
 from mpc.lipm.model import omega
 from mpc.multibody.legs import LegLayout
@@ -70,7 +70,7 @@ from mpc.wbc.com_path import (
 )
 from mpc.wbc.gains import TsidGains
 from mpc.wbc.swing import SwingSettings, SwingTrajectory
-from mpc.wbc.tsid import Tsid, TsidTargets
+from mpc.wbc.tsid import Tsid, TsidTargets, cop_task_share
 
 # A foot bears weight when the normal force of its contacts exceeds this. [N]
 CONTACT_FORCE_N = 5.0
@@ -229,6 +229,7 @@ class MujocoSimulator(SimulatorBackend):
         self._commanded = False
         self._early_clipped = False
         self._cop: Vec2 = self._support_centre()
+        self._cop_share = 1.0  # the CoP task's share this tick (cop_task_share)
         self._push = NO_PUSH
         self._tau = np.zeros(len(self._act))
         self._tau_max = tau_max
@@ -412,7 +413,11 @@ class MujocoSimulator(SimulatorBackend):
             for name, swing in self._swings.items():
                 swing.touch_down(t, delay, float(sole_z[self._site[name]]))
             self._commanded = True
-        self._cop = self._clip_cop(command.cop_world)
+        hull = self._cop_hull()
+        self._cop = hull.closest_point(command.cop_world)
+        self._cop_share = cop_task_share(
+            hull.signed_distance(command.cop_world), self._wbc.g.cop_fade_m
+        )
         self._posture_shift = command.posture_shift_world
         for _ in range(self._n_sub):
             if self._swings:
@@ -516,11 +521,11 @@ class MujocoSimulator(SimulatorBackend):
             float(np.mean([f[1] for f in feet])),
         )
 
-    def _clip_cop(self, cop: Vec2) -> Vec2:
-        """Into the hull of the weight-bearing feet: a sole kept the description's
-        ``cop_margin_m`` inside its edges (the CoP needs room to balance the angular
-        momentum of the swing leg, or the whole-body QP must give up the CoM), a point
-        foot a small square around it."""
+    def _cop_hull(self) -> ConvexPolygon:
+        """Where the CoP is clipped to: the hull of the weight-bearing feet, a sole kept
+        the description's ``cop_margin_m`` inside its edges (the CoP needs room to balance
+        the angular momentum of the swing leg, or the whole-body QP must give up the CoM),
+        a point foot a small square around it."""
         d = self._d
         polys = []
         for f in self._layout.all_feet:
@@ -530,7 +535,7 @@ class MujocoSimulator(SimulatorBackend):
             pos = (float(d.site_xpos[sid][0]), float(d.site_xpos[sid][1]))
             yaw = yaw_of(d.site_xmat[sid].reshape(3, 3))
             polys.append(foot_polygon_world(self._cop_patch, pos, yaw))
-        return polygon_union_hull(polys).closest_point(cop)
+        return polygon_union_hull(polys)
 
     def _control(self) -> None:
         d, mb = self._d, self._mb
@@ -546,6 +551,7 @@ class MujocoSimulator(SimulatorBackend):
             stance=dict(self._in_contact),
             com_path=self._com_path,
             t_s=float(d.time),
+            cop_task_share=self._cop_share,
         )
         if self._swings:
             heading = (
@@ -664,20 +670,43 @@ class MujocoSimulator(SimulatorBackend):
         """The CoP the ground's contact forces make [m, world]: the normal forces'
         weighted mean of the contact points (exact for MuJoCo's point contacts on a flat
         top); None when nothing bears weight."""
+        reaction = self._ground_reaction()
+        return None if reaction is None else reaction[1]
+
+    def measured_cmp_world(self) -> Vec2 | None:
+        """The centroidal moment pivot the contact forces make [m, world]: where the line
+        through the CoM along the total ground force meets the CoP's height. The LIPM's
+        pivot: the CoP of a robot whose angular momentum about its CoM does not change;
+        the ground's CoP differs from it by that momentum's rate over the normal force.
+        None when nothing bears weight."""
+        reaction = self._ground_reaction()
+        if reaction is None:
+            return None
+        force, _, ground_z = reaction
+        com = self._d.subtree_com[0]
+        lever = (float(com[2]) - ground_z) / float(force[2])
+        return (float(com[0]) - lever * float(force[0]), float(com[1]) - lever * float(force[1]))
+
+    def _ground_reaction(self) -> tuple[np.ndarray, Vec2, float] | None:
+        """The contacts' total force (3,) [N, world], their CoP [m, world] and its height
+        [m] (the normal forces' weighted means); None when nothing bears weight."""
         d = self._d
-        total = px = py = 0.0
+        total = np.zeros(3)
+        weighted = np.zeros(3)
+        normal_sum = 0.0
         for i in range(d.ncon):
             mujoco.mj_contactForce(self._m, d, i, self._force6)
             fn = float(self._force6[0])  # along the contact normal (frame row 0)
             if fn <= 0.0:
                 continue
-            pos = d.contact.pos[i]
-            total += fn
-            px += fn * float(pos[0])
-            py += fn * float(pos[1])
-        if total <= 0.0:
+            # The contact frame's rows are its axes in the world: force_world = frame^T f.
+            total += d.contact.frame[i].reshape(3, 3).T @ self._force6[:3]
+            weighted += fn * d.contact.pos[i]
+            normal_sum += fn
+        if normal_sum <= 0.0 or total[2] <= 0.0:
             return None
-        return (px / total, py / total)
+        mean = weighted / normal_sum
+        return total, (float(mean[0]), float(mean[1])), float(mean[2])
 
     def _foot_forces_n(self) -> dict[str, float]:
         """Normal force on each swinging model foot, summed over its contacts [N]."""

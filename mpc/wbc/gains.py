@@ -41,6 +41,12 @@ class TsidGains:
     # actuators shift the CoP), its error in metres weighted by this; 0: no CoP task (the
     # CoP then follows from the CoM task through the LIPM alone). [-]
     w_cop: float = bounded(0.0, 0.0, MAX_WEIGHT)
+    # The CoP task fades out over this last band inside the CoP's clip polygon (the sole
+    # ``cop_margin_m`` in from its edges) and is off at its edge: a command there asks for
+    # all the CoP the sole gives, and the QP may then add what the sole cannot by the
+    # angular momentum. With w_cop 1e6 and no fade, stand_push fell on MuJoCo (at 18.2 s);
+    # with 0.02 it stands (docs/mujoco.md). 0: the task holds up to the edge. [m]
+    cop_fade_m: float = bounded(0.02, 0.0, 0.1)
     friction: float = bounded(0.7, 0.05, 2.0)  # pyramid coefficient (inside the floor's) [-]
     # Least normal force per stance contact point (keeps soles flat) [N]
     min_normal_n: float = bounded(15.0, 0.0, 1000.0)

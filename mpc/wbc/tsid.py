@@ -15,7 +15,8 @@ constraints. Every tick:
   its position limit within that horizon;
 - weighted tasks: CoM acceleration (from the commanded CoP via the LIPM, plus height),
   torso orientation, swing feet (position, and a sole's orientation), posture; a small
-  force regulariser.
+  force regulariser; optionally (``w_cop`` > 0) the contact forces' CoP on the commanded
+  one, faded out near the sole's edge (:func:`cop_task_share`).
 
 The patterns of ``P`` and ``A`` are dense and fixed, so the solver (DAQP, warm-started
 from the previous active set; OSQP as a backup) is set up once and updated with new values
@@ -73,6 +74,19 @@ class TsidTargets:
     # evaluated at [s].
     com_path: ComPath | None = None
     t_s: float = 0.0
+    # The CoP task's share of its weight this tick, in [0, 1] (:func:`cop_task_share`).
+    cop_task_share: float = 1.0
+
+
+def cop_task_share(edge_distance_m: float, fade_m: float) -> float:
+    """The CoP task's share of its weight [0, 1] for a commanded CoP ``edge_distance_m``
+    beyond the edge of the polygon the CoP is clipped to (<= 0 inside): 1 deeper inside
+    than ``fade_m``, falling linearly to 0 at the edge, 0 outside. A command at the edge
+    asks for all the CoP the sole gives; holding the ground's CoP there would take from the
+    QP the angular momentum that adds to it."""
+    if fade_m <= 0.0:
+        return 1.0 if edge_distance_m <= 0.0 else 0.0
+    return min(1.0, max(0.0, -edge_distance_m / fade_m))
 
 
 @dataclass(frozen=True)
@@ -262,7 +276,7 @@ class Tsid:
                 lo[fric], hi[fric] = -INF, INF
         H[self._diag_f] += g.w_force
         H[self._diag_v] += ACC_REGULARISATION
-        if g.w_cop > 0.0:
+        if g.w_cop * targets.cop_task_share > 0.0:
             self._add_cop_task(H, data, targets)
 
         # Dynamics: M a + h = S^T tau + Jc^T f.
@@ -306,7 +320,7 @@ class Tsid:
                 col = nv + 3 * (nc * i + k) + 2  # this point's normal force
                 B[0, col] = (p[0] - cop[0]) / self._weight_n
                 B[1, col] = (p[1] - cop[1]) / self._weight_n
-        H += self.g.w_cop * (B.T @ B)
+        H += self.g.w_cop * targets.cop_task_share * (B.T @ B)
 
     def _qp(self, H, c, A, lo, hi) -> np.ndarray:
         sol = self._run(H, c, A, lo, hi, allow_backup=False)

@@ -1,7 +1,15 @@
 """The CoP the MuJoCo ground actually exerts (``MujocoSimulator.measured_cop_world``, the
-contact forces' weighted mean) and the CoP the controller commands (patent claim 6,
-issue 16 item 3)."""
+contact forces' weighted mean), its centroidal moment pivot (``measured_cmp_world``), and
+the CoP the controller commands (patent claim 6, issue 16 item 3).
 
+The controller's CoP is the LIPM's pivot. A multibody robot meets it either as its CMP
+(the CoM task alone: the CoM follows the LIPM, and the swing leg's angular momentum moves
+the ground's CoP) or as its CoP (the CoP task: then that momentum moves the CoM). The
+biped's legs are a quarter of its mass and it has no arms, so the two differ by up to the
+sole's half length in single support.
+"""
+
+import functools
 import math
 
 import mujoco
@@ -18,65 +26,94 @@ STATIC_TOLERANCE_M = 0.003
 # 3.7 cm; as shipped (w_cop 0: the CoP follows from the CoM task alone), 9.5 and 11 cm.
 SINGLE_SUPPORT_COP_MEDIAN_M = 0.025
 SINGLE_SUPPORT_COP_P95_M = 0.05
-# The CoP task's weight that achieves it (wbc.w_cop). Not the biped's default: with it,
-# stand_push falls on MuJoCo (at 1e6 at 18.2 s, at 6e5 at 7.6 s; at 3e5 it stands but
-# the CoP is 5.4 cm off). [-]
+# The CoP task's weight that achieves it (wbc.w_cop), faded out near the sole's edge
+# (wbc.cop_fade_m). Not the biped's default: it costs push recovery (docs/mujoco.md). [-]
 COP_TASK_WEIGHT = 1e6
+# The biped as shipped meets the commanded pivot as its CMP in single support [m]: median
+# and 95th percentile. Measured 2026-12-18 on walk: 1.3 and 4.5 cm (touchdown impacts set
+# the tail; the whole-body QP's own forces: 0.5 and 1.7 cm).
+SINGLE_SUPPORT_CMP_MEDIAN_M = 0.02
+SINGLE_SUPPORT_CMP_P95_M = 0.06
 
 
-def test_the_measured_cop_of_a_standing_robot_is_under_its_com():
+def test_the_measured_cop_and_cmp_of_a_standing_robot_are_under_its_com():
     sim = build_simulation(load_scenario("walk", ["gait.start_s=2.0", "pushes=[]"]))
     run_simulation(sim, until_s=0.5)
     backend = sim.backend
     com = backend.measure().com_world
-    cop = backend.measured_cop_world()
-    assert cop is not None
+    cop, cmp_ = backend.measured_cop_world(), backend.measured_cmp_world()
+    assert cop is not None and cmp_ is not None
     assert math.dist(cop, com) <= STATIC_TOLERANCE_M
-    # With the feet in the air there is no CoP.
+    assert math.dist(cmp_, com) <= STATIC_TOLERANCE_M
+    # With the feet in the air there is neither.
     backend.data.qpos[2] += 0.5
     mujoco.mj_forward(backend.model, backend.data)
     assert backend.measured_cop_world() is None
+    assert backend.measured_cmp_world() is None
 
 
-def _single_support_cop_errors(w_cop: float | None) -> list[float]:
-    """|ground CoP - commanded CoP| [m] at every single-support tick of a steady walk,
-    with the CoP task's weight ``w_cop`` (None: the biped's own)."""
+@functools.cache
+def _single_support_errors(w_cop: float | None) -> tuple[list[float], list[float]]:
+    """|ground CoP - commanded CoP| and |CMP - commanded CoP| [m] at every single-support
+    tick of a steady walk, with the CoP task's weight ``w_cop`` (None: the biped's own)."""
     sim = build_simulation(
         load_scenario("walk", ["gait.stop_s=null", "duration_s=6.0", "pushes=[]"])
     )
     backend = sim.backend
     if w_cop is not None:
         backend.set_wbc_gains(w_cop=w_cop)
-    errors: list[float] = []
+    cop_errors: list[float] = []
+    cmp_errors: list[float] = []
 
     def observe(t_s: float) -> None:
         m = backend.measure()
         if t_s < 2.0 or m.left.in_contact == m.right.in_contact:
             return  # single support of the steady walk only
-        cop = backend.measured_cop_world()
-        if cop is not None:
-            errors.append(math.dist(cop, backend.cop_world))
+        cop, cmp_ = backend.measured_cop_world(), backend.measured_cmp_world()
+        if cop is not None and cmp_ is not None:
+            cop_errors.append(math.dist(cop, backend.cop_world))
+            cmp_errors.append(math.dist(cmp_, backend.cop_world))
 
     result = run_simulation(sim, observer=observe)
     assert not result.fell
-    assert len(errors) > 500
-    return errors
+    assert len(cop_errors) > 500
+    return cop_errors, cmp_errors
 
 
 def test_with_the_cop_task_the_whole_body_controller_achieves_the_commanded_stance_cop():
     """The stance leg's actuators put the ground's CoP where the controller asks (the
     whole-body QP's CoP task on the contact forces, mpc/wbc/tsid.py)."""
-    errors = _single_support_cop_errors(COP_TASK_WEIGHT)
-    assert float(np.median(errors)) <= SINGLE_SUPPORT_COP_MEDIAN_M
-    assert float(np.percentile(errors, 95)) <= SINGLE_SUPPORT_COP_P95_M
+    cop_errors, _ = _single_support_errors(COP_TASK_WEIGHT)
+    assert float(np.median(cop_errors)) <= SINGLE_SUPPORT_COP_MEDIAN_M
+    assert float(np.percentile(cop_errors, 95)) <= SINGLE_SUPPORT_COP_P95_M
+
+
+def test_the_biped_as_shipped_achieves_the_commanded_pivot_as_its_cmp():
+    """Without the CoP task the stance leg's actuators make the ground force's line pass
+    through the CoM and the commanded pivot (the CMP): the CoM follows the LIPM."""
+    cop_errors, cmp_errors = _single_support_errors(None)
+    assert float(np.median(cmp_errors)) <= SINGLE_SUPPORT_CMP_MEDIAN_M
+    assert float(np.percentile(cmp_errors, 95)) <= SINGLE_SUPPORT_CMP_P95_M
+    # ... while the ground's CoP is far off it: the two are not the same point here.
+    assert float(np.median(cop_errors)) > 2 * SINGLE_SUPPORT_COP_MEDIAN_M
+
+
+def test_with_the_cop_task_the_biped_still_catches_standing_pushes():
+    """stand_push (8 pushes, capture steps) on MuJoCo with the CoP task: the fade near the
+    sole's edge keeps it standing (without it, it fell at 18.2 s)."""
+    sim = build_simulation(load_scenario("stand_push", ["simulator.backend=mujoco"]))
+    sim.backend.set_wbc_gains(w_cop=COP_TASK_WEIGHT)
+    result = run_simulation(sim)
+    assert not result.fell, result.fall_reason
+    assert len(result.pushes) == 8
 
 
 @pytest.mark.xfail(
     strict=True,
-    reason="claim 6 not met by the biped as shipped (wbc.w_cop 0): its CoP is 9.5 cm "
-    "(median) from the commanded one in single support; the CoP task that achieves it "
-    "makes stand_push fall on MuJoCo",
+    reason="claim 6 as the ground's CoP is not met by the biped as shipped (wbc.w_cop 0): "
+    "its CoP is 9.5 cm (median) from the commanded one in single support; the CoP task "
+    "that meets it costs push recovery (docs/mujoco.md)",
 )
 def test_the_biped_as_shipped_achieves_the_commanded_stance_cop():
-    errors = _single_support_cop_errors(None)
-    assert float(np.median(errors)) <= SINGLE_SUPPORT_COP_MEDIAN_M
+    cop_errors, _ = _single_support_errors(None)
+    assert float(np.median(cop_errors)) <= SINGLE_SUPPORT_COP_MEDIAN_M

@@ -7,16 +7,25 @@ import dataclasses
 import numpy as np
 import pinocchio as pin
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from mpc.multibody.stance import standing_qpos
 from mpc.robots.mjcf import joint_actuators
 from mpc.robots.registry import registered_robots
 from mpc.robots.robot import load_robot
-from mpc.wbc.tsid import Tsid, TsidTargets
+from mpc.wbc.tsid import Tsid, TsidTargets, cop_task_share
 
 # OSQP is approximate (eps 1e-5 on a problem scaled by masses of ~60 kg).
 DYNAMICS_TOL = 0.5  # [N or N m]
 FORCE_TOL_N = 0.05
+# The CoP task at the weight that holds the MuJoCo biped's CoP (tests/sim/test_mujoco_cop.py),
+# where it trades against the torso and posture tasks, and at a weight that dominates them
+# (above the descriptions' bound: the task's own arithmetic) [-].
+COP_TASK_TEST_WEIGHT = 1e6
+COP_TASK_DOMINANT_WEIGHT = 1e8
+# The dominant task's CoP off the command, from the QP's forces and the corners [m]
+COP_TASK_MISS_M = 0.001
 
 
 def make_tsid(described, robot, q_posture, gains=None) -> Tsid:
@@ -158,3 +167,75 @@ def test_joint_limits_bound_the_accelerations(horizon_s):
     least = 2.0 * (q_lo - q[iq] - v[iv] * horizon_s) / horizon_s**2  # [rad/s^2]
     assert knee_acc(0.0) < least  # the case needs the bound
     assert knee_acc(horizon_s) >= least - 1e-3 * abs(least)
+
+
+@given(
+    distance_m=st.floats(-1.0, 1.0, allow_nan=False),
+    deeper_m=st.floats(0.0, 1.0, allow_nan=False),
+    fade_m=st.floats(0.0, 0.1, allow_nan=False),
+)
+def test_the_cop_task_share_fades_toward_the_edge_and_is_off_beyond_it(
+    distance_m, deeper_m, fade_m
+):
+    share = cop_task_share(distance_m, fade_m)
+    assert 0.0 <= share <= 1.0
+    if distance_m >= 0.0 and not (fade_m == 0.0 and distance_m == 0.0):
+        assert share == 0.0  # at the edge or outside
+    if distance_m <= -fade_m and distance_m < 0.0:
+        assert share == 1.0  # deeper than the band
+    assert cop_task_share(distance_m - deeper_m, fade_m) >= share  # deeper, never less
+
+
+def _qp_cop_world(tsid: Tsid, forces: np.ndarray) -> np.ndarray:
+    """The QP's contact forces' CoP [m, world], from the corners' placements."""
+    data = tsid.data
+    moment, normal = np.zeros(2), 0.0
+    for i, fid in enumerate(tsid.foot_ids):
+        placement = data.oMf[fid]
+        for k, corner in enumerate(tsid.corners_local):
+            fz = forces[tsid.nc * i + k, 2]
+            moment += fz * (placement.translation + placement.rotation @ corner)[:2]
+            normal += fz
+    return moment / normal
+
+
+def test_the_cop_task_puts_the_contact_forces_cop_on_the_commanded_one():
+    """The biped on its left sole, the right foot asked to move (its reaction, and the
+    CoM task, move the CoP): the CoP task brings the forces' CoP toward the command, onto
+    it when it dominates; its share at 0 is the QP without the task."""
+    described = load_robot("biped")
+    robot = described.multibody()
+    pm = robot.pin_model
+    q = robot.pin_q(standing_qpos(robot.mj_model, None, None, described.layout))
+    swing = {f.site for f in described.layout.feet["right"]}
+    data = pm.createData()
+    pin.centerOfMass(pm, data, q)
+    pin.framesForwardKinematics(pm, data, q)
+    stance_site = described.layout.feet["left"][0].site
+    stance_xy = data.oMf[pm.getFrameId(stance_site)].translation[:2]
+    cop_world = stance_xy + np.array([0.03, -0.01])  # inside the sole, away from its edges
+
+    def solve(w_cop: float, share: float) -> tuple[Tsid, np.ndarray]:
+        targets = TsidTargets(
+            cop_world=cop_world,
+            com_height_m=float(data.com[0][2]),
+            torso_yaw_rad=0.0,
+            stance={f.site: f.site not in swing for f in described.layout.all_feet},
+            cop_task_share=share,
+        )
+        for name in swing:
+            p = data.oMf[pm.getFrameId(name)].translation + np.array([0.05, 0.0, 0.02])
+            set_swing_target(targets, name, p)
+        gains = dataclasses.replace(described.gains, w_cop=w_cop)
+        tsid = make_tsid(described, robot, q, gains)
+        return tsid, tsid.solve(q, np.zeros(pm.nv), targets).forces
+
+    off = solve(0.0, 1.0)
+    miss_off = np.linalg.norm(_qp_cop_world(*off) - cop_world)
+    miss_on = np.linalg.norm(_qp_cop_world(*solve(COP_TASK_TEST_WEIGHT, 1.0)) - cop_world)
+    miss_dominant = np.linalg.norm(_qp_cop_world(*solve(COP_TASK_DOMINANT_WEIGHT, 1.0)) - cop_world)
+    assert miss_off > 0.03  # the swing's reaction and the CoM task move the CoP (6.6 cm)
+    assert miss_on <= miss_off / 2.0  # measured 2.4 cm: the torso and posture tasks
+    assert miss_dominant <= COP_TASK_MISS_M
+    # Faded out, the task is not in the QP at all.
+    np.testing.assert_allclose(solve(COP_TASK_TEST_WEIGHT, 0.0)[1], off[1], atol=FORCE_TOL_N)
