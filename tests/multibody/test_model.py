@@ -14,9 +14,16 @@ SEED = 7
 N_STATES = 20
 # Documented total masses (models/*.xml headers, docs/robots.md; the public models' as
 # measured in ../shared/notes/public-robots.md). [kg]
-TOTAL_MASS_KG = {"biped": 60.0, "biped_low": 60.0, "quadruped": 16.0, "g1": 33.34, "spot": 50.34}
+TOTAL_MASS_KG = {
+    "biped": 60.0,
+    "biped_cop": 60.0,
+    "biped_low": 60.0,
+    "quadruped": 16.0,
+    "g1": 33.34,
+    "spot": 50.34,
+}
 # Actuated joints (leg joints only for G1, which has 29 in all). [-]
-N_ACTUATED = {"biped": 12, "biped_low": 12, "quadruped": 12, "g1": 29, "spot": 12}
+N_ACTUATED = {"biped": 12, "biped_cop": 12, "biped_low": 12, "quadruped": 12, "g1": 29, "spot": 12}
 
 
 @pytest.fixture(scope="module", params=registered_robots())

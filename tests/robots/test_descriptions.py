@@ -131,7 +131,7 @@ def test_the_command_line_exits_2_before_running(tmp_path, capsys):
 
 
 def test_an_unknown_model_lists_the_robots():
-    with pytest.raises(ConfigError, match="biped, biped_low, g1, quadruped, spot"):
+    with pytest.raises(ConfigError, match="biped, biped_cop, biped_low, g1, quadruped, spot"):
         load_scenario("walk", ["simulator.model=hexapod"])
 
 

@@ -17,18 +17,20 @@ import numpy as np
 import pytest
 
 from mpc.config.loader import load_scenario
+from mpc.errors import ConfigError
 from mpc.run.runner import build_simulation, run_simulation
 
 # Standing still, the CoP is under the CoM (static equilibrium, a slowly settling robot). [m]
 STATIC_TOLERANCE_M = 0.003
 # Claim 6: the commanded stance CoP achieved during single support [m]: median and 95th
 # percentile of the error. Measured 2026-12-18 on walk: with the CoP task at 1e6, 1.9 and
-# 3.7 cm; as shipped (w_cop 0: the CoP follows from the CoM task alone), 9.5 and 11 cm.
+# 3.6 cm; as shipped (w_cop 0: the CoP follows from the CoM task alone), 9.5 and 11 cm.
 SINGLE_SUPPORT_COP_MEDIAN_M = 0.025
 SINGLE_SUPPORT_COP_P95_M = 0.05
-# The CoP task's weight that achieves it (wbc.w_cop), faded out near the sole's edge
-# (wbc.cop_fade_m). Not the biped's default: it costs push recovery (docs/mujoco.md). [-]
-COP_TASK_WEIGHT = 1e6
+# The registered robot with the CoP task on (wbc.w_cop 1e6, faded out near the sole's edge:
+# wbc.cop_fade_m); not the biped's default (docs/mujoco.md).
+COP_TASK_ROBOT = "biped_cop"
+COP_TASK_WEIGHT = 1e6  # its weight [-]
 # The biped as shipped meets the commanded pivot as its CMP in single support [m]: median
 # and 95th percentile. Measured 2026-12-18 on walk: 1.3 and 4.5 cm (touchdown impacts set
 # the tail; the whole-body QP's own forces: 0.5 and 1.7 cm).
@@ -53,15 +55,16 @@ def test_the_measured_cop_and_cmp_of_a_standing_robot_are_under_its_com():
 
 
 @functools.cache
-def _single_support_errors(w_cop: float | None) -> tuple[list[float], list[float]]:
+def _single_support_errors(model: str) -> tuple[list[float], list[float]]:
     """|ground CoP - commanded CoP| and |CMP - commanded CoP| [m] at every single-support
-    tick of a steady walk, with the CoP task's weight ``w_cop`` (None: the biped's own)."""
+    tick of a steady walk of the registered robot ``model``."""
     sim = build_simulation(
-        load_scenario("walk", ["gait.stop_s=null", "duration_s=6.0", "pushes=[]"])
+        load_scenario(
+            "walk",
+            ["gait.stop_s=null", "duration_s=6.0", "pushes=[]", f"simulator.model={model}"],
+        )
     )
     backend = sim.backend
-    if w_cop is not None:
-        backend.set_wbc_gains(w_cop=w_cop)
     cop_errors: list[float] = []
     cmp_errors: list[float] = []
 
@@ -83,7 +86,7 @@ def _single_support_errors(w_cop: float | None) -> tuple[list[float], list[float
 def test_with_the_cop_task_the_whole_body_controller_achieves_the_commanded_stance_cop():
     """The stance leg's actuators put the ground's CoP where the controller asks (the
     whole-body QP's CoP task on the contact forces, mpc/wbc/tsid.py)."""
-    cop_errors, _ = _single_support_errors(COP_TASK_WEIGHT)
+    cop_errors, _ = _single_support_errors(COP_TASK_ROBOT)
     assert float(np.median(cop_errors)) <= SINGLE_SUPPORT_COP_MEDIAN_M
     assert float(np.percentile(cop_errors, 95)) <= SINGLE_SUPPORT_COP_P95_M
 
@@ -91,7 +94,7 @@ def test_with_the_cop_task_the_whole_body_controller_achieves_the_commanded_stan
 def test_the_biped_as_shipped_achieves_the_commanded_pivot_as_its_cmp():
     """Without the CoP task the stance leg's actuators make the ground force's line pass
     through the CoM and the commanded pivot (the CMP): the CoM follows the LIPM."""
-    cop_errors, cmp_errors = _single_support_errors(None)
+    cop_errors, cmp_errors = _single_support_errors("biped")
     assert float(np.median(cmp_errors)) <= SINGLE_SUPPORT_CMP_MEDIAN_M
     assert float(np.percentile(cmp_errors, 95)) <= SINGLE_SUPPORT_CMP_P95_M
     # ... while the ground's CoP is far off it: the two are not the same point here.
@@ -101,9 +104,10 @@ def test_the_biped_as_shipped_achieves_the_commanded_pivot_as_its_cmp():
 def test_with_the_cop_task_the_biped_still_catches_standing_pushes():
     """stand_push (8 pushes, capture steps) on MuJoCo with the CoP task: the fade near the
     sole's edge keeps it standing (without it, it fell at 18.2 s)."""
-    sim = build_simulation(load_scenario("stand_push", ["simulator.backend=mujoco"]))
-    sim.backend.set_wbc_gains(w_cop=COP_TASK_WEIGHT)
-    result = run_simulation(sim)
+    sc = load_scenario(
+        "stand_push", ["simulator.backend=mujoco", f"simulator.model={COP_TASK_ROBOT}"]
+    )
+    result = run_simulation(build_simulation(sc))
     assert not result.fell, result.fall_reason
     assert len(result.pushes) == 8
 
@@ -115,5 +119,15 @@ def test_with_the_cop_task_the_biped_still_catches_standing_pushes():
     "that meets it costs push recovery (docs/mujoco.md)",
 )
 def test_the_biped_as_shipped_achieves_the_commanded_stance_cop():
-    cop_errors, _ = _single_support_errors(None)
+    cop_errors, _ = _single_support_errors("biped")
     assert float(np.median(cop_errors)) <= SINGLE_SUPPORT_COP_MEDIAN_M
+
+
+def test_set_wbc_gains_changes_one_simulation_and_checks_the_values():
+    sim = build_simulation(load_scenario("walk", ["pushes=[]"]))
+    other = build_simulation(load_scenario("walk", ["pushes=[]"]))
+    sim.backend.set_wbc_gains(w_cop=COP_TASK_WEIGHT)
+    assert sim.backend.wbc_gains.w_cop == COP_TASK_WEIGHT
+    assert other.backend.wbc_gains.w_cop == 0.0  # the description's gains are not touched
+    with pytest.raises(ConfigError, match="w_cop"):
+        sim.backend.set_wbc_gains(w_cop=-1.0)
