@@ -14,6 +14,7 @@ FOOT_COLORS = {"left": "tab:blue", "right": "tab:red"}
 CP_COLOR = "tab:green"
 COM_COLOR = "0.35"
 COP_COLOR = "tab:orange"
+GROUND_COP_COLOR = "tab:brown"  # the CoP the contact forces make (MuJoCo)
 THRESHOLD_COLOR = "tab:purple"
 PUSH_COLOR = "black"
 FLIGHT_COLOR = "tab:cyan"  # running: both feet in the air
@@ -40,6 +41,7 @@ __all__ = [
     "FLIGHT_COLOR",
     "FOOTHOLD_COLOR",
     "FOOT_COLORS",
+    "GROUND_COP_COLOR",
     "PUSH_COLOR",
     "THRESHOLD_COLOR",
     "plt",

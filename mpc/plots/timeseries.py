@@ -13,12 +13,26 @@ from mpc.plots.style import (
     DPI,
     FLIGHT_COLOR,
     FOOT_COLORS,
+    GROUND_COP_COLOR,
     THRESHOLD_COLOR,
     plt,
     save_png,
 )
 from mpc.run.log import FLIGHT_CODE
 from mpc.run.rundir import RunData
+
+# The ground's CoP is drawn where it leaves the applied one by more than this (on MuJoCo;
+# the LIPM applies its CoP exactly). [m]
+GROUND_COP_SHOWN_M = 1e-3
+
+
+def _ground_cop_differs(ts: dict[str, np.ndarray]) -> bool:
+    """Whether the run logged a ground CoP apart from the applied one (runs written before
+    the column existed have none)."""
+    if "ground_cop_x_m" not in ts:
+        return False
+    gap = np.hypot(ts["ground_cop_x_m"] - ts["cop_x_m"], ts["ground_cop_y_m"] - ts["cop_y_m"])
+    return bool(np.nanmax(gap, initial=0.0) > GROUND_COP_SHOWN_M)
 
 
 def plot_timeseries(data: RunData, path: Path) -> None:
@@ -31,6 +45,14 @@ def plot_timeseries(data: RunData, path: Path) -> None:
         ax.plot(t, ts[f"cp_{axis}_m"], color=CP_COLOR, lw=1.2, label="capture point")
         ax.plot(t, ts[f"com_{axis}_m"], color=COM_COLOR, lw=1.0, label="CoM")
         ax.plot(t, ts[f"cop_{axis}_m"], color=COP_COLOR, lw=0.8, label="CoP")
+        if _ground_cop_differs(ts):
+            ax.plot(
+                t,
+                ts[f"ground_cop_{axis}_m"],
+                color=GROUND_COP_COLOR,
+                lw=0.5,
+                label="ground CoP (contact forces)",
+            )
         ax.plot(
             t, ts[f"threshold_{axis}_m"], color=THRESHOLD_COLOR, lw=0.8, ls="--", label="threshold"
         )

@@ -43,6 +43,10 @@ COLUMNS: tuple[tuple[str, str], ...] = (
     ("push_fy_n", "push force y [N]"),
     ("rule", "how the threshold was found: 0 none, 1 crossing, 2 adjusted, 3 clock"),
     ("controller_us", "controller's wall time this tick: timing, step chooser/MPC, CoP law [us]"),
+    ("ground_cop_x_m", "CoP of the ground's contact forces x (MuJoCo; the LIPM: applied) [m]"),
+    ("ground_cop_y_m", "CoP of the ground's contact forces y [m]"),
+    ("cmp_x_m", "centroidal moment pivot of the contact forces and the CoM, x [m]"),
+    ("cmp_y_m", "centroidal moment pivot y [m]"),
 )
 COLUMN_NAMES = tuple(name for name, _ in COLUMNS)
 COLUMN_INDEX = {name: i for i, name in enumerate(COLUMN_NAMES)}

@@ -15,6 +15,7 @@ from mpc.config.schema import START_HEADING_RAD, START_POS_WORLD_M, Scenario
 from mpc.control.controller import Phase, WalkingController, initial_feet
 from mpc.control.timing import Rule
 from mpc.errors import MpcError
+from mpc.geometry.frames import NAN2
 from mpc.geometry.keepout import keepouts_of
 from mpc.pattern.commands import BodyPose, CommandSource, command_source
 from mpc.pattern.footstep import Footstep, side_sign
@@ -371,6 +372,9 @@ def _log_tick(
     sensor fault), the controller's status and its time this tick [us]."""
     cp = sim.true_cp_world
     cop = sim.cop_world
+    ground_cop, cmp_ = sim.measured_cop_world(), sim.measured_cmp_world()
+    ground_cop = NAN2 if ground_cop is None else ground_cop  # nothing bears weight
+    cmp_ = NAN2 if cmp_ is None else cmp_
     scripted, by_person = sim.push_force_world_n, sim.user_force_world_n
     push = (scripted[0] + by_person[0], scripted[1] + by_person[1])
     th, pth, tgt = status.threshold_world, status.pattern_threshold_world, status.swing_target_world
@@ -405,6 +409,10 @@ def _log_tick(
             push[1],
             RULE_CODE[status.rule],
             controller_us,
+            ground_cop[0],
+            ground_cop[1],
+            cmp_[0],
+            cmp_[1],
         )
     )
 

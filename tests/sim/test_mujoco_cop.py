@@ -31,6 +31,9 @@ SINGLE_SUPPORT_COP_P95_M = 0.05
 # wbc.cop_fade_m); not the biped's default (docs/mujoco.md).
 COP_TASK_ROBOT = "biped_cop"
 COP_TASK_WEIGHT = 1e6  # its weight [-]
+# The logged ground CoP's median error against the observer's: the controller's stance and
+# the feet's contacts disagree on a few ticks around each touchdown [m].
+LOG_AGREEMENT_M = 0.005
 # The biped as shipped meets the commanded pivot as its CMP in single support [m]: median
 # and 95th percentile. Measured 2026-12-18 on walk: 1.3 and 4.5 cm (touchdown impacts set
 # the tail; the whole-body QP's own forces: 0.5 and 1.7 cm).
@@ -80,6 +83,15 @@ def _single_support_errors(model: str) -> tuple[list[float], list[float]]:
     result = run_simulation(sim, observer=observe)
     assert not result.fell
     assert len(cop_errors) > 500
+    # The run's log holds the same ground CoP (timeseries.csv, timeseries.png).
+    log = result.log
+    stance = log.column("stance")
+    single = (log.column("t_s") >= 2.0) & (stance >= 0.0)
+    logged = np.hypot(
+        log.column("ground_cop_x_m") - log.column("cop_x_m"),
+        log.column("ground_cop_y_m") - log.column("cop_y_m"),
+    )[single]
+    assert abs(float(np.nanmedian(logged)) - float(np.median(cop_errors))) <= LOG_AGREEMENT_M
     return cop_errors, cmp_errors
 
 
