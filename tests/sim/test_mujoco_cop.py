@@ -34,6 +34,10 @@ COP_TASK_WEIGHT = 1e6  # its weight [-]
 # The logged ground CoP's median error against the observer's: the controller's stance and
 # the feet's contacts disagree on a few ticks around each touchdown [m].
 LOG_AGREEMENT_M = 0.005
+# Physics steps of the CMP's check against the CoM's momentum, and its tolerance: MuJoCo's
+# implicit joint damping moves the momentum by a few tenths of a newton per step. [-], [m]
+FD_STEPS = 20
+FD_CMP_TOL_M = 0.002
 # The biped as shipped meets the commanded pivot as its CMP in single support [m]: median
 # and 95th percentile. Measured 2026-12-18 on walk: 1.3 and 4.5 cm (touchdown impacts set
 # the tail; the whole-body QP's own forces: 0.5 and 1.7 cm).
@@ -143,3 +147,33 @@ def test_set_wbc_gains_changes_one_simulation_and_checks_the_values():
     assert other.backend.wbc_gains.w_cop == 0.0  # the description's gains are not touched
     with pytest.raises(ConfigError, match="w_cop"):
         sim.backend.set_wbc_gains(w_cop=-1.0)
+
+
+def test_the_measured_cmp_agrees_with_the_com_acceleration():
+    """Newton on the whole robot, independently of the contact forces: over one physics
+    step the CoM's momentum changes by (ground force - weight) dt, so the CMP follows from
+    the CoM's velocity before and after the step (the kinematics MuJoCo integrates)."""
+    sim = build_simulation(load_scenario("walk", ["pushes=[]"]))
+    run_simulation(sim, until_s=1.45)  # single support, the right foot swinging
+    backend = sim.backend
+    m, d = backend.model, backend.data
+    mass = float(np.sum(m.body_mass))
+    weight = np.array([0.0, 0.0, -m.opt.gravity[2]]) * mass
+    checked = 0
+    for _ in range(FD_STEPS):
+        mujoco.mj_forward(m, d)  # the forces and kinematics of this state
+        mujoco.mj_subtreeVel(m, d)
+        v_before = d.subtree_linvel[0].copy()
+        cmp_ = backend.measured_cmp_world()
+        mujoco.mj_step(m, d)
+        mujoco.mj_forward(m, d)
+        mujoco.mj_subtreeVel(m, d)
+        force = mass * (d.subtree_linvel[0] - v_before) / m.opt.timestep + weight
+        com = d.subtree_com[0]
+        # The CoM moved by v dt during the step: evaluate at the state the force acted in.
+        com_before = com - v_before * m.opt.timestep
+        cmp_kinematic = com_before[:2] - com_before[2] * force[:2] / force[2]
+        assert cmp_ is not None
+        assert math.dist(cmp_, cmp_kinematic) <= FD_CMP_TOL_M
+        checked += 1
+    assert checked == FD_STEPS
