@@ -70,6 +70,15 @@ def speed_between(result: RunResult, t0: float, t1: float) -> float:
     return (tds[-1].actual_xy[0] - tds[0].actual_xy[0]) / (tds[-1].t - tds[0].t)
 
 
+def rk4_step(f, x: np.ndarray, h: float) -> np.ndarray:
+    """One classic Runge-Kutta step of x' = f(x) over ``h``."""
+    k1 = f(x)
+    k2 = f(x + 0.5 * h * k1)
+    k3 = f(x + 0.5 * h * k2)
+    k4 = f(x + h * k3)
+    return x + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+
+
 def rk4_lipm(com, vel, cop, w, t, force=(0.0, 0.0), mass=1.0, steps=20000):
     """Classic RK4 on c'' = w^2 (c - p) + F/m; an independent reference."""
     com, vel, cop, force = (np.asarray(x, dtype=float) for x in (com, vel, cop, force))
@@ -81,11 +90,7 @@ def rk4_lipm(com, vel, cop, w, t, force=(0.0, 0.0), mass=1.0, steps=20000):
 
     s = np.concatenate([com, vel])
     for _ in range(steps):
-        k1 = f(s)
-        k2 = f(s + 0.5 * h * k1)
-        k3 = f(s + 0.5 * h * k2)
-        k4 = f(s + h * k3)
-        s = s + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+        s = rk4_step(f, s, h)
     return s[:2], s[2:]
 
 

@@ -10,6 +10,7 @@ from hypothesis import strategies as st
 
 from mpc.control.cop import posture_shift, sideways_correction_cop, sideways_error
 from mpc.lipm.model import omega
+from tests.helpers import rk4_step
 
 coord = st.floats(-2.0, 2.0)
 
@@ -61,11 +62,7 @@ def _rk4_cp(cp0, cop, w: float, t_s: float, steps: int = 500) -> np.ndarray:
         return w * (x - np.array(cop(tuple(x))))
 
     for _ in range(steps):
-        k1 = f(xi)
-        k2 = f(xi + 0.5 * h * k1)
-        k3 = f(xi + 0.5 * h * k2)
-        k4 = f(xi + h * k3)
-        xi = xi + h / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+        xi = rk4_step(f, xi, h)
     return xi
 
 

@@ -11,6 +11,7 @@ import pytest
 
 from mpc.lipm.model import GRAVITY_MPS2, omega
 from mpc.lipm.threshold import progress_along, threshold_recursion, time_to_threshold
+from tests.helpers import rk4_step
 
 Z0, RISE, RUN, WIDTH, T = 0.75, 0.10, 0.30, 0.20, 0.7
 # Steps integrated: the pendulum is unstable and fixed footsteps do not correct it, so
@@ -43,11 +44,7 @@ def _rk4(state, cop, dt):
     def f(s):
         return np.concatenate([s[3:], _accel(s, cop)])
 
-    k1 = f(state)
-    k2 = f(state + 0.5 * dt * k1)
-    k3 = f(state + 0.5 * dt * k2)
-    k4 = f(state + dt * k3)
-    return state + dt / 6.0 * (k1 + 2 * k2 + 2 * k3 + k4)
+    return rk4_step(f, state, dt)
 
 
 @pytest.mark.parametrize("rise_m", [RISE, -RISE, 0.0])
