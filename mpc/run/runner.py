@@ -372,7 +372,7 @@ def _log_tick(
     sensor fault), the controller's status and its time this tick [us]."""
     cp = sim.true_cp_world
     cop = sim.cop_world
-    ground_cop, cmp_ = sim.measured_cop_world(), sim.measured_cmp_world()
+    ground_cop, cmp_ = sim.measured_pivots_world()  # one pass over the contacts
     ground_cop = NAN2 if ground_cop is None else ground_cop  # nothing bears weight
     cmp_ = NAN2 if cmp_ is None else cmp_
     scripted, by_person = sim.push_force_world_n, sim.user_force_world_n

@@ -191,16 +191,22 @@ class SimulatorBackend(ABC):
         world]; (0, 0) on a backend without one."""
         return (0.0, 0.0)
 
+    def measured_pivots_world(self) -> tuple[Vec2 | None, Vec2 | None]:
+        """The ground's CoP and centroidal moment pivot [m, world], from one reading of
+        the contact forces; each None when nothing bears weight. A backend that applies
+        the CoP exactly and has no angular momentum (the LIPM) returns the applied CoP."""
+        return self.cop_world, self.cop_world
+
     def measured_cop_world(self) -> Vec2 | None:
         """The CoP the ground's contact forces make [m, world]; None when nothing bears
-        weight. A backend that applies the CoP exactly (the LIPM) returns the applied one."""
-        return self.cop_world
+        weight (:meth:`measured_pivots_world`)."""
+        return self.measured_pivots_world()[0]
 
     def measured_cmp_world(self) -> Vec2 | None:
         """The centroidal moment pivot the contact forces make [m, world]: where the line
         through the CoM along the total ground force meets the ground; None when nothing
-        bears weight. On the LIPM (no angular momentum) it is the applied CoP."""
-        return self.cop_world
+        bears weight (:meth:`measured_pivots_world`)."""
+        return self.measured_pivots_world()[1]
 
     def stats(self) -> dict:
         """Backend figures for ``summary.json`` (e.g. solver timing, simulator warnings)."""

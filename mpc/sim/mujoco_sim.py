@@ -666,26 +666,22 @@ class MujocoSimulator(SimulatorBackend):
             early_clipped=early,
         )
 
-    def measured_cop_world(self) -> Vec2 | None:
-        """The CoP the ground's contact forces make [m, world]: the normal forces'
-        weighted mean of the contact points (exact for MuJoCo's point contacts on a flat
-        top); None when nothing bears weight."""
-        reaction = self._ground_reaction()
-        return None if reaction is None else reaction[1]
-
-    def measured_cmp_world(self) -> Vec2 | None:
-        """The centroidal moment pivot the contact forces make [m, world]: where the line
-        through the CoM along the total ground force meets the CoP's height. The LIPM's
-        pivot: the CoP of a robot whose angular momentum about its CoM does not change;
-        the ground's CoP differs from it by that momentum's rate over the normal force.
-        None when nothing bears weight."""
+    def measured_pivots_world(self) -> tuple[Vec2 | None, Vec2 | None]:
+        """The ground's CoP and CMP [m, world] from MuJoCo's contact forces; (None, None)
+        when nothing bears weight. The CoP: the normal forces' weighted mean of the
+        contact points (exact for MuJoCo's point contacts on a flat top). The CMP: where
+        the line through the CoM along the total ground force meets the CoP's height; the
+        LIPM's pivot, the CoP of a robot whose angular momentum about its CoM does not
+        change (the ground's CoP differs from it by that momentum's rate over the normal
+        force)."""
         reaction = self._ground_reaction()
         if reaction is None:
-            return None
-        force, _, ground_z = reaction
+            return None, None
+        force, cop, ground_z = reaction
         com = self._d.subtree_com[0]
         lever = (float(com[2]) - ground_z) / float(force[2])
-        return (float(com[0]) - lever * float(force[0]), float(com[1]) - lever * float(force[1]))
+        cmp_ = (float(com[0]) - lever * float(force[0]), float(com[1]) - lever * float(force[1]))
+        return cop, cmp_
 
     def _ground_reaction(self) -> tuple[np.ndarray, Vec2, float] | None:
         """The contacts' total force (3,) [N, world], their CoP [m, world] and its height
