@@ -70,7 +70,7 @@ def status_lines(live: LiveCommands, status, pushes_by_person: int) -> tuple[str
     state of the controller's ``status``, a ControllerStatus)."""
     forward, lateral, yaw = live.current_velocity
     command = "stopped" if not live.moving else f"{forward:+.2f} m/s, {lateral:+.2f} m/s"
-    left = "command\nturn\nphase\ntiming rule\nCP to threshold\npushes by you\nkeys"
+    left = "command\nturn\nphase\ntiming rule\nCP to threshold\npushes by you"
     ttt = status.time_to_threshold_s
     right = "\n".join(
         (
@@ -80,7 +80,6 @@ def status_lines(live: LiveCommands, status, pushes_by_person: int) -> tuple[str
             status.rule.name.lower(),
             "-" if not math.isfinite(ttt) else f"{ttt * 1000.0:.0f} ms",
             str(pushes_by_person),
-            HELP,
         )
     )
     return left, right

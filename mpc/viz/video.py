@@ -32,6 +32,27 @@ LEGEND_FONT_PT = 8
 LEGEND_BACKGROUND_ALPHA = 0.75
 
 
+def frame_robot(cam, com_height_m: float) -> None:
+    """Point MuJoCo camera ``cam`` (an MjvCamera) at a robot whose CoM stands
+    ``com_height_m`` [m] high, from a distance that shows it whole."""
+    import mujoco
+
+    cam.type = mujoco.mjtCamera.mjCAMERA_FREE
+    cam.distance = CAMERA_DISTANCE_PER_COM_HEIGHT * com_height_m
+    cam.azimuth = CAMERA_AZIMUTH_DEG
+    cam.elevation = CAMERA_ELEVATION_DEG
+
+
+def follow_robot(cam, simulation) -> None:
+    """Move ``cam``'s look-at point with the robot's CoM (world frame); on terrain it rises
+    and falls with the ground the robot stands on. Distance and angles stay as they are
+    (a person may have zoomed or turned the view)."""
+    com = simulation.backend.data.subtree_com[0]
+    ground = simulation.controller.stance.height_m
+    lookat_z_m = CAMERA_LOOKAT_PER_COM_HEIGHT * simulation.scenario.robot.com_height_m
+    cam.lookat[:] = (com[0], com[1], ground + lookat_z_m)
+
+
 def legend_overlay() -> np.ndarray:
     """An RGBA image [0, 1] of the markers' colours and what they mean."""
     from matplotlib.backends.backend_agg import FigureCanvasAgg
@@ -105,12 +126,7 @@ class VideoRecorder:
                 f"offscreen rendering failed ({err}); set MUJOCO_GL=egl or osmesa"
             ) from err
         self._cam = mujoco.MjvCamera()
-        self._cam.type = mujoco.mjtCamera.mjCAMERA_FREE
-        com_height_m = simulation.scenario.robot.com_height_m
-        self._cam.distance = CAMERA_DISTANCE_PER_COM_HEIGHT * com_height_m
-        self._lookat_z_m = CAMERA_LOOKAT_PER_COM_HEIGHT * com_height_m
-        self._cam.azimuth = CAMERA_AZIMUTH_DEG
-        self._cam.elevation = CAMERA_ELEVATION_DEG
+        frame_robot(self._cam, simulation.scenario.robot.com_height_m)
         self._opt = mujoco.MjvOption()
         self._next_t = 0.0
         self._period = 1.0 / VIDEO_FPS
@@ -128,13 +144,8 @@ class VideoRecorder:
         self._next_t += self._period
         from mpc.viz.markers import draw_plan
 
-        backend = self._sim.backend
-        data = backend.data
-        com = data.subtree_com[0]
-        # On terrain the camera rises and falls with the ground the robot stands on.
-        ground = self._sim.controller.stance.height_m
-        self._cam.lookat[:] = (com[0], com[1], ground + self._lookat_z_m)
-        self._renderer.update_scene(data, self._cam, self._opt)
+        follow_robot(self._cam, self._sim)
+        self._renderer.update_scene(self._sim.backend.data, self._cam, self._opt)
         # Software rendering: shadows and reflections cost most of the frame time (about
         # 16 fps with them, 100 fps without at 640x480; G1's meshes 4x slower still).
         flags = self._renderer.scene.flags
