@@ -7,6 +7,7 @@ inside a reach-limited step constraint region. See README.md and docs/.
 
 import os
 
+from mpc.lazy import lazy_exports
 from mpc.viz.display import display_available
 
 # MuJoCo picks its OpenGL backend when first imported: without a display, render
@@ -14,16 +15,34 @@ from mpc.viz.display import display_available
 if not display_available():
     os.environ.setdefault("MUJOCO_GL", "egl")
 
-from mpc.analysis.push_limit import PushTrial, max_survivable_push
-from mpc.config.loader import list_scenarios, load_scenario, scenario_from_dict
-from mpc.config.schema import Scenario
-from mpc.control.controller import WalkingController
-from mpc.errors import ConfigError, MpcError, OutputError, SolverError
-from mpc.output import write_run
-from mpc.run.runner import RunResult, Simulation, build_simulation, run_scenario, run_simulation
-from mpc.run.summary import build_summary
-from mpc.sim.backend import SimulatorBackend
-from mpc.sim.lipm_sim import LipmSimulator
+# What ``from mpc import NAME`` gives, and the module it comes from. Imported on first
+# use, so that ``import mpc`` (and ``mpc --help``) does not load MuJoCo, CasADi and
+# matplotlib before they are needed.
+_EXPORTS = {
+    "PushTrial": "mpc.analysis.push_limit",
+    "max_survivable_push": "mpc.analysis.push_limit",
+    "list_scenarios": "mpc.config.loader",
+    "load_scenario": "mpc.config.loader",
+    "scenario_from_dict": "mpc.config.loader",
+    "Scenario": "mpc.config.schema",
+    "WalkingController": "mpc.control.controller",
+    "ConfigError": "mpc.errors",
+    "MpcError": "mpc.errors",
+    "OutputError": "mpc.errors",
+    "SolverError": "mpc.errors",
+    "write_run": "mpc.output",
+    "RunResult": "mpc.run.runner",
+    "Simulation": "mpc.run.runner",
+    "build_simulation": "mpc.run.runner",
+    "run_scenario": "mpc.run.runner",
+    "run_simulation": "mpc.run.runner",
+    "build_summary": "mpc.run.summary",
+    "SimulatorBackend": "mpc.sim.backend",
+    "LipmSimulator": "mpc.sim.lipm_sim",
+}
+
+
+__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
 
 __version__ = "0.1.0"
 

@@ -18,14 +18,20 @@ from pathlib import Path
 
 from mpc.analysis.engines import ENGINES, check_engine
 from mpc.analysis.push_limit import (
+    DEFAULT_PHASES,
     DEFAULT_PUSH_DURATION_S,
     DV_MAX_MPS,
     DV_RESOLUTION_MPS,
     SCAN_STEP_LIPM_MPS,
     SCAN_STEP_MULTIBODY_MPS,
 )
-from mpc.analysis.sweep import DEFAULT_PHASES
-from mpc.config.loader import DEFAULT_SCENARIO, list_scenarios, load_scenario, scenario_to_yaml
+from mpc.config.loader import (
+    DEFAULT_SCENARIO,
+    list_scenarios,
+    load_scenario,
+    scenario_description,
+    scenario_to_yaml,
+)
 from mpc.config.schema import SIM_BACKENDS, TIMING_MODES, Scenario
 from mpc.errors import ConfigError, MpcError
 
@@ -402,7 +408,7 @@ def _cmd_view(args: argparse.Namespace) -> int:
 
     args.sim = "mujoco"
     args.seed = None
-    view_scenario(_load(args))
+    print(view_scenario(_load(args)).line())
     return EXIT_OK
 
 
@@ -420,12 +426,14 @@ def _cmd_plot(args: argparse.Namespace) -> int:
 
 
 def _cmd_list(args: argparse.Namespace) -> int:
+    # Descriptions only: building every scenario's robot would take seconds (mpc show
+    # NAME builds and checks one).
     for name in list_scenarios():
         try:
-            desc = load_scenario(name).description
+            desc = scenario_description(name)
         except MpcError as err:
-            desc = f"(invalid: {err})"
-        print(f"{name:16s} {desc}")
+            desc = f"(unreadable: {err})"
+        print(f"{name:22s} {desc}")
     return EXIT_OK
 
 

@@ -1,12 +1,14 @@
 """The command line: runs write what they promise; bad input exits 2 with one message."""
 
 import json
+import os
 import subprocess
 import sys
 
 import pytest
 
 from mpc.cli import format_realtime, main
+from mpc.config.loader import list_scenarios, load_scenario
 from mpc.run.summary import WALL_CLOCK_FIELDS
 
 SUMMARY_KEYS = {
@@ -40,8 +42,11 @@ def test_run_writes_run_directory(tmp_path, capsys):
     assert "no fall" in capsys.readouterr().out
 
 
-# Noisy CP samples, 10 of the scenario's 16 s: through its first push (8.95 s).
-NOISY_SHORT_WALK = ["--set", "simulator.cp_noise_std_m=0.002", "--set", "duration_s=10"]
+# Noisy CP samples, 10 of the scenario's 16 s: through its first push (8.95 s). The seed
+# draws the sensor noise, the same on either simulator: the LIPM's is 20 times faster.
+NOISY_SHORT_WALK = [
+    "--sim", "lipm", "--set", "simulator.cp_noise_std_m=0.002", "--set", "duration_s=10",
+]  # fmt: skip
 
 
 def test_same_seed_same_summary(tmp_path):
@@ -52,7 +57,7 @@ def test_same_seed_same_summary(tmp_path):
                      "--out", str(out), "--no-plots"]) == 0  # fmt: skip
         s = json.loads((out / "summary.json").read_text())
         for key in WALL_CLOCK_FIELDS:
-            s.pop(key)
+            s.pop(key, None)  # the LIPM has no whole-body QP
         runs.append(s)
     assert runs[0] == runs[1]
     out = tmp_path / "other"
@@ -124,7 +129,11 @@ def test_show_prints_every_default(capsys):
 
 def test_list_and_plot(tmp_path, capsys):
     assert main(["list"]) == 0
-    assert "push_outward" in capsys.readouterr().out
+    listed = capsys.readouterr().out.splitlines()
+    assert len(listed) == len(list_scenarios())
+    for line in listed:  # every scenario with its file's description
+        name, description = line.split(maxsplit=1)
+        assert description == load_scenario(name).description
     out = tmp_path / "r"
     main(["run", "turn", "--out", str(out), "--no-plots"])
     assert not (out / "footsteps.png").exists()
@@ -141,7 +150,8 @@ def test_realtime_factor_is_printed_right(factor, text):
 
 
 def test_view_with_a_display_that_cannot_open_is_exit_2(monkeypatch, capsys):
-    monkeypatch.setenv("DISPLAY", ":99")  # no X server there
+    free = next(n for n in range(900, 1000) if not os.path.exists(f"/tmp/.X11-unix/X{n}"))
+    monkeypatch.setenv("DISPLAY", f":{free}")  # no X server there
     assert main(["view", "walk"]) == 2
     err = capsys.readouterr().err
     assert "cannot open a window" in err and "--video" in err

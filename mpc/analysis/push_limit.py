@@ -15,7 +15,6 @@ from dataclasses import dataclass
 
 from mpc.config.schema import PushConfig, Scenario
 from mpc.errors import ConfigError
-from mpc.run.runner import run_scenario
 
 # Largest push tried (above every ceiling of the shipped scenarios: the largest, the
 # LIPM's mid-swing pushes fore and aft, is 3.06 m/s; a limit capped below its ceiling
@@ -36,6 +35,8 @@ RECOVERED_PERIOD_FRACTION = 0.2
 
 # How long a swept push is held, unless asked otherwise. [s]
 DEFAULT_PUSH_DURATION_S = 0.1
+# A sweep's swing phases, unless asked otherwise (fractions of the swing). [-]
+DEFAULT_PHASES = (0.25, 0.5, 0.75)
 
 
 @dataclass(frozen=True)
@@ -98,6 +99,8 @@ def survives_push(base: Scenario, trial: PushTrial, dv_mps: float, timing: str) 
     are within ``RECOVERED_PERIOD_FRACTION`` of their nominal period and not clipped to
     the reach limit.
     """
+    from mpc.run.runner import run_scenario  # the closed loop: loaded when a trial runs
+
     result = run_scenario(trial_scenario(base, trial, dv_mps, timing))
     if result.fell:
         return False

@@ -21,6 +21,7 @@ from mpc.analysis.ceiling import capturability_ceiling
 from mpc.analysis.engines import run_tasks
 from mpc.analysis.journal import SweepJournal, TaskKey
 from mpc.analysis.push_limit import (
+    DEFAULT_PHASES,
     DEFAULT_PUSH_DURATION_S,
     PushTrial,
     equivalent_impulse_mps,
@@ -30,7 +31,6 @@ from mpc.config.schema import Scenario
 from mpc.lipm.model import omega
 from mpc.run.outdir import atomic_write_text
 
-DEFAULT_PHASES = (0.25, 0.5, 0.75)
 SWEEP_JSON = "sweep.json"
 SWEEP_CSV = "sweep.csv"
 SWEEP_PNG = "sweep.png"

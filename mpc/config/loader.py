@@ -99,6 +99,15 @@ def load_scenario(
     return scenario_from_dict(raw, source=str(path), origins=origins)
 
 
+def scenario_description(name_or_path: str | os.PathLike[str]) -> str:
+    """A scenario's ``description`` (from its file or the one it extends), read without
+    building or checking the scenario: what ``mpc list`` prints. ConfigError when the
+    file cannot be read."""
+    raw, _ = _read_with_bases(resolve_scenario_path(name_or_path), ())
+    description = raw.get("description", "")
+    return description if isinstance(description, str) else repr(description)
+
+
 def _resolve_model_path(raw: dict[str, Any], origins: dict[FieldPath, Origin]) -> None:
     """A relative robot description path in a scenario file is relative to that file
     (given with ``--set``, to the working directory)."""

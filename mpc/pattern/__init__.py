@@ -1,27 +1,22 @@
 """Footstep patterns: footsteps, velocity commands and waypoint paths, the online planner."""
 
-from mpc.pattern.commands import (
-    BodyPose,
-    CommandSource,
-    VelocityCommand,
-    VelocitySchedule,
-    WaypointFollower,
-    command_source,
-)
-from mpc.pattern.footstep import FootSide, Footstep, other_side, side_sign
-from mpc.pattern.planner import FootstepPlanner, PlannedStep
+from mpc.lazy import lazy_exports
 
-__all__ = [
-    "BodyPose",
-    "CommandSource",
-    "FootSide",
-    "Footstep",
-    "FootstepPlanner",
-    "PlannedStep",
-    "VelocityCommand",
-    "VelocitySchedule",
-    "WaypointFollower",
-    "command_source",
-    "other_side",
-    "side_sign",
-]
+# Imported on first use: geometry and terrain need mpc.pattern.footstep, and the planner
+# needs them, so an eager import of the planner here would close an import cycle.
+_EXPORTS = {
+    **{
+        name: "mpc.pattern.commands"
+        for name in (
+            "BodyPose", "CommandSource", "VelocityCommand", "VelocitySchedule",
+            "WaypointFollower", "command_source",
+        )
+    },
+    **{
+        name: "mpc.pattern.footstep"
+        for name in ("FootSide", "Footstep", "other_side", "side_sign")
+    },
+    **{name: "mpc.pattern.planner" for name in ("FootstepPlanner", "PlannedStep")},
+}  # fmt: skip
+__getattr__, __dir__ = lazy_exports(__name__, globals(), _EXPORTS)
+__all__ = sorted(_EXPORTS)
