@@ -670,6 +670,7 @@ class Scenario:
         self._validate_pattern_fits_robot()
         self._validate_cop_offsets()
         self._validate_pushes_happen()
+        self._validate_soles_apart()
         self._validate_start_clear()
         self._validate_faults_fit_simulator()
 
@@ -803,15 +804,16 @@ class Scenario:
             _require(
                 when < self.duration_s,  # type: ignore[operator]
                 field_name,
-                f"the push would start at {when:.2f} s on the nominal gait, after the run ends "
-                f"(duration_s {self.duration_s:g} s)",
+                f"{field_name.split('.')[0]} would start at {when:.2f} s on the nominal gait, "
+                f"after the run ends (duration_s {self.duration_s:g} s): lengthen duration_s, "
+                f"move the push earlier, or drop the pushes (--set pushes=[])",
                 also=("duration_s",),
             )
 
-    def _validate_start_clear(self) -> None:
-        """No keep-out patch may lie under the feet the robot starts on."""
-        if not self.obstacles:
-            return
+    def _standing_soles(self):
+        """The soles the robot starts on, as (side sign: +1 left, -1 right, polygon) in the
+        world frame: feet +-step_width_m / 2 to the sides, each point of a grouped foot a
+        foot_length_m x foot_width_m patch."""
         from mpc.geometry.polygon import ConvexPolygon
 
         robot = self.robot
@@ -823,7 +825,34 @@ class Scenario:
             for px, py in points:
                 cx = START_POS_WORLD_M[0] + px
                 cy = START_POS_WORLD_M[1] + sign * half_width + py
-                soles.append(ConvexPolygon.rectangle(cx - hl, cx + hl, cy - hw, cy + hw))
+                soles.append((sign, ConvexPolygon.rectangle(cx - hl, cx + hl, cy - hw, cy + hw)))
+        return soles
+
+    def _validate_soles_apart(self) -> None:
+        """Standing at the step width, the left and right soles must not overlap."""
+        if self.robot.foot_width_m == 0.0:
+            return
+        soles = self._standing_soles()
+        for sign, left in soles:
+            for other_sign, right in soles:
+                if sign > 0.0 > other_sign:
+                    _require(
+                        not left.overlaps(right),
+                        "robot.foot_width_m",
+                        f"soles {self.robot.foot_width_m:g} m wide overlap when the feet stand "
+                        f"gait.step_width_m {self.gait.step_width_m:g} m apart: the sole "
+                        "must be narrower than the step width",
+                        also=("gait.step_width_m",),
+                    )
+
+    def _validate_start_clear(self) -> None:
+        """No keep-out patch may lie under the feet the robot starts on."""
+        if not self.obstacles:
+            return
+        from mpc.geometry.polygon import ConvexPolygon
+
+        half_width = 0.5 * self.gait.step_width_m
+        soles = [sole for _, sole in self._standing_soles()]
         for i, obstacle in enumerate(self.obstacles):
             patch = ConvexPolygon.from_points((v[0], v[1]) for v in obstacle.vertices)
             for sole in soles:

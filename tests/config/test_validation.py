@@ -108,6 +108,21 @@ def test_obstacle_over_the_start_feet_is_rejected():
     assert err.field == "obstacles[0].vertices" and "starts on" in err.reason
 
 
+@pytest.mark.parametrize("sim", [LIPM, []])  # walk runs on MuJoCo by default
+def test_soles_wider_than_the_step_width_are_an_error_naming_both_fields(sim):
+    err = error_of("walk", [*sim, "robot.foot_width_m=0.5"])
+    assert err.field == "robot.foot_width_m" and "gait.step_width_m" in err.also
+    assert "overlap" in err.reason and "0.2 m apart" in err.reason
+    load_scenario("walk", [*LIPM, "robot.foot_width_m=0.19"])  # narrower: fine
+
+
+def test_a_push_after_the_run_ends_names_the_push_and_how_to_drop_it():
+    for name, push in (("walk", "pushes[1]"), ("g1_push", "pushes[1]")):
+        err = error_of(name, ["duration_s=6"])
+        assert push in err.reason and "--set pushes=[]" in err.reason, err
+    load_scenario("walk", ["duration_s=6", "pushes=[]"])  # the fix it names works
+
+
 def test_lateral_speed_is_named_when_it_is_the_cause():
     err = error_of("push_forward", ["gait.lateral_speed_mps=0.3"])
     assert err.field == "gait.lateral_speed_mps" and err.source.startswith("--set")
