@@ -8,6 +8,7 @@ import pytest
 from mpc.config.schema import ReachConfig, RobotConfig, Scenario
 from mpc.pattern.footstep import Footstep
 from mpc.run.runner import RunResult, build_simulation, run_scenario, run_simulation
+from mpc.stepping.mpc_chooser import make_step_chooser
 from mpc.terrain.foothold import Foothold, foothold_under
 from mpc.terrain.layout import footholds_of
 
@@ -15,6 +16,22 @@ from mpc.terrain.layout import footholds_of
 TURN_TOLERANCE_RAD = 0.1
 # The planned end heading within this: the scenarios' yaw rates are pi/8 to 4 digits. [rad]
 PLANNED_TURN_TOLERANCE_RAD = 1e-3
+
+
+# The log's leading columns (time, CoM, CP, CoP, ...) must be finite on every row.
+FINITE_LOG_COLUMNS = 13
+
+
+def assert_clean_run(scenario: Scenario, result: RunResult) -> None:
+    """What every MuJoCo run of a shipped scenario must give: no simulator warning, a
+    finite log, no footstep on a keep-out patch (the LIPM has no simulator warnings).
+    No fall is each caller's check."""
+    assert result.extra.get("simulator_warnings", {}) == {}
+    assert np.all(np.isfinite(result.log.data[:, :FINITE_LOG_COLUMNS]))
+    terrain = make_step_chooser(scenario).terrain
+    for td in result.touchdowns:
+        landed = Footstep(tuple(td.actual_xy), td.heading_rad, td.foot)
+        assert not terrain.blocks(landed), f"{scenario.name}: on a keep-out at t={td.t:.2f}"
 
 
 def touchdowns_with_stance(result: RunResult):
@@ -55,6 +72,7 @@ def assert_turns_90_degrees(scenario: Scenario) -> RunResult:
     sim = build_simulation(scenario)
     result = run_simulation(sim)
     assert not result.fell, result.fall_reason
+    assert_clean_run(scenario, result)
     assert result.touchdowns[-1].heading_rad == pytest.approx(
         math.pi / 2, abs=PLANNED_TURN_TOLERANCE_RAD
     )

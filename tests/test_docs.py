@@ -10,17 +10,24 @@ from mpc.run.log import COLUMN_NAMES
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def python_blocks(path: Path) -> list[str]:
-    return re.findall(r"```python\n(.*?)```", path.read_text(), flags=re.S)
+def python_blocks(path: Path) -> list[tuple[str, str]]:
+    """Each python example with what it must print: the regular expression of the
+    ``<!-- prints: REGEX -->`` line under it (a full match of its whole output)."""
+    return re.findall(
+        r"```python\n(.*?)```\n(?:<!-- prints: (.*?) -->\n)?", path.read_text(), flags=re.S
+    )
 
 
 @pytest.mark.parametrize("doc", ["README.md", "docs/api.md"])
-def test_examples_run(doc, capsys):
+def test_examples_run_and_print_what_they_say(doc, capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # an example may write a file (the video)
     blocks = python_blocks(ROOT / doc)
     assert blocks, f"{doc} has no python example"
-    for code in blocks:
+    for code, expected in blocks:
+        assert expected, f"{doc}: an example without a '<!-- prints: ... -->' line"
         exec(compile(code, doc, "exec"), {})
-    assert capsys.readouterr().out.strip()
+        printed = capsys.readouterr().out.strip()
+        assert re.fullmatch(expected, printed), (doc, code.splitlines()[0], printed)
 
 
 def test_every_column_is_documented():

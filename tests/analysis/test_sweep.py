@@ -61,8 +61,9 @@ def test_sweep_cli_writes_records(tmp_path, capsys):
     assert all(r["push_duration_s"] == 0.1 for r in rows)
     assert (out / "sweep.csv").read_text().startswith("direction_deg,phase,timing")
     assert (out / "sweep.png").stat().st_size > 0
-    for r in rows:
-        assert r["ratio"] <= 1.0 + 0.05
+    for r in rows:  # the limit and the ceiling are each searched to DV_RESOLUTION_MPS
+        assert r["max_dv_mps"] <= r["ceiling_dv_mps"] + 2 * DV_RESOLUTION_MPS, r
+        assert r["ratio"] == pytest.approx(r["max_dv_mps"] / r["ceiling_dv_mps"])
     assert "mechanical/clock" in capsys.readouterr().out
 
 

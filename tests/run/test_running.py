@@ -1,5 +1,7 @@
 """Running on the LIPM (patent claim 10): flight phases, mechanically-timed lift-off."""
 
+import functools
+
 import numpy as np
 import pytest
 
@@ -100,20 +102,35 @@ def test_running_settings_that_cannot_run_are_errors(override, field):
 
 # Pushed straight back, the mechanically-timed lift-off ties the clock (2.08 and 2.14 m/s
 # at 25 and 50% of the step): the threshold is never reached, and lifting off at the
-# nominal stance is what the clock does. Kept as a strict expected failure so a fix shows.
+# nominal stance is what the clock does. Kept as a strict expected failure so a fix shows;
+# that mechanical is never below the clock stays a live check in every cell.
 BACKWARD_TIES = pytest.mark.xfail(strict=True, reason="straight back: mechanical ties clock")
-DIRECTIONS = [d if d != 180 else pytest.param(d, marks=BACKWARD_TIES) for d in range(0, 360, 45)]
+CELLS = [
+    pytest.param(d, phase, marks=BACKWARD_TIES if d == 180 else ())
+    for d in range(0, 360, 45)
+    for phase in (0.25, 0.5)
+]
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("phase", [0.25, 0.5])
-@pytest.mark.parametrize("direction_deg", DIRECTIONS)
-def test_mechanical_lift_off_beats_the_clock_in_8_directions(direction_deg, phase):
+@functools.cache
+def run_limits(direction_deg: float, phase: float) -> tuple[float, float]:
+    """The run's mechanical and clock push limits at one cell [m/s]."""
     from mpc.analysis.push_limit import PushTrial, max_survivable_push
 
     base = load_scenario("run", ["pushes=[]"])
     trial = PushTrial(float(direction_deg), phase=phase)
-    mechanical = max_survivable_push(base, trial, "mechanical")
-    clock = max_survivable_push(base, trial, "clock")
-    assert mechanical >= clock
+    return max_survivable_push(base, trial, "mechanical"), max_survivable_push(base, trial, "clock")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("direction_deg", "phase"), [c.values for c in CELLS])
+def test_mechanical_lift_off_is_never_below_the_clock(direction_deg, phase):
+    mechanical, clock = run_limits(direction_deg, phase)
+    assert mechanical >= clock, (direction_deg, phase, mechanical, clock)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(("direction_deg", "phase"), CELLS)
+def test_mechanical_lift_off_beats_the_clock_in_8_directions(direction_deg, phase):
+    mechanical, clock = run_limits(direction_deg, phase)
     assert mechanical > clock, (direction_deg, phase, mechanical, clock)

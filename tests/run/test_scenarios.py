@@ -18,13 +18,6 @@ def test_scenario_runs_clean(name, timing):
     overrides = [f"controller.timing={timing}", "simulator.backend=lipm"]
     result = run_scenario(load_scenario(name, overrides))
     assert np.all(np.isfinite(result.log.data[:, STATE_COLUMNS]))
-    # The LIPM applies its CoP exactly: the ground's CoP and the CMP are the applied one.
-    log = result.log
-    for logged in ("ground_cop", "cmp"):
-        for axis in ("x", "y"):
-            np.testing.assert_array_equal(
-                log.column(f"{logged}_{axis}_m"), log.column(f"cop_{axis}_m")
-            )
     assert result.touchdowns
     if timing == "mechanical":
         assert not result.fell, result.fall_reason

@@ -7,6 +7,7 @@ import pytest
 from mpc.analysis.stand_limit import max_standing_push, survives_standing_push
 from mpc.config.loader import load_scenario
 from mpc.run.runner import run_scenario
+from tests.helpers import assert_clean_run
 
 LIPM = ["simulator.backend=lipm"]
 PUSH_T_S = [1.0 + 2.5 * i for i in range(8)]  # stand_push.yaml's pushes
@@ -19,8 +20,10 @@ def phase_at(result, t_s: float) -> float:
 
 @pytest.mark.parametrize("sim", [LIPM, ["simulator.backend=mujoco"]])
 def test_pushes_in_8_directions_are_caught_by_stepping_and_it_stands_again(sim):
-    result = run_scenario(load_scenario("stand_push", sim))
+    sc = load_scenario("stand_push", sim)
+    result = run_scenario(sc)
     assert not result.fell, result.fall_reason
+    assert_clean_run(sc, result)
     assert len(result.pushes) == 8
     # Standing again before each push after the first, and at the end.
     for t in [*PUSH_T_S[1:], result.sim_time_s - 0.01]:

@@ -7,7 +7,13 @@ import math
 
 import pytest
 
-from tests.run.touchdown_reference import REFERENCE_RUNS, reference_path, touchdowns
+from tests.helpers import assert_clean_run
+from tests.run.touchdown_reference import (
+    REFERENCE_RUNS,
+    reference_path,
+    reference_run,
+    touchdowns,
+)
 
 # Same code, same machine type: the runs repeat to rounding. [s], [m]
 TOLERANCE = 1e-9
@@ -24,7 +30,10 @@ def _close(a, b) -> bool:
 @pytest.mark.parametrize(("scenario", "sim"), REFERENCE_RUNS)
 def test_touchdowns_match_the_stored_reference(scenario, sim):
     expected = json.loads(reference_path(scenario, sim).read_text())
-    got = touchdowns(scenario, sim)
+    sc, result = reference_run(scenario, sim)
+    got = touchdowns(result)
+    assert not result.fell, result.fall_reason
+    assert_clean_run(sc, result)  # on MuJoCo, the walk's only full run in the suite
     assert len(got) == len(expected), f"{len(got)} touchdowns, reference {len(expected)}"
     for i, (g, e) in enumerate(zip(got, expected, strict=True)):
         bad = [k for k in e if not _close(g[k], e[k])]

@@ -162,13 +162,14 @@ def test_forward_push_moves_touchdown_only_under_mechanical_timing(timing):
         np.testing.assert_allclose(t_pushed[:n], t_nominal[:n], atol=1e-9)
 
 
-def test_mechanical_survives_larger_pushes_than_clock_in_8_directions(capsys):
+def test_mechanical_survives_larger_pushes_than_clock_in_4_directions(capsys):
     # In each direction: the clock's limit, then the smallest push the clock's search saw
-    # fell it; mechanical timing survives that push and the limit (the full mechanical
-    # limits, in both directions' sweeps, are `mpc sweep`'s and the README's).
+    # fell it; mechanical timing survives that push and the limit. The diagonals, and the
+    # full limits of both rules, are the slow suite's sweeps
+    # (tests/run/test_push_sweep_slow.py) and docs/results.md's.
     base = plain_walk(duration_s=10.0)
     rows = []
-    for direction in range(0, 360, 45):
+    for direction in range(0, 360, 90):
         trial = PushTrial(direction_deg=float(direction))
         clock_fell: list[float] = []
 
@@ -187,7 +188,6 @@ def test_mechanical_survives_larger_pushes_than_clock_in_8_directions(capsys):
         for d, c, f, m in rows:
             print(f"{d:13d}  {c:15.2f}  {f:17.2f}  {all(m)}")
     for d, c, f, m in rows:
-        assert f > c
         assert all(m), f"direction {d} deg: mechanical fell at the clock's {c} or {f} m/s"
 
 

@@ -11,7 +11,8 @@ import json
 from pathlib import Path
 
 from mpc.config.loader import load_scenario
-from mpc.run.runner import run_scenario
+from mpc.config.schema import Scenario
+from mpc.run.runner import RunResult, run_scenario
 
 REFERENCE_DIR = Path(__file__).with_name("reference")
 # (scenario, simulator): the biped's walk on both simulators and a push on the LIPM.
@@ -24,11 +25,14 @@ def reference_path(scenario: str, sim: str) -> Path:
     return REFERENCE_DIR / f"{scenario}-{sim}.json"
 
 
-def touchdowns(scenario: str, sim: str) -> list[dict]:
-    """The run's touchdowns, the compared fields only (the deadline off: a loaded machine
-    must not change them)."""
+def reference_run(scenario: str, sim: str) -> tuple[Scenario, RunResult]:
+    """The scenario and its run (the deadline off: a loaded machine must not change it)."""
     sc = load_scenario(scenario, [f"simulator.backend={sim}", "controller.mpc.budget_us=0"])
-    result = run_scenario(sc)
+    return sc, run_scenario(sc)
+
+
+def touchdowns(result: RunResult) -> list[dict]:
+    """The run's touchdowns, the compared fields only."""
     return [{k: getattr(td, k) for k in FIELDS} for td in result.touchdowns]
 
 
@@ -36,7 +40,8 @@ def main() -> None:
     REFERENCE_DIR.mkdir(exist_ok=True)
     for scenario, sim in REFERENCE_RUNS:
         path = reference_path(scenario, sim)
-        path.write_text(json.dumps(touchdowns(scenario, sim), indent=1) + "\n")
+        _, result = reference_run(scenario, sim)
+        path.write_text(json.dumps(touchdowns(result), indent=1) + "\n")
         print(f"wrote {path}")
 
 

@@ -125,27 +125,33 @@ def test_lipm_feet_slip_when_friction_runs_out():
     assert sim.fell and "slipped" in sim.fall_reason
 
 
+# Each fault with what it does to a 6 s pushed walk on the LIPM (measured 2026-12-22):
+# survived, or a fall the simulator explains; never an exception, never a NaN.
 @pytest.mark.parametrize(
-    "entry",
+    ("entry", "falls"),
     [
-        "{kind: sensor_dropout, t_s: 0.0, duration_s: 0.05, mode: nan}",  # NaN at the start
-        "{kind: sensor_dropout, t_s: 3.0, duration_s: 0.2, mode: nan}",
-        "{kind: sensor_dropout, t_s: 3.0, duration_s: 0.2, mode: frozen}",
-        "{kind: sensor_dropout, t_s: 3.0, mode: nan}",  # blind to the end
-        "{kind: cp_bias, t_s: 2.0, duration_s: 2.0, bias_m: [0.03, -0.02]}",
-        "{kind: cp_noise, t_s: 2.0, duration_s: 2.0, std_m: 0.02}",
-        "{kind: actuation_latency, latency_s: 0.03}",
-        "{kind: plant_mismatch, mass_scale: 1.3, com_offset_m: [0.02, 0.01]}",
-        "{kind: friction, t_s: 2.0, duration_s: 2.0, friction: 0.15}",
-        "{kind: friction, friction: 0.05}",  # slips at once: a fall, not an error
+        ("{kind: sensor_dropout, t_s: 0.0, duration_s: 0.05, mode: nan}", False),  # at start
+        ("{kind: sensor_dropout, t_s: 3.0, duration_s: 0.2, mode: nan}", False),
+        ("{kind: sensor_dropout, t_s: 3.0, duration_s: 0.2, mode: frozen}", False),
+        ("{kind: sensor_dropout, t_s: 3.0, mode: nan}", True),  # blind to the end
+        ("{kind: cp_bias, t_s: 2.0, duration_s: 2.0, bias_m: [0.03, -0.02]}", False),
+        ("{kind: cp_noise, t_s: 2.0, duration_s: 2.0, std_m: 0.02}", True),  # 2 cm noise
+        ("{kind: actuation_latency, latency_s: 0.03}", False),
+        ("{kind: plant_mismatch, mass_scale: 1.3, com_offset_m: [0.02, 0.01]}", False),
+        ("{kind: friction, t_s: 2.0, duration_s: 2.0, friction: 0.15}", True),  # slips
+        ("{kind: friction, friction: 0.05}", True),  # slips at once: a fall, not an error
     ],
 )
-def test_the_lipm_loop_walks_or_falls_never_raises(entry):
+def test_the_lipm_loop_walks_or_falls_never_raises(entry, falls):
     sc = load_scenario("push_forward", [f"faults=[{entry}]", "duration_s=6.0"])
     result = run_scenario(sc)
     state = result.log.data[:, STATE_COLUMNS]
     assert np.all(np.isfinite(state))
-    assert result.fell or len(result.touchdowns) >= 8
+    assert result.fell == falls, result.fall_reason
+    if falls:
+        assert result.fall_reason
+    else:
+        assert len(result.touchdowns) >= 8
 
 
 def test_frozen_and_lost_state_are_predicted_not_trusted():
@@ -173,11 +179,14 @@ MUJOCO = ["duration_s=5.0", "pushes=[]", "gait.stop_s=null"]
         "{kind: torque_derating, t_s: 2.0, torque_scale: 0.7}",
     ],
 )
-def test_the_mujoco_loop_walks_or_falls_never_raises(entry):
+def test_the_mujoco_loop_walks_on_under_each_fault(entry):
+    # Each of these mild faults is survived by the biped (measured 2026-12-22; the
+    # harsher ones of docs/results.md fell it), and the log stays finite.
     sc = load_scenario("walk", [*MUJOCO, f"faults=[{entry}]"])
     result = run_scenario(sc)
     assert np.all(np.isfinite(result.log.data[:, STATE_COLUMNS]))
-    assert result.fell or len(result.touchdowns) >= 6
+    assert not result.fell, result.fall_reason
+    assert len(result.touchdowns) >= 6
     assert not result.extra["simulator_warnings"]
 
 

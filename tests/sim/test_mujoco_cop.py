@@ -117,6 +117,9 @@ def test_the_biped_as_shipped_achieves_the_commanded_pivot_as_its_cmp():
     assert float(np.median(cop_errors)) > 2 * SINGLE_SUPPORT_COP_MEDIAN_M
 
 
+# 10 s: a second robot's stand_push, so in the slow suite (claim 6 itself is the
+# single-support test above; the shipped biped's stand_push is in tests/run/test_standing.py).
+@pytest.mark.slow
 def test_with_the_cop_task_the_biped_still_catches_standing_pushes():
     """stand_push (8 pushes, capture steps) on MuJoCo with the CoP task: the fade near the
     sole's edge keeps it standing (without it, it fell at 18.2 s)."""

@@ -4,10 +4,8 @@ import numpy as np
 import pytest
 
 from mpc.config.loader import list_scenarios, load_scenario
-from mpc.pattern.footstep import Footstep
 from mpc.run.runner import build_simulation, run_scenario, run_simulation
-from mpc.stepping.mpc_chooser import make_step_chooser
-from tests.helpers import assert_turns_90_degrees, assert_walks_steadily
+from tests.helpers import assert_clean_run, assert_turns_90_degrees, assert_walks_steadily
 
 MUJOCO = ["simulator.backend=mujoco"]
 # The pelvis stays within this band around its initial height while walking. [m]
@@ -57,8 +55,10 @@ def test_turns_90_degrees_on_an_arc():
 
 
 def test_stops_and_starts_again():
-    result = run_scenario(load_scenario("stop_and_go", MUJOCO))
+    sc = load_scenario("stop_and_go", MUJOCO)
+    result = run_scenario(sc)
     assert not result.fell, result.fall_reason
+    assert_clean_run(sc, result)
     times = [td.t for td in result.touchdowns]
     gaps = np.diff(times)
     assert np.max(gaps) > 1.5  # standing still between the two walks
@@ -66,13 +66,17 @@ def test_stops_and_starts_again():
     assert len(times) - pause - 1 >= 6  # walked on after the stop
 
 
-# Scenarios run in full by their own tests (tests/sim/test_mujoco_quadruped.py,
-# test_public_robots.py; g1_push, the default, there from the command line), so not again
-# here.
+# Scenarios run in full by their own tests, which make the same checks of a clean run
+# (tests.helpers.assert_clean_run), so not again here: the quadruped's and the public
+# robots' (test_mujoco_quadruped.py, test_public_robots.py; g1_push, the default, there
+# from the command line), the terrain's (test_mujoco_terrain.py, with every footstep on
+# its block), turn and stop_and_go (above), stand_push (tests/run/test_standing.py) and
+# walk (tests/run/test_touchdown_reference.py, touchdown for touchdown).
 RUN_ELSEWHERE = {
     "trot", "trot_turn", "trot_speed_change", "g1_walk", "g1_turn", "g1_speed_change",
     "g1_push", "spot_trot", "spot_turn", "spot_speed_change",
-    "biped_blocks",  # tests/sim/test_mujoco_terrain.py, with the footsteps checked too
+    "biped_blocks", "biped_stairs_up", "biped_stairs_down", "biped_stepping_stones",
+    "biped_stones_push", "turn", "stop_and_go", "stand_push", "walk",
 }  # fmt: skip
 
 
@@ -83,6 +87,12 @@ LIPM_ONLY = {
     "run", "run_push", "stepping_stones", "stones_push", "stairs_up", "stairs_down", "blocks",
 }  # fmt: skip
 
+# Pushed scenarios sized for the LIPM's comparison of the two timing rules: their pushes
+# are past what the MuJoCo biped survives (push_backward, push_inward and push_outward
+# fall there), so in MuJoCo only a clean run is checked, not survival. Every other pushed
+# scenario (trot_push, spot_push, step_in_place) must not fall.
+SIZED_FOR_THE_LIPM = {"push_forward", "push_backward", "push_inward", "push_outward"}
+
 
 @pytest.mark.parametrize(
     "name", [n for n in list_scenarios() if n not in RUN_ELSEWHERE | LIPM_ONLY]
@@ -90,14 +100,9 @@ LIPM_ONLY = {
 def test_every_shipped_scenario_runs_without_nan_or_simulator_warnings(name):
     sc = load_scenario(name, MUJOCO)
     result = run_scenario(sc)
-    assert result.extra["simulator_warnings"] == {}
-    assert np.all(np.isfinite(result.log.data[:, :13]))
-    if not sc.pushes:  # the push_* scenarios are sized for the LIPM comparison
+    assert_clean_run(sc, result)
+    if name not in SIZED_FOR_THE_LIPM:
         assert not result.fell, result.fall_reason
-    terrain = make_step_chooser(sc).terrain
-    for td in result.touchdowns:
-        landed = Footstep(tuple(td.actual_xy), td.heading_rad, td.foot)
-        assert not terrain.blocks(landed), f"{name}: footstep on a keep-out at t={td.t:.2f}"
 
 
 # 0.1 s pushes on the torso in mid-swing [m/s]: the issue's targets, the levels of the

@@ -12,6 +12,7 @@ from mpc.run.runner import build_simulation, run_scenario
 from mpc.sim.backend import Command
 from mpc.sim.terrain_scene import PIT_DEPTH_M
 from tests.helpers import (
+    assert_clean_run,
     assert_every_footstep_on_a_block_or_the_floor,
     assert_every_footstep_on_a_foothold,
     foothold_of,
@@ -28,7 +29,7 @@ def _run(name: str, overrides: list[str] | None = None):
     result = run_scenario(sc)
     assert not result.fell, result.fall_reason
     assert result.extra["wbc_failures"] == 0
-    assert result.extra["simulator_warnings"] == {}
+    assert_clean_run(sc, result)
     assert_every_footstep_on_a_foothold(sc, result)
     return sc, result
 
@@ -105,7 +106,7 @@ def test_the_biped_walks_over_blocks_on_the_floor():
     result = run_scenario(sc)
     assert not result.fell, result.fall_reason  # nothing but a foot touched anything
     assert result.extra["wbc_failures"] == 0
-    assert result.extra["simulator_warnings"] == {}
+    assert_clean_run(sc, result)
     on = assert_every_footstep_on_a_block_or_the_floor(sc, result)
     assert {f.name for f in on if f is not None} == {"low box", "step", "box"}
     assert None in on

@@ -11,11 +11,12 @@ from hypothesis import strategies as st
 from mpc.config.schema import ReachConfig
 from mpc.geometry.regions import reach_polygon_world
 from mpc.lipm.estimator import CpRay
-from mpc.lipm.model import omega, propagate_cp
+from mpc.lipm.model import omega
 from mpc.lipm.nominal import nominal_offsets
 from mpc.pattern.footstep import Footstep
 from mpc.stepping.analytic import AnalyticStepChooser, parabola_vertex, step_candidates
 from mpc.stepping.choice import StepRequest
+from tests.helpers import rk4_step
 
 W = omega(0.85)
 T = 0.5
@@ -69,11 +70,17 @@ def test_candidates_in_region_return_cp_in_one_step(dx, dy):
     for cand in step_candidates(req, REACH):
         if not cand.in_region:
             continue
-        # Land at the candidate at its threshold; hold the CoP there for one nominal step.
+        # Land at the candidate at its threshold; hold the CoP there for one nominal step,
+        # integrating the CP's dynamics xi' = w (xi - cop) numerically (not the closed
+        # form the chooser uses): the CP ends where the pattern has it, B_START grown
+        # over the step, ahead of that CoP.
         cop = np.array(cand.foot_world)  # PLANNED has a zero CoP offset
-        xi_end = propagate_cp(np.array(cand.threshold_world), cop, W, T)
+        xi = np.array(cand.threshold_world)
+        n = 100  # RK4's error here: about 1e-11 m
+        for _ in range(n):
+            xi = rk4_step(lambda x, c=cop: W * (x - c), xi, T / n)
         b_end = np.array(B_START) * math.exp(W * T)
-        np.testing.assert_allclose(xi_end - cop, b_end, atol=1e-9)
+        np.testing.assert_allclose(xi - cop, b_end, atol=1e-7)
 
 
 def test_forward_push_chooses_earlier_touchdown():
