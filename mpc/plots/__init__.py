@@ -34,10 +34,12 @@ def plot_run_dir(run_dir) -> list:
         plot_footsteps(data, out[0])
         plot_timeseries(data, out[1])
         title = (
-            f"{data.summary['scenario']}: step constraint regions at disturbances (patent fig. 8)"
+            f"{data.summary['scenario']}: step constraint regions (patent fig. 8) of steps "
+            "the controller re-planned"
         )
         pushed = [p["step_index"] for p in data.summary.get("pushes", [])]
-        if plot_regions(data.regions, run_dir / REGIONS_PNG, title, pushed):
+        adjusted = [i for i, td in enumerate(data.summary["touchdowns"]) if td["adjusted"]]
+        if plot_regions(data.regions, run_dir / REGIONS_PNG, title, pushed, adjusted):
             out.append(run_dir / REGIONS_PNG)
         if has_heights(data):
             plot_terrain(data, run_dir / TERRAIN_PNG)

@@ -176,8 +176,36 @@ def plot_footsteps(data: RunData, path: Path) -> None:
     ax.set_ylabel("y [m] (world)")
     ax.set_aspect("equal", adjustable="datalim")
     ax.grid(True, lw=0.3)
-    # A row below the axes, outside the data.
+    # A row below the axes, outside the data; patches, arrows and dotted lines by proxy.
     handles, labels = ax.get_legend_handles_labels()
-    fig.legend(handles, labels, loc="lower center", fontsize=8, ncol=8, frameon=False)
+    for handle, label in _proxies(touchdowns, data.summary["pushes"], point_feet):
+        handles.append(handle)
+        labels.append(label)
+    fig.legend(handles, labels, loc="lower center", fontsize=8, ncol=5, frameon=False)
     fig.tight_layout(rect=(0.0, LEGEND_ROW_IN / height, 1.0, 1.0))
     save_png(fig, path)
+
+
+def _proxies(touchdowns: list[dict], pushes: list[dict], point_feet: bool) -> list[tuple]:
+    """Legend entries for what is drawn as patches, arrows and dotted lines."""
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    out: list[tuple] = [
+        (Patch(fc=FOOT_COLORS[side], alpha=0.25, ec=FOOT_COLORS[side]), f"{side} footstep")
+        for side in ("left", "right")
+    ]
+    if point_feet:
+        out.append((Line2D([], [], color="0.3", marker="o", ms=4, lw=0.6), "a foot group's feet"))
+    if any(td["adjusted"] for td in touchdowns):
+        out.append(
+            (Patch(fill=False, ec="0.3", ls="--"), "planned footstep; arrow: where it landed")
+        )
+    if len(touchdowns) > 1:
+        out.append(
+            (Line2D([], [], color=THRESHOLD_COLOR, lw=0.6, ls=":"), "target CP path to threshold")
+        )
+    if pushes:
+        arrow = Line2D([], [], color=PUSH_COLOR, lw=1.5, marker=">", ms=6, markevery=[-1])
+        out.append((arrow, "push: direction and velocity change"))
+    return out

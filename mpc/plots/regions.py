@@ -35,19 +35,28 @@ def select_panels(snapshots: list[dict], pushed_steps: list[int], count: int) ->
 
 
 def plot_regions(
-    snapshots: list[dict], path: Path, title: str = "", pushed_steps: list[int] | None = None
+    snapshots: list[dict],
+    path: Path,
+    title: str = "",
+    pushed_steps: list[int] | None = None,
+    adjusted_steps: list[int] | None = None,
 ) -> bool:
     """Draw up to MAX_PANELS snapshots side by side, the disturbed steps first, with one
-    legend below them; False when there are none."""
+    legend below them; False when there are none. A panel says what its step was: pushed,
+    adjusted (its touchdown moved past the tolerance: the summary's ``adjusted``), or only
+    re-planned (the controller saw its CP leave the pattern and solved again)."""
     if not snapshots:
         return False
     pushed = list(pushed_steps or [])
+    adjusted = set(adjusted_steps or [])
     snaps = select_panels(snapshots, pushed, MAX_PANELS)
     fig, axes = plt.subplots(
         1, len(snaps), figsize=(6.0 * len(snaps) + 1.0, 6.6), dpi=DPI, squeeze=False
     )
     for ax, snap in zip(axes[0], snaps, strict=True):
-        _panel(ax, snap, snap["step_index"] in pushed)
+        step = snap["step_index"]
+        what = "pushed" if step in pushed else "adjusted" if step in adjusted else "re-planned"
+        _panel(ax, snap, what)
     handles: dict[str, object] = {}
     for ax in axes[0]:
         for h, label in zip(*ax.get_legend_handles_labels(), strict=True):
@@ -71,11 +80,9 @@ def _poly(ax, pts, **kw) -> None:
     ax.add_patch(PolygonPatch(np.asarray(pts), closed=True, **kw))
 
 
-def _panel(ax, snap: dict, pushed: bool) -> None:
+def _panel(ax, snap: dict, what: str) -> None:
     _poly(ax, snap["foot_polygon"], fc="0.8", ec="0.3", label="stance foot")
-    _poly(
-        ax, snap["reach_polygon"], fill=False, ec="0.2", ls="--", lw=1.2, label="reach range (810)"
-    )
+    _poly(ax, snap["reach_polygon"], fill=False, ec="0.2", ls="--", lw=1.2, label="reach range")
     if snap["region_polygon"]:
         _poly(
             ax,
@@ -83,7 +90,7 @@ def _panel(ax, snap: dict, pushed: bool) -> None:
             fc=REGION_COLOR,
             alpha=0.3,
             ec=REGION_COLOR,
-            label="step constraint region (811)",
+            label="step constraint region",
         )
     if snap["capture_region"]:
         _poly(
@@ -101,12 +108,8 @@ def _panel(ax, snap: dict, pushed: bool) -> None:
     if len(out):
         ax.plot(out[:, 0], out[:, 1], ".", color="0.65", ms=3, label="candidates out of reach")
     if len(ins):
-        ax.plot(
-            ins[:, 0], ins[:, 1], ".", color=REGION_COLOR, ms=4, label="feasible footsteps (812)"
-        )
-        ax.plot(
-            ths[:, 0], ths[:, 1], ".", color=THRESHOLD_COLOR, ms=3, label="their thresholds (814)"
-        )
+        ax.plot(ins[:, 0], ins[:, 1], ".", color=REGION_COLOR, ms=4, label="feasible footsteps")
+        ax.plot(ths[:, 0], ths[:, 1], ".", color=THRESHOLD_COLOR, ms=3, label="their thresholds")
     # The current CP trajectory (808): from the CoP through the CP to the latest candidate.
     cop, cp = np.array(snap["cop_xy"]), np.array(snap["cp_xy"])
     same_cop = [c for c in cands if np.allclose(c["cop_xy"], snap["cop_xy"])]
@@ -116,10 +119,10 @@ def _panel(ax, snap: dict, pushed: bool) -> None:
         [cop[1], far[1]],
         color=CP_COLOR,
         lw=1.5,
-        label="current CP trajectory (808)",
+        label="current CP trajectory",
     )
     ax.plot(*cp, "o", color=CP_COLOR, ms=6, label="capture point")
-    ax.plot(*snap["planned_xy"], "s", mfc="none", mec="k", ms=10, label="pattern footstep (801)")
+    ax.plot(*snap["planned_xy"], "s", mfc="none", mec="k", ms=10, label="pattern footstep")
     ax.plot(*snap["chosen_xy"], "s", color=FOOT_COLORS["left"], ms=8, label="chosen footstep")
     ax.plot(
         *snap["chosen_threshold_xy"],
@@ -129,7 +132,6 @@ def _panel(ax, snap: dict, pushed: bool) -> None:
         mew=2,
         label="its threshold",
     )
-    what = "pushed" if pushed else "adjusted"
     ax.set_title(
         f"step {snap['step_index']} ({what}), t = {snap['t_s']:.2f} s: "
         f"moved {100 * _moved_m(snap):.1f} cm"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -24,6 +25,10 @@ from mpc.run.rundir import RunData
 # The ground's CoP is drawn where it leaves the applied one by more than this (on MuJoCo;
 # the LIPM applies its CoP exactly). [m]
 GROUND_COP_SHOWN_M = 1e-3
+# The swing-duration panel spans at least this, so equal swings (a clock-timed run) do not
+# zoom it onto rounding noise. [s]
+MIN_SWING_SPAN_S = 0.1
+FALL_COLOR = "crimson"
 
 
 def _ground_cop_differs(ts: dict[str, np.ndarray]) -> bool:
@@ -87,6 +92,7 @@ def plot_timeseries(data: RunData, path: Path) -> None:
                 edgecolors="k",
                 label="step adjusted",
             )
+        _at_least_span(ax, np.concatenate([dur, nominal]), MIN_SWING_SPAN_S)
     ax.set_xlabel("time [s]")
     running = bool(np.any(ts["phase"] == FLIGHT_CODE))
     ax.set_ylabel("step (stance + flight) [s]" if running else "swing duration [s]")
@@ -95,8 +101,27 @@ def plot_timeseries(data: RunData, path: Path) -> None:
         ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     _shade_pushes(ax, data)
     _shade_flights(ax, t, ts["phase"], label=False)
+    if data.summary.get("fell"):
+        for k, a in enumerate(axes):
+            a.axvline(
+                t[-1], color=FALL_COLOR, lw=2.0,
+                label=textwrap.fill(f"fall: {data.summary.get('fall_reason') or 'fell'}", 40)
+                if k == 0
+                else None,
+            )  # fmt: skip
+        axes[0].legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=8, frameon=False)
     fig.tight_layout()
     save_png(fig, path)
+
+
+def _at_least_span(ax, values: np.ndarray, span: float) -> None:
+    """Limit ``ax``'s y axis to the values' range, widened about its middle to ``span``,
+    written out without an offset."""
+    lo, hi = float(np.min(values)), float(np.max(values))
+    if hi - lo < span:
+        mid = 0.5 * (lo + hi)
+        ax.set_ylim(mid - 0.5 * span, mid + 0.5 * span)
+    ax.ticklabel_format(axis="y", useOffset=False)
 
 
 def _shade_flights(ax, t: np.ndarray, phase: np.ndarray, label: bool) -> None:
