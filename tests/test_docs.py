@@ -43,3 +43,23 @@ def test_readme_quick_start_matches_ci():
         'python3 -m venv .venv && .venv/bin/pip install -e ".[test]" && .venv/bin/python -m pytest'
     )
     assert test_cmd in readme and test_cmd in ci
+
+
+# The README is a newcomer's page: figures go to docs/results.md, history to CHANGELOG.md.
+README_MAX_LINES = 150
+
+
+def test_readme_is_short():
+    lines = (ROOT / "README.md").read_text().splitlines()
+    assert len(lines) < README_MAX_LINES, f"README.md has {len(lines)} lines"
+
+
+@pytest.mark.parametrize(
+    "doc", ["README.md", "CHANGELOG.md", *sorted(p.name for p in (ROOT / "docs").glob("*.md"))]
+)
+def test_relative_links_point_at_files_that_exist(doc):
+    path = ROOT / doc if (ROOT / doc).is_file() else ROOT / "docs" / doc
+    for target in re.findall(r"\]\(([^)#\s]+)(?:#[^)]*)?\)", path.read_text()):
+        if "://" in target:
+            continue
+        assert (path.parent / target).exists(), f"{doc}: broken link {target}"
