@@ -307,10 +307,14 @@ class WalkingController:
 
     def _leaving_support(self, cp: Vec2) -> bool:
         """The CP within the margin of the support polygon's edge, or outside it; between
-        point feet (a segment, no inside) more than the margin off the segment."""
+        point feet (a segment, no inside), or soles so small that the polygon's middle is
+        nearer its edge than the margin, more than the margin outside it (else a robot on
+        2 mm soles would step at once, standing still)."""
         margin = self._ctrl.standing_step_margin_m
-        distance = self._hull.signed_distance(cp)
-        return distance > margin if self._hull.is_degenerate else distance > -margin
+        hull = self._hull
+        distance = hull.signed_distance(cp)
+        thin = hull.is_degenerate or -hull.signed_distance(hull.centroid()) <= margin
+        return distance > margin if thin else distance > -margin
 
     def _capture_step(self, t: float, cp: Vec2) -> Command:
         """Lift a foot now and step to catch the CP: the foot on the side the CP is

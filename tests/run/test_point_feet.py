@@ -1,6 +1,8 @@
 """A point-foot biped on the LIPM: the CoP cannot move within a foot, so stepping and
 touchdown timing do all the work."""
 
+import itertools
+
 import numpy as np
 import pytest
 
@@ -46,3 +48,24 @@ def test_half_a_sole_is_an_error_naming_the_field():
     with pytest.raises(ConfigError) as info:
         load_scenario("walk", ["robot.foot_length_m=0", "simulator.backend=lipm"])
     assert info.value.field == "robot.foot_length_m" and "point feet" in info.value.reason
+
+
+@pytest.mark.parametrize("sole_m", [0.002, 0.01])
+def test_soles_smaller_than_the_standing_step_margin_walk_like_point_feet(sole_m):
+    """Soles whose middle is nearer their edge than the standing-step margin (1 cm): the
+    robot waits for the gait's start and alternates its feet, as point feet do (it took a
+    capture step at once and landed each foot twice in a row)."""
+    soles = [f"robot.foot_length_m={sole_m}", f"robot.foot_width_m={sole_m}"]
+    sc = load_scenario("walk", ["simulator.backend=lipm", "pushes=[]", *soles])
+    assert sc.controller.standing_step_margin_m > sole_m / 2
+    result = run_scenario(sc)
+    assert not result.fell, result.fall_reason
+    feet = [td.foot for td in result.touchdowns]
+    assert len(feet) > 20
+    assert all(a != b for a, b in itertools.pairwise(feet)), feet
+    point = run_scenario(load_scenario("walk", [*POINT_FEET, "pushes=[]"]))
+    assert result.touchdowns[0].t == pytest.approx(point.touchdowns[0].t, abs=0.2)
+    # What mpc sweep asks of such a robot: step 8 comes, at mid-swing, on the nominal gait.
+    from mpc.analysis.push_limit import PushTrial, survives_push
+
+    assert survives_push(sc, PushTrial(0.0, phase=0.5), 0.1, "mechanical")
