@@ -191,9 +191,19 @@ def foot_frame(
         return FootFrame(site, body, (float(pos[0]), float(pos[1]), float(pos[2])), geoms, None)
     points = []
     for g, kind in zip(geoms, types, strict=True):
+        name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or f"#{g}"
+        if kind not in (mujoco.mjtGeom.mjGEOM_BOX, mujoco.mjtGeom.mjGEOM_SPHERE):
+            raise ConfigError(
+                f"contact geom {name} is a {mujoco.mjtGeom(kind).name}: only sphere feet (a "
+                "point foot) and box or corner-sphere soles are supported, not meshes or "
+                "capsules; list a foot's box or spheres in geoms, or add a box sole to the "
+                "model (docs/robots.md)",
+                field=field_name,
+            )
         if not np.allclose(m.geom_quat[g], (1.0, 0.0, 0.0, 0.0), atol=1e-9):
             raise ConfigError(
-                "a sole's geoms must be aligned with the foot's body (no rotation)",
+                f"contact geom {name} ({mujoco.mjtGeom(kind).name}) is rotated in its body: a "
+                "sole's boxes and spheres must be aligned with the foot's body",
                 field=field_name,
             )
         pos, size = m.geom_pos[g], m.geom_size[g]
@@ -201,15 +211,8 @@ def foot_frame(
             for sx in (-1.0, 1.0):
                 for sy in (-1.0, 1.0):
                     points.append((pos[0] + sx * size[0], pos[1] + sy * size[1], pos[2] - size[2]))
-        elif kind == mujoco.mjtGeom.mjGEOM_SPHERE:
+        else:  # a sphere
             points.append((pos[0], pos[1], pos[2] - size[0]))
-        else:
-            name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or f"#{g}"
-            raise ConfigError(
-                f"contact geom {name} is a {mujoco.mjtGeom(kind).name}; a foot touches the "
-                "ground with boxes or spheres: list them in geoms",
-                field=field_name,
-            )
     p = np.array(points)
     cx = 0.5 * (p[:, 0].min() + p[:, 0].max())
     cy = 0.5 * (p[:, 1].min() + p[:, 1].max())

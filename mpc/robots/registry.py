@@ -39,7 +39,12 @@ def description_path(name_or_path: str) -> Path:
     if path.suffix in DESCRIPTION_SUFFIXES:
         if path.is_file():
             return path.resolve()
-        raise ConfigError(f"robot description file {name_or_path!r} does not exist")
+        where = "" if path.is_absolute() else f" (a relative path, from {Path.cwd()})"
+        raise ConfigError(
+            f"robot description file {name_or_path!r} does not exist{where}; in a scenario "
+            "file a relative path is taken from the scenario's folder, with --set from the "
+            "working directory"
+        )
     raise ConfigError(
         f"must be a registered robot ({', '.join(registered_robots())}) or the path of a "
         f"robot description file (.yaml, see docs/robots.md), got {name_or_path!r}"

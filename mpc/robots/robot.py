@@ -116,8 +116,15 @@ def _contact_geoms(m: mujoco.MjModel, foot: FootDescription, field_name: str) ->
         for name in foot.geoms:
             gid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, name)
             if gid < 0 or m.geom_bodyid[gid] != body:
+                there = [
+                    mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or f"#{g} (unnamed)"
+                    for g in range(m.ngeom)
+                    if m.geom_bodyid[g] == body
+                ]
                 raise ConfigError(
-                    f"no geom {name!r} on body {foot.body!r}", field=f"{field_name}.geoms"
+                    f"no geom {name!r} on body {foot.body!r} (its geoms: "
+                    f"{', '.join(there) or 'none'})",
+                    field=f"{field_name}.geoms",
                 )
             ids.append(gid)
         return tuple(ids)
@@ -158,8 +165,16 @@ def _check_names(m: mujoco.MjModel, desc: RobotDescription) -> None:
             for name in ("hip_joint", "knee_joint"):
                 if getattr(foot, name):
                     need_joint(getattr(foot, name), f"{where}.{name}")
-    for name in desc.standing_pose_rad:
+    for name, angle in desc.standing_pose_rad.items():
         need_joint(name, f"standing_pose_rad.{name}")
+        joint = m.joint(name).id
+        lo, hi = (float(v) for v in m.jnt_range[joint])
+        if m.jnt_limited[joint] and not lo <= angle <= hi:
+            raise ConfigError(
+                f"{angle:g} rad is outside joint {name!r}'s range [{lo:g}, {hi:g}] rad in the "
+                "model",
+                field=f"standing_pose_rad.{name}",
+            )
     for section in ("posture_weights", "posture_adjustment_rad_per_m"):
         for pattern in getattr(desc, section):
             if not match_joints(pattern, joints):
@@ -265,13 +280,28 @@ def _check_feet_cover_the_ground(m: mujoco.MjModel, layout: LegLayout) -> None:
             "it as a foot, or change the standing pose",
             field="feet",
         )
-    for f in layout.all_feet:
-        if not touching & set(f.geoms):
-            raise ConfigError(
-                f"foot {f.site} ({geom_label(m, f.geoms[0])}) is off the floor at the standing "
-                "pose: the feet must be the robot's lowest points (check the pose and geoms)",
-                field="feet",
-            )
+    off = [f for f in layout.all_feet if not touching & set(f.geoms)]
+    if off:
+        # Heights of the soles above the floor at the standing pose (the probe undone). [m]
+        def above_m(f) -> float:
+            return float(d.site_xpos[m.site(f.site).id][2]) + COVER_PROBE_M
+
+        def field_of(f) -> str:  # the description's own name for the foot
+            side, index = f.site.removeprefix(FOOT_SITE_PREFIX).rsplit("_", 1)
+            return f"feet.{side}[{index}]"
+
+        def entry(f) -> str:
+            return f"{field_of(f)} (geom {geom_label(m, f.geoms[0])})"
+
+        on = [entry(f) for f in layout.all_feet if f not in off]
+        raise ConfigError(
+            "at the standing pose "
+            + ", ".join(f"{entry(f)} is {100 * above_m(f):.1f} cm above the floor" for f in off)
+            + (f" while {', '.join(on)} touch{'es' if len(on) == 1 else ''} it" if on else "")
+            + ": standing_pose_rad must put every foot on the floor, and the feet's geoms "
+            "must be the robot's lowest points",
+            field=field_of(off[0]),
+        )
 
 
 def _check_wbc_friction(m: mujoco.MjModel, layout: LegLayout, friction: float) -> None:

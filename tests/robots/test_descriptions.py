@@ -98,8 +98,28 @@ def unknown_field(d):
     d["wbc"]["w_comm"] = 1.0
 
 
+def one_knee_straighter(d):
+    d["standing_pose_rad"]["l_knee"] = 0.6  # the left leg longer: the right foot hangs
+
+
+def a_knee_past_its_range(d):
+    d["standing_pose_rad"]["l_knee"] = -200.0
+
+
+def a_geom_the_foot_lacks(d):
+    d["feet"]["left"][0]["geoms"] = ["l_sole_typo"]
+
+
+def a_capsule_foot(d):
+    d["feet"]["left"][0] = {"body": "l_shin", "geoms": ["l_shin"]}
+
+
 CASES = [
     ("biped", wrong_foot_body, "feet.left[0].body", "no body 'l_foot_link'"),
+    ("biped", one_knee_straighter, "feet.right[0]", "feet.right[0] (geom r_sole) is "),
+    ("biped", a_knee_past_its_range, "standing_pose_rad.l_knee", "outside joint 'l_knee''s range"),
+    ("biped", a_geom_the_foot_lacks, "feet.left[0].geoms", "(its geoms: l_sole)"),
+    ("biped", a_capsule_foot, "feet.left[0]", "only sphere feet (a point foot) and box"),
     ("g1", missing_resource, "model.file", "no file"),
     ("g1", missing_package, "model.package", "not installed"),
     ("spot", front_legs_only, "feet", "belongs to no foot"),
