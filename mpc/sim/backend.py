@@ -1,8 +1,8 @@
 """The simulator-backend interface: what the controller sees and what it commands.
 
 The controller reads a :class:`Measurement` and returns a :class:`Command` every control
-tick; it never touches a simulator. The fast LIPM simulator implements this interface,
-and the MuJoCo backend will too.
+tick; it never touches a simulator. The fast LIPM simulator (:mod:`mpc.sim.lipm_sim`)
+and the MuJoCo backend (:mod:`mpc.sim.mujoco_sim`) implement this interface.
 """
 
 from __future__ import annotations

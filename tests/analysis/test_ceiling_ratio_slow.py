@@ -10,6 +10,8 @@ same controller told each push's force and what is left of it at every tick reac
 the issue-15 note). The 0.99 goal for held pushes is kept as a strict expected failure,
 so that a fix shows."""
 
+import functools
+
 import pytest
 
 from mpc.analysis.ceiling import capturability_ceiling
@@ -33,7 +35,9 @@ HELD_GOAL_UNMET = pytest.mark.xfail(
 )
 
 
-def ratios(impulse: bool, phase: float) -> list[tuple[float, float, float]]:
+@functools.cache
+def ratios(impulse: bool, phase: float) -> tuple[tuple[float, float, float], ...]:
+    """(direction, mechanical limit, ceiling) per direction [deg, m/s, m/s]."""
     base = load_scenario("walk", ["simulator.backend=lipm"])
     rows = []
     for d in DIRECTIONS_DEG:
@@ -41,25 +45,43 @@ def ratios(impulse: bool, phase: float) -> list[tuple[float, float, float]]:
         limit = max_survivable_push(base, trial, "mechanical", resolution_mps=RESOLUTION_MPS)
         ceiling = capturability_ceiling(base, trial)
         rows.append((d, limit, ceiling))
-    return rows
+    return tuple(rows)
 
 
-def check(rows, least: float, what: str, capsys) -> None:
+def show(rows, what: str, capsys) -> None:
     with capsys.disabled():
         print(f"\n{what}: direction_deg mechanical_dv_mps ceiling_dv_mps ratio")
         for d, m, c in rows:
             print(f"  {d:5.1f}  {m:6.3f}  {c:6.3f}  {m / c:.3f}")
+
+
+def assert_below_the_ceiling(rows, what: str) -> None:
     for d, m, c in rows:
         assert m <= c + 1e-9, f"{what}, {d} deg: limit {m} above the ceiling {c}"
+
+
+def assert_ratio_at_least(rows, least: float, what: str) -> None:
+    for d, m, c in rows:
         assert m / c >= least, f"{what}, {d} deg: {m} / {c} = {m / c:.3f} < {least}"
 
 
 @pytest.mark.parametrize("phase", PHASES)
 def test_kicks_reach_the_ceiling(phase, capsys):
-    check(ratios(True, phase), IMPULSE_RATIO_MIN, f"impulse at phase {phase}", capsys)
+    rows, what = ratios(True, phase), f"impulse at phase {phase}"
+    show(rows, what, capsys)
+    assert_below_the_ceiling(rows, what)
+    assert_ratio_at_least(rows, IMPULSE_RATIO_MIN, what)
+
+
+# The bound stays a live check for held pushes; only the unmet 0.99 goal is expected to fail.
+@pytest.mark.parametrize("phase", PHASES)
+def test_held_pushes_stay_below_the_ceiling(phase, capsys):
+    rows, what = ratios(False, phase), f"0.1 s push at phase {phase}"
+    show(rows, what, capsys)
+    assert_below_the_ceiling(rows, what)
 
 
 @pytest.mark.parametrize("phase", PHASES)
 @HELD_GOAL_UNMET
-def test_held_pushes_reach_the_ceiling(phase, capsys):
-    check(ratios(False, phase), HELD_RATIO_GOAL, f"0.1 s push at phase {phase}", capsys)
+def test_held_pushes_reach_the_ceiling(phase):
+    assert_ratio_at_least(ratios(False, phase), HELD_RATIO_GOAL, f"0.1 s push at phase {phase}")

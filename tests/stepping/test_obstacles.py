@@ -48,7 +48,9 @@ def test_no_footstep_on_keepout_under_pushes(dv, direction, step):
     sc.validate()
     result = run_scenario(sc)
     assert not landed_on_keepout(sc, result)
-    assert result.fall_reason is None or "keep-out" not in result.fall_reason
+    # Up to 0.8 m/s, under the walk's smallest mid-swing limit (0.91 m/s outward): survived
+    # (30 random pushes of the kind drawn here all were, 2026-12-22).
+    assert not result.fell, result.fall_reason
 
 
 def test_blocks_matches_exact_overlap():
