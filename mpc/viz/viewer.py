@@ -73,7 +73,7 @@ class _Frames:
         self._wall0 = time.perf_counter()
         small = mujoco.mjtFontScale.mjFONTSCALE_100
         self._status_at = (small, mujoco.mjtGridPos.mjGRID_TOPLEFT)
-        self._help = (small, mujoco.mjtGridPos.mjGRID_BOTTOMLEFT, None, None)
+        self._help_at = (small, mujoco.mjtGridPos.mjGRID_BOTTOMLEFT)
 
     def __call__(self, t_s: float) -> None:
         import numpy as np
@@ -105,7 +105,7 @@ class _Frames:
         # viewer crashes in it, so ask first.
         if self.live is not None and viewer.is_running():
             left, right = status_lines(self.live, sim.controller.status, self.pushes_by_person)
-            viewer.set_texts([(*self._status_at, left, right), (*self._help[:2], HELP, "")])
+            viewer.set_texts([(*self._status_at, left, right), (*self._help_at, HELP, "")])
         viewer.sync()
         lag = t_s - (time.perf_counter() - self._wall0)
         if lag > 0:
