@@ -43,7 +43,14 @@ controller:
   # 45 deg 0.25 -> 0.44 m/s, 90 deg 0.23 -> 0.39. Unpushed, g1_walk, g1_turn and
   # g1_speed_change step exactly as at 5; from 2 m/s^2 the observer's unpushed reading
   # starts to count (touchdowns move by up to 22 ms).
-  disturbance_threshold_mps2: 3.0
+  # 2.4, not 3 (measured 2026-12-22): a 0.25 m/s inward push late in the swing (83.4 N,
+  # 2.5 m/s^2) went unseen at 3, the foot came down early and G1 fell, while 0.30 and
+  # 0.35 m/s were survived; at 2.4 the sweep's 75% inward limit rose 0.23 -> 0.41 m/s,
+  # backward at 75% fell 1.07 -> 1.03, no other mechanical limit of the 8 cells moved by
+  # more than 0.01 (mpc sweep g1_walk --sim mujoco --directions 4 --phases 0.5 0.75
+  # --timing both --set controller.disturbance_threshold_mps2=...). Unpushed, g1_walk
+  # steps at the same times; g1_turn and g1_speed_change move touchdowns by up to 9 ms.
+  disturbance_threshold_mps2: 2.4
 simulator:
   backend: mujoco
   model: g1

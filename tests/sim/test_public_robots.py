@@ -131,3 +131,16 @@ def test_g1_lands_when_commanded_after_a_late_forward_push():
     assert min(td.swing_duration_s for td in after[:3]) < 0.35  # quick steps (nominal 0.45)
     lags = [td.contact_lag_s for td in result.touchdowns]
     assert all(np.isfinite(lags)) and max(lags) < CONTACT_LAG_TOLERANCE_S
+
+
+def test_g1_survives_a_small_inward_push_late_in_the_swing():
+    """0.25 m/s inward at 75% of a swing (83.4 N on 33.3 kg: 2.5 m/s^2) felled G1 while
+    0.30 and 0.35 m/s were survived: under the push threshold of 3 m/s^2 it went unseen
+    and the crossing rule set the foot down early. g1_walk.yaml counts a push from 2.4."""
+    push = "pushes=[{step: 8, phase: 0.75, direction_deg: 90, magnitude_n: 83.4, duration_s: 0.1}]"
+    sc = load_scenario("g1_walk", [push, "duration_s=9.0", "gait.stop_s=null"])
+    result = run_scenario(sc)
+    assert not result.fell, result.fall_reason
+    assert result.pushes[0].dv_mps == pytest.approx(0.25, abs=0.005)
+    seen_at = load_scenario("g1_walk").controller.disturbance_threshold_mps2
+    assert 83.4 / sc.robot.mass_kg > seen_at  # the push is one the observer counts
