@@ -102,11 +102,11 @@ def test_posture_adjustment_moves_the_arms_on_a_lateral_push():
     CP must return when the inward push comes; off, posture holds them."""
     held = shoulder_roll_excursion([])
     adjusted = shoulder_roll_excursion(["controller.posture_adjustment_gain=3"])
-    # Measured: 0.05 rad held (the arm swings a little with the body), 0.25 rad adjusted
-    # (0.40 while G1 counted a push only from 5 m/s^2: seen later, the push left a larger
-    # CP error for the arms to answer).
-    assert held < 0.1
-    assert adjusted > max(0.2, 4.0 * held)
+    # Measured 2026-12-22, pushes counted from 2.4 m/s^2: 0.135 rad held (the arm swings
+    # with the body, more now that this 2.4 m/s^2 push is seen and the steps answer it),
+    # 0.47 rad adjusted; from 3 m/s^2 they were 0.05 and 0.53 rad.
+    assert held < 0.15
+    assert adjusted > max(0.3, 3.0 * held)
 
 
 # A commanded contact comes within this of its time. [s]
