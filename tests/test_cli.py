@@ -22,17 +22,16 @@ TOUCHDOWN_KEYS = {
 
 
 def test_run_writes_run_directory(tmp_path, capsys):
+    # The command line's run on the LIPM (the MuJoCo walk's touchdowns, adjusted steps and
+    # landing errors: tests/run/test_touchdown_reference.py, its one full run).
     out = tmp_path / "run"
-    assert main(["run", "walk", "--out", str(out)]) == 0
+    assert main(["run", "walk", "--sim", "lipm", "--out", str(out)]) == 0
     summary = json.loads((out / "summary.json").read_text())
     assert set(summary) >= SUMMARY_KEYS
     assert summary["fell"] is False and summary["steps"] > 20
     assert set(summary["touchdowns"][0]) >= TOUCHDOWN_KEYS
-    # Adjusted means moved by the planner beyond the tolerance: the pushed steps (8, 16)
-    # and at most the step after each, not every step of the multibody walk.
     adjusted = [i for i, td in enumerate(summary["touchdowns"]) if td["adjusted"]]
-    assert {8, 16} <= set(adjusted) <= {8, 9, 16, 17}, adjusted
-    assert all(td["landing_error_m"] < 0.03 for td in summary["touchdowns"])
+    assert adjusted == [8, 16]  # the pushed steps
     regions = json.loads((out / "regions.json").read_text())
     assert {8, 16} <= {r["step_index"] for r in regions}
     for name in ("timeseries.csv", "scenario.yaml", "footsteps.png", "timeseries.png"):

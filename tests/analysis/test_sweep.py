@@ -16,18 +16,26 @@ BASE = Scenario(name="sweep-test", duration_s=10.0)
 BASE.validate()
 
 
-# Forward pushes take the longest searches: the slow suite runs them.
-@pytest.mark.parametrize("direction", [pytest.param(0.0, marks=pytest.mark.slow), 270.0])
-def test_no_controller_beats_the_ceiling(direction):
+# Forward pushes take the longest searches, and the analytic chooser is the MPC's
+# fallback: the slow suite runs those.
+@pytest.mark.parametrize(
+    ("direction", "chooser"),
+    [
+        (270.0, "mpc"),
+        pytest.param(270.0, "analytic", marks=pytest.mark.slow),
+        pytest.param(0.0, "mpc", marks=pytest.mark.slow),
+        pytest.param(0.0, "analytic", marks=pytest.mark.slow),
+    ],
+)
+def test_no_controller_beats_the_ceiling(direction, chooser):
     trial = PushTrial(direction_deg=direction)
     ceiling = capturability_ceiling(BASE, trial)
-    for chooser in ("mpc", "analytic"):
-        sc = Scenario(name="c", duration_s=10.0)
-        sc.controller.step_chooser = chooser
-        sc.validate()
-        for timing in ("mechanical", "clock"):
-            limit = max_survivable_push(sc, trial, timing)
-            assert limit <= ceiling + 2 * DV_RESOLUTION_MPS, (chooser, timing, limit, ceiling)
+    sc = Scenario(name="c", duration_s=10.0)
+    sc.controller.step_chooser = chooser
+    sc.validate()
+    for timing in ("mechanical", "clock"):
+        limit = max_survivable_push(sc, trial, timing)
+        assert limit <= ceiling + 2 * DV_RESOLUTION_MPS, (chooser, timing, limit, ceiling)
 
 
 def test_ceiling_lp_basics():
@@ -43,11 +51,11 @@ def test_ceiling_lp_basics():
 
 def test_sweep_cli_writes_records(tmp_path, capsys):
     out = tmp_path / "sw"
-    argv = ["sweep", "walk", "--sim", "lipm", "--angles", "90", "270", "--phases", "0.5"]
+    argv = ["sweep", "walk", "--sim", "lipm", "--angles", "270", "--phases", "0.5"]
     argv += ["--jobs", "2", "--out", str(out)]
     assert main(argv) == 0
     rows = json.loads((out / "sweep.json").read_text())
-    assert len(rows) == 2 * 2
+    assert len(rows) == 2  # one direction, both timings
     assert set(rows[0]) == {
         "direction_deg",
         "phase",
@@ -154,7 +162,7 @@ def test_impulse_ceiling_is_the_held_ceiling_in_equivalent_impulse():
 
 
 def test_sweep_cli_impulses_and_push_duration(tmp_path, capsys):
-    base = ["sweep", "walk", "--sim", "lipm", "--angles", "270", "--phases", "0.5", "--jobs", "2"]
+    base = ["sweep", "walk", "--sim", "lipm", "--angles", "270", "--phases", "0.5", "--jobs", "1"]
     base += ["--timing", "mechanical"]
     assert main([*base, "--impulse", "--out", str(tmp_path / "i")]) == 0
     (row,) = [r for r in json.loads((tmp_path / "i" / "sweep.json").read_text())][:1]

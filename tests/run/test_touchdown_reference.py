@@ -34,6 +34,13 @@ def test_touchdowns_match_the_stored_reference(scenario, sim):
     got = touchdowns(result)
     assert not result.fell, result.fall_reason
     assert_clean_run(sc, result)  # on MuJoCo, the walk's only full run in the suite
+    if sim == "mujoco" and scenario == "walk":
+        # Adjusted means moved by the planner beyond the tolerance: the pushed steps (8,
+        # 16) and at most the step after each, not every step of the multibody walk; and
+        # every foot lands within 3 cm of where it was sent.
+        adjusted = [i for i, td in enumerate(result.touchdowns) if td.adjusted]
+        assert {8, 16} <= set(adjusted) <= {8, 9, 16, 17}, adjusted
+        assert all(td.landing_error_m < 0.03 for td in result.touchdowns)
     assert len(got) == len(expected), f"{len(got)} touchdowns, reference {len(expected)}"
     for i, (g, e) in enumerate(zip(got, expected, strict=True)):
         bad = [k for k in e if not _close(g[k], e[k])]

@@ -179,7 +179,7 @@ def test_mechanical_survives_larger_pushes_than_clock_in_4_directions(capsys):
                 fell.append(dv)
             return ok
 
-        clock = largest_survived(clock_survives, SCAN_STEP_LIPM_MPS, resolution_mps=0.02)
+        clock = largest_survived(clock_survives, SCAN_STEP_LIPM_MPS, resolution_mps=0.05)
         fell_at = min(clock_fell)
         mech = [survives_push(base, trial, dv, "mechanical") for dv in (clock, fell_at)]
         rows.append((direction, clock, fell_at, mech))

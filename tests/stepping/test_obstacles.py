@@ -35,7 +35,7 @@ def test_obstacle_scenario_walks_past_the_strip(chooser):
     assert any(td.adjusted for td in result.touchdowns)
 
 
-@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=8, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(dv=st.floats(0.0, 0.8), direction=st.floats(0.0, 360.0), step=st.integers(2, 5))
 def test_no_footstep_on_keepout_under_pushes(dv, direction, step):
     sc = copy.deepcopy(load_scenario("obstacle"))

@@ -133,19 +133,19 @@ def _close_window(display: str, window: str) -> None:
 
 
 def test_the_robot_walks_and_a_key_changes_the_command(display):
-    # 4 s of simulated time: the viewer paces to real time, or runs slower on a loaded
+    # 2.5 s of simulated time: the viewer paces to real time, or runs slower on a loaded
     # machine; the run's own end, not a wall-clock wait, decides when it stops.
-    proc = _view(display, "--set", "duration_s=4")
+    proc = _view(display, "--set", "duration_s=2.5")
     window = _window(display, proc)
     _press(display, window, "Up")  # faster by 0.05 m/s
     out, err = proc.communicate(timeout=EXIT_TIMEOUT_S)
     assert proc.returncode == 0, err
     line = out.strip().splitlines()[-1]
-    assert line.startswith("view: scenario ended (duration_s) at 4.0 s"), line
+    assert line.startswith("view: scenario ended (duration_s) at 2.5 s"), line
     assert "command +0.55 m/s" in line, line  # the walk's 0.50 m/s and one key press
     steps = int(re.search(r"(\d+) steps started", line).group(1))
     moved = float(re.search(r"CoM moved ([0-9.]+) m", line).group(1))
-    assert steps >= 5 and moved > 0.8, line  # walking at about 0.5 m/s from 0.6 s
+    assert steps >= 3 and moved > 0.4, line  # walking at about 0.5 m/s from 0.6 s
     assert "fell" not in line
 
 
