@@ -94,8 +94,18 @@ LIPM_ONLY = {
 SIZED_FOR_THE_LIPM = {"push_forward", "push_backward", "push_inward", "push_outward"}
 
 
+# Three of the four fall the biped within a second of their push: one (push_forward,
+# which it survives) stays in the default suite, the others' clean falls in the slow one.
+FALLS_IN_MUJOCO = {"push_backward", "push_inward", "push_outward"}
+
+
 @pytest.mark.parametrize(
-    "name", [n for n in list_scenarios() if n not in RUN_ELSEWHERE | LIPM_ONLY]
+    "name",
+    [
+        pytest.param(n, marks=pytest.mark.slow) if n in FALLS_IN_MUJOCO else n
+        for n in list_scenarios()
+        if n not in RUN_ELSEWHERE | LIPM_ONLY
+    ],
 )
 def test_every_shipped_scenario_runs_without_nan_or_simulator_warnings(name):
     sc = load_scenario(name, MUJOCO)
