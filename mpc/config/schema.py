@@ -833,17 +833,16 @@ class Scenario:
         if self.robot.foot_width_m == 0.0:
             return
         soles = self._standing_soles()
-        for sign, left in soles:
-            for other_sign, right in soles:
-                if sign > 0.0 > other_sign:
-                    _require(
-                        not left.overlaps(right),
-                        "robot.foot_width_m",
-                        f"soles {self.robot.foot_width_m:g} m wide overlap when the feet stand "
-                        f"gait.step_width_m {self.gait.step_width_m:g} m apart: the sole "
-                        "must be narrower than the step width",
-                        also=("gait.step_width_m",),
-                    )
+        left = [sole for sign, sole in soles if sign > 0.0]
+        right = [sole for sign, sole in soles if sign < 0.0]
+        _require(
+            not any(a.overlaps(b) for a in left for b in right),
+            "robot.foot_width_m",
+            f"soles {self.robot.foot_width_m:g} m wide overlap when the feet stand "
+            f"gait.step_width_m {self.gait.step_width_m:g} m apart: the sole must be narrower "
+            "than the step width",
+            also=("gait.step_width_m",),
+        )
 
     def _validate_start_clear(self) -> None:
         """No keep-out patch may lie under the feet the robot starts on."""
