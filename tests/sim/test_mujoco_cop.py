@@ -61,14 +61,22 @@ def test_the_measured_cop_and_cmp_of_a_standing_robot_are_under_its_com():
     assert backend.measured_cmp_world() is None
 
 
+# A forward push in mid-swing of step 8 (0.5 m/s on the 60 kg biped).
+FORWARD_PUSH = (
+    "pushes=[{step: 8, phase: 0.5, direction: forward, magnitude_n: 300.0, duration_s: 0.1}]"
+)
+
+
 @functools.cache
-def _single_support_errors(model: str) -> tuple[list[float], list[float]]:
+def _single_support_errors(
+    model: str, pushes: str = "pushes=[]"
+) -> tuple[list[float], list[float]]:
     """|ground CoP - commanded CoP| and |CMP - commanded CoP| [m] at every single-support
-    tick of a steady walk of the registered robot ``model``."""
+    tick of a walk of the registered robot ``model`` (steady, or with ``pushes``)."""
     sim = build_simulation(
         load_scenario(
             "walk",
-            ["gait.stop_s=null", "duration_s=6.0", "pushes=[]", f"simulator.model={model}"],
+            ["gait.stop_s=null", "duration_s=6.0", pushes, f"simulator.model={model}"],
         )
     )
     backend = sim.backend
@@ -105,6 +113,20 @@ def test_with_the_cop_task_the_whole_body_controller_achieves_the_commanded_stan
     cop_errors, _ = _single_support_errors(COP_TASK_ROBOT)
     assert float(np.median(cop_errors)) <= SINGLE_SUPPORT_COP_MEDIAN_M
     assert float(np.percentile(cop_errors, 95)) <= SINGLE_SUPPORT_COP_P95_M
+
+
+# Through a push the tail is wider: the 95th percentile of the CoP's error in single
+# support. Measured 2026-12-22: median 2.0 cm, 95th percentile 4.9 cm (unpushed, the same
+# day: 1.9 and 3.6). [m]
+PUSHED_COP_P95_M = 0.06
+
+
+def test_with_the_cop_task_the_commanded_stance_cop_is_held_through_a_push():
+    """Claim 6 under a disturbance: the same walk with a 0.5 m/s forward push in mid-swing,
+    the commanded CoP moved by the controller to answer it."""
+    cop_errors, _ = _single_support_errors(COP_TASK_ROBOT, FORWARD_PUSH)
+    assert float(np.median(cop_errors)) <= SINGLE_SUPPORT_COP_MEDIAN_M
+    assert float(np.percentile(cop_errors, 95)) <= PUSHED_COP_P95_M
 
 
 def test_the_biped_as_shipped_achieves_the_commanded_pivot_as_its_cmp():
