@@ -11,7 +11,9 @@ The camera follows the robot's CoM. When the window closes or the scenario's
 
 from __future__ import annotations
 
+import contextlib
 import math
+import signal
 import threading
 import time
 from dataclasses import dataclass
@@ -59,15 +61,40 @@ class ViewReport:
         return "view: " + "; ".join(parts)
 
 
+class _StopRequests:
+    """Ctrl-C and SIGTERM as a flag the loop reads between ticks, not an exception raised
+    wherever the main thread happens to be: one raised inside the viewer's lock, or in
+    MuJoCo's code, could leave the lock held and the process hung at exit."""
+
+    SIGNALS = (signal.SIGINT, signal.SIGTERM)
+
+    def __init__(self) -> None:
+        self.requested = False
+        self._previous: dict[int, object] = {}
+
+    def _request(self, signum, frame) -> None:
+        self.requested = True
+
+    def __enter__(self) -> _StopRequests:
+        if threading.current_thread() is threading.main_thread():
+            for sig in self.SIGNALS:
+                self._previous[sig] = signal.signal(sig, self._request)
+        return self
+
+    def __exit__(self, *exc) -> None:
+        for sig, handler in self._previous.items():
+            signal.signal(sig, handler)
+
+
 class _Frames:
     """The run loop's observer: every FRAME_PERIOD_S of simulated time it draws the plan,
     moves the camera, reads the mouse's push, refreshes the overlay and hands the state to
     the viewer; it paces the loop to real time."""
 
-    def __init__(self, viewer, sim, live) -> None:
+    def __init__(self, viewer, sim, live, stop: _StopRequests) -> None:
         import mujoco
 
-        self.viewer, self.sim, self.live = viewer, sim, live
+        self.viewer, self.sim, self.live, self.stop = viewer, sim, live, stop
         self.pushes_by_person = 0
         self._next_frame_s = 0.0
         self._wall0 = time.perf_counter()
@@ -83,6 +110,8 @@ class _Frames:
         from mpc.viz.perturb import perturbation_wrench
         from mpc.viz.video import follow_robot
 
+        if self.stop.requested:  # Ctrl-C, here between ticks and outside the lock
+            raise KeyboardInterrupt
         # Not every control tick: sync hands the state to the render thread, which costs
         # more than the tick itself.
         if t_s + 1e-9 < self._next_frame_s:
@@ -137,23 +166,20 @@ def view_scenario(scenario: Scenario) -> ViewReport:
     start_xy = np.array(backend.data.subtree_com[0][:2])
     window_closed = False
     before = set(threading.enumerate())
-    try:
+    with contextlib.ExitStack() as stack:
+        stop = stack.enter_context(_StopRequests())
+        stack.callback(_join_new_threads, before)
         with mujoco.viewer.launch_passive(
             backend.model, backend.data, key_callback=on_key,
             show_left_ui=False, show_right_ui=False,
         ) as viewer:  # fmt: skip
             with viewer.lock():
                 frame_robot(viewer.cam, scenario.robot.com_height_m)
-            frames = _Frames(viewer, sim, live)
+            frames = _Frames(viewer, sim, live, stop)
             try:
                 run_simulation(sim, observer=frames)
             except WindowClosedError:
                 window_closed = True
-    finally:
-        # The viewer renders in a thread of its own; exiting while it still draws the
-        # closing window crashes in GLX (X_GLXSwapBuffers). Wait for it to end.
-        for thread in set(threading.enumerate()) - before:
-            thread.join(timeout=RENDER_THREAD_JOIN_S)
     com_xy = np.array(backend.data.subtree_com[0][:2])
     return ViewReport(
         t_s=backend.measure().t_s,
@@ -164,3 +190,10 @@ def view_scenario(scenario: Scenario) -> ViewReport:
         fell=backend.fell,
         window_closed=window_closed,
     )
+
+
+def _join_new_threads(before: set[threading.Thread]) -> None:
+    """The viewer renders in a thread of its own; exiting while it still draws the closing
+    window crashes in GLX (X_GLXSwapBuffers). Wait for it to end."""
+    for thread in set(threading.enumerate()) - before:
+        thread.join(timeout=RENDER_THREAD_JOIN_S)
