@@ -27,8 +27,9 @@ def plot_sweep(rows: list[dict], path: Path, title: str = "") -> None:
         # Lines join measured directions only around an even ring of them (8 or 16
         # directions); other sets (--angles 90 270) are points: a line through directions
         # never measured would draw limits nobody measured.
-        ring = [*dirs, dirs[0]] if _even_ring(dirs) else dirs
-        style = "-" if ring is not dirs else ""
+        closed = _even_ring(dirs)
+        ring = [*dirs, dirs[0]] if closed else dirs
+        style = "-" if closed else ""
         theta = np.radians(ring)
         ceiling = {r["direction_deg"] % 360.0: r["ceiling_dv_mps"] for r in sel}
         if all(np.isfinite(list(ceiling.values()))):  # none for a run

@@ -191,7 +191,7 @@ def foot_frame(
         return FootFrame(site, body, (float(pos[0]), float(pos[1]), float(pos[2])), geoms, None)
     points = []
     for g, kind in zip(geoms, types, strict=True):
-        name = mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or f"#{g}"
+        name = geom_label(m, g)
         if kind not in (mujoco.mjtGeom.mjGEOM_BOX, mujoco.mjtGeom.mjGEOM_SPHERE):
             raise ConfigError(
                 f"contact geom {name} is a {mujoco.mjtGeom(kind).name}: only sphere feet (a "

@@ -116,14 +116,16 @@ def _contact_geoms(m: mujoco.MjModel, foot: FootDescription, field_name: str) ->
         for name in foot.geoms:
             gid = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, name)
             if gid < 0 or m.geom_bodyid[gid] != body:
-                there = [
-                    mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g) or f"#{g} (unnamed)"
-                    for g in range(m.ngeom)
-                    if m.geom_bodyid[g] == body
+                on_body = [g for g in range(m.ngeom) if m.geom_bodyid[g] == body]
+                named = [
+                    n for g in on_body if (n := mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, g))
                 ]
+                unnamed = len(on_body) - len(named)
                 raise ConfigError(
-                    f"no geom {name!r} on body {foot.body!r} (its geoms: "
-                    f"{', '.join(there) or 'none'})",
+                    f"no geom {name!r} on body {foot.body!r} (its named geoms: "
+                    f"{', '.join(named) or 'none'}"
+                    + (f"; {unnamed} unnamed, which geoms cannot list" if unnamed else "")
+                    + ")",
                     field=f"{field_name}.geoms",
                 )
             ids.append(gid)
@@ -282,9 +284,13 @@ def _check_feet_cover_the_ground(m: mujoco.MjModel, layout: LegLayout) -> None:
         )
     off = [f for f in layout.all_feet if not touching & set(f.geoms)]
     if off:
-        # Heights of the soles above the floor at the standing pose (the probe undone). [m]
+        # How much higher than the lowest foot each foot's frame stands (a sole's centre,
+        # a sphere's centre: alike feet compare exactly). [m]
+        heights = {f.site: float(d.site_xpos[m.site(f.site).id][2]) for f in layout.all_feet}
+        lowest = min(heights.values())
+
         def above_m(f) -> float:
-            return float(d.site_xpos[m.site(f.site).id][2]) + COVER_PROBE_M
+            return heights[f.site] - lowest
 
         def field_of(f) -> str:  # the description's own name for the foot
             side, index = f.site.removeprefix(FOOT_SITE_PREFIX).rsplit("_", 1)
@@ -296,8 +302,13 @@ def _check_feet_cover_the_ground(m: mujoco.MjModel, layout: LegLayout) -> None:
         on = [entry(f) for f in layout.all_feet if f not in off]
         raise ConfigError(
             "at the standing pose "
-            + ", ".join(f"{entry(f)} is {100 * above_m(f):.1f} cm above the floor" for f in off)
-            + (f" while {', '.join(on)} touch{'es' if len(on) == 1 else ''} it" if on else "")
+            + ", ".join(f"{entry(f)} is {100 * above_m(f):.1f} cm higher" for f in off)
+            + " than the lowest foot"
+            + (
+                f", and only {', '.join(on)} touch{'es' if len(on) == 1 else ''} the floor"
+                if on
+                else ""
+            )
             + ": standing_pose_rad must put every foot on the floor, and the feet's geoms "
             "must be the robot's lowest points",
             field=field_of(off[0]),

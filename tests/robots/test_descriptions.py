@@ -118,7 +118,7 @@ CASES = [
     ("biped", wrong_foot_body, "feet.left[0].body", "no body 'l_foot_link'"),
     ("biped", one_knee_straighter, "feet.right[0]", "feet.right[0] (geom r_sole) is "),
     ("biped", a_knee_past_its_range, "standing_pose_rad.l_knee", "outside joint 'l_knee''s range"),
-    ("biped", a_geom_the_foot_lacks, "feet.left[0].geoms", "(its geoms: l_sole)"),
+    ("biped", a_geom_the_foot_lacks, "feet.left[0].geoms", "(its named geoms: l_sole)"),
     ("biped", a_capsule_foot, "feet.left[0]", "only sphere feet (a point foot) and box"),
     ("g1", missing_resource, "model.file", "no file"),
     ("g1", missing_package, "model.package", "not installed"),
