@@ -44,3 +44,31 @@ def test_the_command_line_starts_without_mujoco_casadi_or_matplotlib():
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     assert done.stdout.strip() == ""
+
+
+# The controller side's own modules: what runs against a robot's sensor frames. The
+# MuJoCo robot (mpc.sim.mujoco_*) is the only place that may read the simulator.
+CONTROLLER_SIDE = ("mpc.estimation",)
+WITHOUT_MUJOCO = """
+import importlib, pkgutil, sys
+sys.modules["mujoco"] = None  # importing it now raises ImportError
+import {package} as pkg
+for m in pkgutil.walk_packages(pkg.__path__, "{package}."):
+    importlib.import_module(m.name)
+print("ok")
+"""
+
+
+def test_the_estimator_imports_nothing_of_mujoco():
+    for package in CONTROLLER_SIDE:
+        code = WITHOUT_MUJOCO.format(package=package)
+        done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+        assert done.returncode == 0, f"{package}: {done.stderr}"
+        assert done.stdout.strip() == "ok"
+
+
+def test_the_mujoco_check_can_fail():
+    """The same check on a module that needs MuJoCo fails (the block is real)."""
+    code = 'import sys; sys.modules["mujoco"] = None; import mpc.sim.mujoco_sensors'
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode != 0 and "mujoco" in done.stderr

@@ -33,6 +33,10 @@ TIMING_MODES: tuple[str, ...] = ("mechanical", "clock")
 STEP_CHOOSERS: tuple[str, ...] = ("mpc", "analytic")
 QP_SOLVERS: tuple[str, ...] = ("osqp", "daqp")
 SIM_BACKENDS: tuple[str, ...] = ("lipm", "mujoco")
+# Where the MuJoCo robot's controller gets the floating base's state: its estimator, from
+# the robot's sensors, or the simulator's true state (for comparison).
+StateSource = Literal["estimated", "oracle"]
+STATE_SOURCES: tuple[str, ...] = get_args(StateSource)
 
 # Control rates the patent allows: each tick the CP is measured (patent [0070]). [Hz]
 MIN_CONTROL_RATE_HZ = 100.0
@@ -529,9 +533,19 @@ class SimulatorConfig:
     physics_rate_hz: float = bounded(1000.0, MIN_PHYSICS_RATE_HZ, MAX_PHYSICS_RATE_HZ)
     # std of Gaussian noise on each measured CP coordinate [m]
     cp_noise_std_m: float = bounded(0.0, 0.0, 0.1)
+    # MuJoCo: the controller's state from the simulator's true state ("oracle"), or from
+    # the IMU, encoders and feet through the state estimator ("estimated",
+    # docs/estimation.md); the LIPM simulator has no such choice (its CP noise and bias
+    # faults stand for sensing)
+    state: StateSource = "oracle"
 
     def validate(self) -> None:
         check_ranges(self)
+        _require(
+            self.state in STATE_SOURCES,
+            "state",
+            f"must be one of {', '.join(STATE_SOURCES)}, got {self.state!r}",
+        )
         _require(
             self.backend in SIM_BACKENDS,
             "backend",

@@ -17,6 +17,7 @@ from typing import Literal
 
 from mpc.config.ranges import bounded, check_ranges
 from mpc.errors import ConfigError
+from mpc.robots.sensors import SensorsDescription
 from mpc.wbc.gains import TsidGains
 
 FloorContact = Literal["all", "feet"]
@@ -160,6 +161,8 @@ class RobotDescription:
     # model limit (a motor's control range, else the joint's actuator force range). [N m]
     torque_limits_nm: dict[str, float] = field(default_factory=dict)
     wbc: TsidGains = field(default_factory=TsidGains)
+    # The IMU's place and noise, the encoders' (mpc/robots/sensors.py)
+    sensors: SensorsDescription = field(default_factory=SensorsDescription)
     # The whole-body QP adds the model's joint damping torques (D qdot) to what it asks of
     # the motors: needed where damping is a large share of the torque (Go1: 2 N m s/rad on
     # 23.7 N m motors). Our own robots (0.5 and 0.1 N m s/rad) leave it off, as tuned.
@@ -193,7 +196,12 @@ class RobotDescription:
         check_ranges(self)
         _need(self.name, "name", "a short name for the robot")
         _need(self.base_body, "base_body", "the floating base body")
-        for name, part in (("model", self.model), ("feet", self.feet), ("wbc", self.wbc)):
+        for name, part in (
+            ("model", self.model),
+            ("feet", self.feet),
+            ("wbc", self.wbc),
+            ("sensors", self.sensors),
+        ):
             try:
                 part.validate()
             except ConfigError as err:

@@ -42,6 +42,12 @@ posture_weights:
   "*_shoulder_*": 1.0
   "*_elbow_joint": 1.0
   "*_wrist_*": 1.0
+# The pelvis IMU of the Menagerie model (site imu_in_pelvis, its gyro and accelerometer
+# noise attributes; MuJoCo itself adds no noise, the MuJoCo robot does).
+sensors:
+  imu_pos_base_m: [0.04525, 0.0, -0.08339]
+  gyro_noise_std_radps: 0.0005
+  accel_noise_std_mps2: 0.01
 wbc:
   min_normal_n: 8.0
   # The soles' contact spheres have friction 0.6 on the floor, and the QP's pyramid must

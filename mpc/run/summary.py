@@ -32,6 +32,9 @@ BACKEND_STATS = (
     "wbc_backup_solves",
     "wbc_torque_relaxed_solves",
     "simulator_warnings",
+    "state_source",
+    "estimator",
+    "estimate_error",
 )
 
 

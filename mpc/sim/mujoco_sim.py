@@ -37,6 +37,8 @@ import numpy as np
 
 from mpc.config.schema import RobotConfig, SimulatorConfig
 from mpc.errors import SolverError
+from mpc.estimation.base_estimator import BaseEstimator
+from mpc.estimation.body_state import BodyState
 from mpc.geometry.frames import Vec2, circular_mean, wrap_angle
 from mpc.geometry.polygon import ConvexPolygon, polygon_union_hull
 from mpc.geometry.regions import clip_to_reach, foot_polygon_world
@@ -57,7 +59,9 @@ from mpc.sim.backend import (
     TouchdownEvent,
     percentiles_us,
 )
+from mpc.sim.estimate_errors import EstimateErrors
 from mpc.sim.faults import PlantFaults
+from mpc.sim.mujoco_sensors import MujocoSensors, add_imu, imu_mount
 from mpc.sim.terrain_scene import add_terrain, floor_height_m, foothold_geom_name
 from mpc.terrain.foothold import Foothold, highest_top_along
 from mpc.wbc.com_path import (
@@ -131,9 +135,17 @@ class MujocoSimulator(SimulatorBackend):
                 foot_length_m=2.0 * (layout.sole_half_m[0] - described.description.cop_margin_m),
                 foot_width_m=2.0 * (layout.sole_half_m[1] - described.description.cop_margin_m),
             )
-        self._mb = described.multibody(
-            (lambda spec: add_terrain(spec, footholds, ground)) if footholds else None
-        )
+        sensors = described.description.sensors
+
+        estimated = sim.state == "estimated"
+
+        def edit(spec: mujoco.MjSpec) -> None:
+            if estimated:  # the accelerometer costs MuJoCo a pass per step: only if read
+                add_imu(spec, layout.base_frame, sensors)
+            if footholds:
+                add_terrain(spec, footholds, ground)
+
+        self._mb = described.multibody(edit if estimated or footholds else None)
         m = self._mb.mj_model
         m.opt.timestep = 1.0 / sim.physics_rate_hz
         if plant.changes_model:
@@ -193,6 +205,35 @@ class MujocoSimulator(SimulatorBackend):
         self._place(left, right)
         tau_max = np.array([m.actuator_ctrlrange[a, 1] for a in self._act])
         q0 = self._mb.pin_q(self._d.qpos)
+        # Each foot site's height above the ground it stands on (a sole's bottom: about 0;
+        # a point foot's centre: its radius), from the standing start: a landing puts the
+        # site this far above the target's block.
+        self._site_above_ground_m = {
+            f.site: float(self._d.site_xpos[self._site[f.site], 2]) - self._ground_z
+            for f in layout.all_feet
+        }
+        # What the controller side reads of the robot: the feet's poses by site id, and the
+        # CoM. With the estimator: from its estimate (pinocchio), updated each whole-body
+        # tick; with the oracle: MuJoCo's own arrays.
+        self.state_source = sim.state
+        self._foot_sites = tuple(f.site for f in layout.all_feet)
+        self._foot_site_ids = [self._site[f] for f in self._foot_sites]
+        self._estimator: BaseEstimator | None = None
+        self._xpos, self._xmat = self._d.site_xpos, self._d.site_xmat
+        if estimated:
+            self._sensors = MujocoSensors(m, self._mb, sensors, seed)
+            self._estimator = BaseEstimator(
+                self._mb.pin_model,
+                self._mb.joint_names,
+                self._foot_sites,
+                imu_mount(sensors),
+                q0,
+                contact_below_m=np.array([self._site_above_ground_m[f] for f in self._foot_sites]),
+            )
+            self._body = BodyState(self._mb.pin_model, self._foot_sites)
+            self._body.update(q0, np.zeros(self._mb.pin_model.nv))
+            self._xpos, self._xmat = self._d.site_xpos.copy(), self._d.site_xmat.copy()
+            self._estimate_errors = EstimateErrors(self._mb, self._base, self._w)
         self._wbc = Tsid(
             self._mb,
             tuple(f.site for f in layout.all_feet),
@@ -212,13 +253,6 @@ class MujocoSimulator(SimulatorBackend):
         self._posture_rad_per_m = described.posture_adjustment(joints)
         self._posture_shift: Vec2 = (0.0, 0.0)
         self._base_z0 = float(self._d.qpos[2]) - self._ground_z
-        # Each foot site's height above the ground it stands on (a sole's bottom: about 0;
-        # a point foot's centre: its radius), from the standing start: a landing puts the
-        # site this far above the target's block.
-        self._site_above_ground_m = {
-            f.site: float(self._d.site_xpos[self._site[f.site], 2]) - self._ground_z
-            for f in layout.all_feet
-        }
         self._feet: dict[FootSide, Footstep] = {"left": left, "right": right}
         # Weight-bearing per model foot (a group's feet may land at different ticks).
         self._in_contact: dict[str, bool] = {f.site: True for f in layout.all_feet}
@@ -311,20 +345,60 @@ class MujocoSimulator(SimulatorBackend):
     def layout(self) -> LegLayout:
         return self._layout
 
+    def _com(self) -> tuple[np.ndarray, np.ndarray]:
+        """The CoM's position [m] and velocity [m/s] (world) as the controller knows them."""
+        if self._estimator is not None:
+            return self._body.com_world_m, self._body.com_vel_world_mps
+        st = com_state(self._mb, self._d.qpos, self._d.qvel)
+        return st.pos_world, st.vel_world
+
+    def _estimate(self) -> None:
+        """Read the sensors, fold them into the estimate, and derive the feet and the CoM
+        from it (each whole-body tick); the estimate's errors against the true state go to
+        the run's statistics."""
+        est = self._estimator
+        assert est is not None
+        stance = np.array([self._in_contact[s] for s in self._foot_sites])
+        # The ground under each foot is known (footholds are in the world frame): its
+        # contact point stands at its footstep's height.
+        ground = np.array(
+            [
+                self._feet[side].height_m
+                for side in ("left", "right")
+                for _ in self._layout.feet[side]
+            ]
+        )
+        est.update(self._sensors.read(self._d), stance, ground)
+        self._body.update(est.q, est.v)
+        for k, site in enumerate(self._foot_sites):
+            sid = self._site[site]
+            self._xpos[sid] = self._body.foot_pos_world_m[k]
+            self._xmat[sid] = self._body.foot_rot_world[k].ravel()
+        self._sync_kinematics()  # the true feet, for the errors
+        self._estimate_errors.add(
+            self._d,
+            est.q,
+            est.v,
+            self._body.com_world_m,
+            self._body.com_vel_world_mps,
+            self._body.foot_pos_world_m,
+            self._d.site_xpos[self._foot_site_ids],
+        )
+
     def measure(self) -> Measurement:
         d = self._d
         self._sync_kinematics()  # foot positions of the current state
-        st = com_state(self._mb, d.qpos, d.qvel)
-        cp = st.capture_point(self._w)
-        cpx, cpy = float(cp[0]), float(cp[1])
+        pos, vel = self._com()
+        cpx = float(pos[0] + vel[0] / self._w)
+        cpy = float(pos[1] + vel[1] / self._w)
         if self._noise > 0.0:
             cpx += self._rng.gauss(0.0, self._noise)
             cpy += self._rng.gauss(0.0, self._noise)
         return Measurement(
             t_s=float(d.time),
             cp_world=(cpx, cpy),
-            com_world=(float(st.pos_world[0]), float(st.pos_world[1])),
-            com_vel_world=(float(st.vel_world[0]), float(st.vel_world[1])),
+            com_world=(float(pos[0]), float(pos[1])),
+            com_vel_world=(float(vel[0]), float(vel[1])),
             left=self._foot_state("left", with_velocity=True),
             right=self._foot_state("right", with_velocity=True),
         )
@@ -336,10 +410,10 @@ class MujocoSimulator(SimulatorBackend):
         need them)."""
         group = self._layout.feet[side]
         sids = [self._site[f.site] for f in group]
-        xpos = self._d.site_xpos
+        xpos = self._xpos
         if len(group) == 1:
             pos = (float(xpos[sids[0], 0]), float(xpos[sids[0], 1]))
-            yaw = yaw_of(self._d.site_xmat[sids[0]].reshape(3, 3))
+            yaw = yaw_of(self._xmat[sids[0]].reshape(3, 3))
         else:
             if len(group) == 2:  # the mean as numpy takes it, without building an array
                 a, b = sids
@@ -355,7 +429,11 @@ class MujocoSimulator(SimulatorBackend):
             dy = float(xpos[sids[0], 1]) - float(xpos[sids[-1], 1])
             yaw = wrap_angle(math.atan2(dy, dx) - math.atan2(oy0 - oy1, ox0 - ox1))
         vel = None
-        if with_velocity:
+        if with_velocity and self._estimator is not None:
+            rows = [self._foot_sites.index(f.site) for f in group]
+            mean = self._body.foot_vel_world_mps[rows, :2].mean(axis=0)
+            vel = (float(mean[0]), float(mean[1]))
+        elif with_velocity:
             v = np.zeros(2)
             for sid in sids:
                 mujoco.mj_objectVelocity(
@@ -409,7 +487,7 @@ class MujocoSimulator(SimulatorBackend):
             self._early_clipped = elapsed + delay < self._robot.min_swing_s
             delay = max(delay, self._robot.min_swing_s - elapsed)
             self._set_swing_targets(t)
-            sole_z = self._d.site_xpos[:, 2]
+            sole_z = self._xpos[:, 2]
             for name, swing in self._swings.items():
                 swing.touch_down(t, delay, float(sole_z[self._site[name]]))
             self._commanded = True
@@ -448,6 +526,21 @@ class MujocoSimulator(SimulatorBackend):
             "wbc_backup_solves": self._wbc.backup_solves,
             "wbc_torque_relaxed_solves": self._wbc.relaxed_solves,
             "simulator_warnings": self.warnings(),
+            "state_source": self.state_source,
+            **self._estimator_stats(),
+        }
+
+    def _estimator_stats(self) -> dict:
+        if self._estimator is None:
+            return {}
+        st = self._estimator.stats
+        return {
+            "estimator": {
+                "updates": st.updates,
+                "rejected_frames": st.rejected_frames,
+                "slip_rejections": st.slip_rejections,
+            },
+            "estimate_error": self._estimate_errors.summary(),
         }
 
     def warnings(self) -> dict[str, int]:
@@ -466,7 +559,7 @@ class MujocoSimulator(SimulatorBackend):
         self._swings = {}
         for f in self._layout.feet[side]:
             self._in_contact[f.site] = False
-            start = self._d.site_xpos[self._site[f.site]].copy()
+            start = self._xpos[self._site[f.site]].copy()
             self._swings[f.site] = SwingTrajectory(t, start, nominal, self._swing_settings)
         self._swing_side = side
         self._liftoff_t = t
@@ -526,21 +619,26 @@ class MujocoSimulator(SimulatorBackend):
         the description's ``cop_margin_m`` inside its edges (the CoP needs room to balance
         the angular momentum of the swing leg, or the whole-body QP must give up the CoM),
         a point foot a small square around it."""
-        d = self._d
         polys = []
         for f in self._layout.all_feet:
             if not self._in_contact[f.site]:
                 continue
             sid = self._site[f.site]
-            pos = (float(d.site_xpos[sid][0]), float(d.site_xpos[sid][1]))
-            yaw = yaw_of(d.site_xmat[sid].reshape(3, 3))
+            pos = (float(self._xpos[sid][0]), float(self._xpos[sid][1]))
+            yaw = yaw_of(self._xmat[sid].reshape(3, 3))
             polys.append(foot_polygon_world(self._cop_patch, pos, yaw))
         return polygon_union_hull(polys)
 
     def _control(self) -> None:
         d, mb = self._d, self._mb
-        q = mb.pin_q(d.qpos)
-        v = mb.pin_v(d.qpos, d.qvel)
+        if self._estimator is not None:
+            self._estimate()
+            q, v = self._estimator.q, self._estimator.v
+            rot = self._estimator.base_rot_world
+        else:
+            q = mb.pin_q(d.qpos)
+            v = mb.pin_v(d.qpos, d.qvel)
+            rot = d.xmat[self._base].reshape(3, 3)
         yaws = [self._foot_state(s).heading_rad for s in ("left", "right") if self._stance(s)]
         if not yaws:  # a group half landed: hold the heading of the last footsteps
             yaws = [self._feet[s].heading_rad for s in ("left", "right")]
@@ -568,7 +666,6 @@ class MujocoSimulator(SimulatorBackend):
                 targets.swing_yaw_rad[name] = heading
                 targets.landing[name] = swing.descending
         if self._posture_rad_per_m.any():
-            rot = self._d.xmat[self._base].reshape(3, 3)
             left = rot[0, 1] * self._posture_shift[0] + rot[1, 1] * self._posture_shift[1]
             self._wbc.posture.offset_rad[:] = self._posture_rad_per_m * left
         try:
@@ -653,8 +750,8 @@ class MujocoSimulator(SimulatorBackend):
         self._early_clipped = False
         if not landed.is_stop:
             self._lift(other_side(side), t)  # single support on the new foot at once
-        st = com_state(self._mb, self._d.qpos, self._d.qvel)
-        cp = st.capture_point(self._w)
+        pos, vel = self._com()
+        cp = pos[:2] + vel[:2] / self._w
         return TouchdownEvent(
             t_s=t,
             side=side,
@@ -774,7 +871,7 @@ class MujocoSimulator(SimulatorBackend):
         self._com_path = stopped_path(
             self._com_path,
             t,
-            self._d.subtree_com[0][:2].copy(),
+            self._com()[0][:2].copy(),
             (float(mid[0]), float(mid[1]), self._ground_z),
             landed.heading_rad,
             z0,
@@ -796,7 +893,7 @@ class MujocoSimulator(SimulatorBackend):
         )
         self._sync_kinematics()
         self._com_path = aimed_path(
-            self._com_path, t, self._d.subtree_com[0][:2].copy(), slope, stance.stance_s
+            self._com_path, t, self._com()[0][:2].copy(), slope, stance.stance_s
         )
 
     def _check_landing(self, side: FootSide, landed: Footstep, t: float) -> None:

@@ -13,14 +13,30 @@ PELVIS_BAND_M = 0.06
 
 
 def test_measured_cp_is_pinocchio_on_the_joint_state_and_matches_mujoco():
-    sim = build_simulation(load_scenario("walk", [*MUJOCO, "pushes=[]"]))
+    """With the oracle, the measurement is pinocchio on MuJoCo's true state."""
+    sim = build_simulation(load_scenario("walk", [*MUJOCO, "pushes=[]", "simulator.state=oracle"]))
     run_simulation(sim, until_s=1.5)  # mid-stride, the base moving and turning slightly
     meas = sim.backend.measure()
     np.testing.assert_allclose(meas.cp_world, sim.backend.true_cp_world, atol=1e-9)
 
 
+def test_with_the_estimator_the_measured_cp_is_the_estimate():
+    """With the estimator the controller's CP is its estimate: near the truth, not it."""
+    sim = build_simulation(
+        load_scenario("walk", [*MUJOCO, "pushes=[]", "simulator.state=estimated"])
+    )
+    assert sim.backend.state_source == "estimated"
+    run_simulation(sim, until_s=1.5)
+    meas = sim.backend.measure()
+    error = float(np.hypot(*np.subtract(meas.cp_world, sim.backend.true_cp_world)))
+    assert 1e-6 < error < 0.03
+    stats = sim.backend.stats()
+    assert stats["estimator"]["updates"] > 700  # 500 Hz for 1.5 s
+    assert stats["estimate_error"]["cp_rms_m"] < 0.03
+
+
 def test_impulse_changes_the_measured_com_velocity_by_dv_and_spins_nothing():
-    sim = build_simulation(load_scenario("walk", [*MUJOCO, "pushes=[]"]))
+    sim = build_simulation(load_scenario("walk", [*MUJOCO, "pushes=[]", "simulator.state=oracle"]))
     run_simulation(sim, until_s=1.5)
     backend = sim.backend
     before = backend.measure()

@@ -1,0 +1,192 @@
+"""The floating base's configuration and velocity from a robot's sensor frames: the IMU's
+orientation (:mod:`mpc.estimation.attitude`), its position and velocity from the
+accelerometer and the stance feet (:mod:`mpc.estimation.leg_odometry`), the joints as
+the encoders report them; pinocchio supplies the legs' kinematics.
+
+Outputs are in pinocchio's conventions: ``q = [p_base (3, world), quat (x, y, z, w),
+joints]``, ``v = [v_base (3, base frame), w_base (3, base frame), joint velocities]``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from mpc.errors import MpcError
+from mpc.estimation.attitude import AttitudeFilter, AttitudeGains
+from mpc.estimation.leg_odometry import LegOdometryFilter, LegOdometryNoise
+from mpc.estimation.sensors import ImuMount, SensorFrame
+
+# A foot's velocity reading is this many times less trusted for this long after it lands
+# (the impact, and a sole rolling flat). [-], [s]
+LANDING_VELOCITY_SCALE = 10.0
+LANDING_SETTLE_S = 0.03
+
+
+@dataclass
+class EstimatorStats:
+    """What the estimator saw, for the run's summary."""
+
+    updates: int = 0
+    rejected_frames: int = 0  # a reading not a number: the estimate held
+    slip_rejections: int = 0  # stance-foot velocity readings skipped as slipping
+
+
+class BaseEstimator:
+    """Floating-base state estimate for one robot.
+
+    Args:
+        model: the robot's pinocchio model (free-flyer root; foot frames by name).
+        joint_names: the order of the sensor frame's joint readings.
+        foot_frames: the frame of each foot that touches the ground.
+        imu: where the IMU sits on the base body.
+        q0: the initial configuration (pinocchio order): the robot starts knowing its pose.
+        v0: the initial velocity (pinocchio order; default: at rest).
+        contact_below_m: per foot, how far below its frame the foot touches the ground
+            (n,) [m]: a point foot's radius (its frame is the sphere's centre, which moves
+            as the foot rolls; the contact point does not), about 0 for a sole's frame.
+        noise, gains: the filters' settings.
+    """
+
+    def __init__(
+        self,
+        model: pin.Model,
+        joint_names: list[str],
+        foot_frames: tuple[str, ...],
+        imu: ImuMount,
+        q0: np.ndarray,
+        v0: np.ndarray | None = None,
+        contact_below_m: np.ndarray | None = None,
+        noise: LegOdometryNoise | None = None,
+        gains: AttitudeGains | None = None,
+    ) -> None:
+        self._model = model
+        self._below = (
+            np.zeros(len(foot_frames))
+            if contact_below_m is None
+            else np.asarray(contact_below_m, dtype=float)
+        )
+        self._data = model.createData()
+        self._imu = imu
+        missing = [f for f in foot_frames if not model.existFrame(f)]
+        if missing:
+            raise MpcError(f"estimator: no frame {missing[0]!r} in the pinocchio model")
+        self._feet = [model.getFrameId(f) for f in foot_frames]
+        self.foot_frames = tuple(foot_frames)
+        self._iq = np.array([model.joints[model.getJointId(j)].idx_q for j in joint_names])
+        self._iv = np.array([model.joints[model.getJointId(j)].idx_v for j in joint_names])
+        q0 = np.asarray(q0, dtype=float)
+        rot_base = pin.Quaternion(q0[6], q0[3], q0[4], q0[5]).toRotationMatrix()
+        self._attitude = AttitudeFilter(rot_base @ imu.rot_base, gains)
+        rel, _ = self._legs(q0[self._iq], np.zeros(len(joint_names)), np.zeros(3), rot_base)
+        p_imu = q0[0:3] + rot_base @ imu.pos_base_m
+        feet = p_imu + rel @ rot_base.T
+        gravity = np.asarray(model.gravity.linear, dtype=float)
+        self._odometry = LegOdometryFilter(p_imu, feet, noise, gravity)
+        self.v = np.zeros(model.nv) if v0 is None else np.array(v0, dtype=float)
+        w_world = rot_base @ self.v[3:6]
+        self._odometry.x[3:6] = rot_base @ self.v[0:3] + np.cross(
+            w_world, rot_base @ imu.pos_base_m
+        )
+        self._t = None
+        self._stance = np.ones(len(self._feet), dtype=bool)
+        self._landed_t = np.full(len(self._feet), -np.inf)
+        self.q = q0.copy()
+        self.stats = EstimatorStats()
+
+    def _legs(
+        self,
+        joint_q: np.ndarray,
+        joint_v: np.ndarray,
+        omega_base: np.ndarray,
+        rot_base: np.ndarray,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Each foot's contact point relative to the IMU (n, 3) [m, base frame], and the
+        IMU velocity a still contact point implies (n, 3) [m/s, base frame], from the
+        joints and the base's rotation ``omega_base`` [rad/s, base frame] and
+        orientation (the contact point lies below the foot's frame, in the world)."""
+        model, data = self._model, self._data
+        q = pin.neutral(model)
+        q[self._iq] = joint_q
+        v = np.zeros(model.nv)
+        v[self._iv] = joint_v
+        pin.forwardKinematics(model, data, q, v)
+        rel = np.empty((len(self._feet), 3))
+        vj = np.empty((len(self._feet), 3))
+        down = -rot_base[2, :]  # the world's down in the base frame
+        for k, fid in enumerate(self._feet):
+            rel[k] = pin.updateFramePlacement(model, data, fid).translation
+            twist = pin.getFrameVelocity(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
+            vj[k] = twist.linear
+            if self._below[k]:
+                d = self._below[k] * down
+                rel[k] += d
+                vj[k] += np.cross(twist.angular, d)
+        rel -= self._imu.pos_base_m
+        wx, wy, wz = omega_base
+        skew = np.array([[0.0, -wz, wy], [wz, 0.0, -wx], [-wy, wx, 0.0]])
+        return rel, -(rel @ skew.T + vj)
+
+    def update(
+        self, frame: SensorFrame, stance: np.ndarray, ground_z_world_m: np.ndarray | None = None
+    ) -> None:
+        """Fold in one sensor frame; ``stance`` (n,) bool: the feet on the ground (the
+        frame's contact sensors where it has them, else the controller's schedule);
+        ``ground_z_world_m`` (n,): the height each stance foot's contact point stands at,
+        where the ground is known [m, world]. A frame with a reading that is not a number is
+        counted and skipped (the estimate holds)."""
+        if not frame.is_finite():
+            self.stats.rejected_frames += 1
+            return
+        stance = np.asarray(stance, dtype=bool)
+        t = float(frame.t_s)
+        dt = 0.0 if self._t is None else max(0.0, t - self._t)
+        self._t = t
+        self._landed_t[stance & ~self._stance] = t
+        self._stance = stance
+        mount = self._imu
+        omega_imu = self._attitude.update(frame.gyro_radps, frame.accel_mps2, dt)
+        rot_imu = self._attitude.rot_world
+        rot = rot_imu @ mount.rot_base.T  # the base's orientation in the world
+        omega = mount.rot_base @ omega_imu  # [rad/s, base frame]
+        odo = self._odometry
+        if dt > 0.0:
+            odo.predict(rot_imu @ frame.accel_mps2, dt, stance)
+        rel, vel = self._legs(frame.joint_pos_rad, frame.joint_vel_radps, omega, rot)
+        settling = (t - self._landed_t) < LANDING_SETTLE_S
+        self.stats.slip_rejections += odo.correct(
+            rel @ rot.T,
+            vel @ rot.T,
+            stance,
+            np.where(settling, LANDING_VELOCITY_SCALE, 1.0),
+            ground_z_world_m,
+        )
+        lever = rot @ mount.pos_base_m
+        p_base = odo.p_world_m - lever
+        w = rot @ omega
+        v_base = odo.v_world_mps - np.array(
+            [
+                w[1] * lever[2] - w[2] * lever[1],
+                w[2] * lever[0] - w[0] * lever[2],
+                w[0] * lever[1] - w[1] * lever[0],
+            ]
+        )
+        q, v = self.q, self.v
+        q[0:3] = p_base
+        q[3:7] = pin.Quaternion(rot).coeffs()
+        q[self._iq] = frame.joint_pos_rad
+        v[0:3] = rot.T @ v_base
+        v[3:6] = omega
+        v[self._iv] = frame.joint_vel_radps
+        self.stats.updates += 1
+
+    @property
+    def base_rot_world(self) -> np.ndarray:
+        """The base's estimated orientation (3, 3): base-frame vectors to the world."""
+        return self._attitude.rot_world @ self._imu.rot_base.T
+
+    @property
+    def gyro_bias_radps(self) -> np.ndarray:
+        return self._attitude.gyro_bias_radps
