@@ -5,6 +5,7 @@ and Unitree Go1 from a description file of one's own."""
 import json
 from pathlib import Path
 
+import mujoco
 import numpy as np
 import pytest
 
@@ -81,32 +82,54 @@ def test_a_robot_of_ones_own_from_a_description_file():
     assert_walks_steadily(sc, 30, 0.4, GO1_TRUNK_BAND_M)
 
 
-def shoulder_roll_excursion(overrides: list[str]) -> float:
-    """Largest change of G1's left shoulder roll from its standing angle while the inward
-    push of g1_push is answered, up to 7 s [rad]."""
+def answer_to_inward_push(overrides: list[str]) -> tuple[float, float]:
+    """While G1 answers g1_push's inward push (up to 7 s): the largest change of its left
+    shoulder roll from its standing angle [rad], and the largest shift of the whole-body
+    CoM against the push relative to the pelvis, in the pelvis frame, in the second after
+    the push starts [m] (what the posture moves; the legs carry the pelvis)."""
     inward = (
         "pushes=[{step: 10, phase: 0.5, direction: inward, magnitude_n: 80.0, duration_s: 0.1}]"
     )
     sim = build_simulation(load_scenario("g1_push", [inward, "duration_s=7.0", *overrides]))
     m, d = sim.backend.model, sim.backend.data
     adr = m.joint("left_shoulder_roll_joint").qposadr[0]
+    pelvis = m.body("pelvis").id
     start = float(d.qpos[adr])
     excursion = [0.0]
-    run_simulation(sim, observer=lambda t: excursion.append(abs(float(d.qpos[adr]) - start)))
+    shift = [0.0]
+    pushed_at: list[float] = []
+
+    def observe(t: float) -> None:
+        excursion.append(abs(float(d.qpos[adr]) - start))
+        push_y = sim.backend.push_force_world_n[1]
+        if push_y and not pushed_at:
+            pushed_at.append(t)
+        if pushed_at and t < pushed_at[0] + 1.0:
+            mujoco.mj_kinematics(m, d)
+            mujoco.mj_comPos(m, d)
+            rel = d.xmat[pelvis].reshape(3, 3).T @ (d.subtree_com[0] - d.xpos[pelvis])
+            shift.append(-float(rel[1]))  # the push is to +y (left): against it is -y
+
+    run_simulation(sim, observer=observe)
     assert not sim.backend.fell
-    return max(excursion)
+    assert pushed_at, "the push was not applied"
+    return max(excursion), max(shift)
 
 
-def test_posture_adjustment_moves_the_arms_on_a_lateral_push():
+def test_posture_adjustment_moves_the_arms_and_the_com_on_a_lateral_push():
     """Patent [0098], claim 7: with posture adjustment on, the arms swing toward where the
-    CP must return when the inward push comes; off, posture holds them."""
-    held = shoulder_roll_excursion([])
-    adjusted = shoulder_roll_excursion(["controller.posture_adjustment_gain=3"])
+    CP must return when the inward push comes and carry the CoM that way over the pelvis;
+    off, posture holds them."""
+    held, held_shift = answer_to_inward_push([])
+    adjusted, adjusted_shift = answer_to_inward_push(["controller.posture_adjustment_gain=3"])
     # Measured 2026-12-22, pushes counted from 2.4 m/s^2: 0.135 rad held (the arm swings
     # with the body, more now that this 2.4 m/s^2 push is seen and the steps answer it),
     # 0.47 rad adjusted; from 3 m/s^2 they were 0.05 and 0.53 rad.
     assert held < 0.15
     assert adjusted > max(0.3, 3.0 * held)
+    # The CoM against the push over the pelvis, measured 2026-12-22: 0.3 cm held, 2.0 cm
+    # adjusted (the unpushed walk sways it 1.0-1.4 cm either way).
+    assert adjusted_shift > held_shift + 0.01
 
 
 # A commanded contact comes within this of its time. [s]
