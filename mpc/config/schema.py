@@ -565,6 +565,8 @@ FaultKind = Literal[
     "plant_mismatch",
     "friction",
     "torque_derating",
+    "imu_bias_drift",
+    "stuck_encoder",
 ]
 FAULT_KINDS: tuple[str, ...] = get_args(FaultKind)
 DropoutMode = Literal["nan", "frozen"]
@@ -577,11 +579,15 @@ FAULT_FIELDS: dict[str, tuple[str, ...]] = {
     "plant_mismatch": ("mass_scale", "com_offset_m"),
     "friction": ("friction",),
     "torque_derating": ("torque_scale",),
+    "imu_bias_drift": ("gyro_drift_radps2",),
+    "stuck_encoder": ("joint",),
 }
 # Faults that change the plant for the whole run (no t_s / duration_s).
 WHOLE_RUN_FAULTS: tuple[str, ...] = ("actuation_latency", "plant_mismatch")
 # Faults that only a multibody simulator can model.
-MULTIBODY_FAULTS: tuple[str, ...] = ("torque_derating",)
+MULTIBODY_FAULTS: tuple[str, ...] = ("torque_derating", "imu_bias_drift", "stuck_encoder")
+# Faults of the robot's own sensors: only the state estimator reads them.
+ESTIMATOR_FAULTS: tuple[str, ...] = ("imu_bias_drift", "stuck_encoder")
 
 
 @dataclass
@@ -602,6 +608,9 @@ class FaultConfig:
     com_offset_m: list[float] | None = bounded_items(-0.2, 0.2)
     friction: float | None = bounded(None, 0.05, 2.0)  # friction: sliding coefficient [-]
     torque_scale: float | None = bounded(None, 0.05, 1.0)  # torque_derating: of each limit
+    # imu_bias_drift: the gyro's bias grows this fast per axis (IMU frame) [rad/s^2]
+    gyro_drift_radps2: list[float] | None = bounded_items(-0.1, 0.1)
+    joint: str | None = None  # stuck_encoder: the joint whose encoder holds its reading
 
     def validate(self) -> None:
         _require(
@@ -626,6 +635,12 @@ class FaultConfig:
         for name in ("bias_m", "com_offset_m"):
             value = getattr(self, name)
             _require(value is None or len(value) == 2, name, f"must be [x, y], got {value}")
+        drift = self.gyro_drift_radps2
+        _require(
+            drift is None or len(drift) == 3,
+            "gyro_drift_radps2",
+            f"must be [x, y, z], got {drift}",
+        )
         if self.kind in WHOLE_RUN_FAULTS:
             _require(
                 self.t_s == 0.0 and self.duration_s is None,
@@ -905,6 +920,13 @@ class Scenario:
                 f"a {fault.kind} fault needs a multibody robot (simulator.backend: mujoco); "
                 "the LIPM simulator has no motors",
                 also=("simulator.backend",),
+            )
+            _require(
+                fault.kind not in ESTIMATOR_FAULTS or self.simulator.state == "estimated",
+                f"faults[{i}].kind",
+                f"a {fault.kind} fault corrupts what the state estimator reads: set "
+                "simulator.state: estimated",
+                also=("simulator.state",),
             )
 
 

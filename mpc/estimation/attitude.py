@@ -70,7 +70,10 @@ class AttitudeGains:
     # it holds until the integral learns it, in about kp/ki = 100 s).
     kp_radps: float = 0.02
     ki_radps2: float = 2e-4
-    accel_trust_mps2: float = 2.0
+    # Wide: a narrow gate rectifies the walk's accelerations (it drops the footfalls'
+    # jolts but keeps the dips between them): on G1's walk a 2 m/s^2 gate left 11 mrad of
+    # pitch error after 9 s, none (100) 2.3 mrad.
+    accel_trust_mps2: float = 10.0
 
     def validate(self) -> None:
         for name in ("kp_radps", "ki_radps2", "accel_trust_mps2"):

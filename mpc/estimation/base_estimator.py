@@ -25,12 +25,28 @@ LANDING_VELOCITY_SCALE = 10.0
 LANDING_SETTLE_S = 0.03
 
 
+# An IMU reading beyond these is not believed: a MEMS IMU's usual full scale (2000 deg/s,
+# 16 g). [rad/s], [m/s^2]
+GYRO_RANGE_RADPS = 35.0
+ACCEL_RANGE_MPS2 = 157.0
+# The IMU is taken as frozen once this many frames in a row repeat its reading bit for
+# bit (noise makes a live IMU's readings differ every frame). [-]
+FROZEN_IMU_FRAMES = 3
+# Without an accelerometer the prediction's acceleration is this much less sure. [-]
+FROZEN_ACCEL_SCALE = 20.0
+# A frame this many times the usual interval after the last is counted late. [-]
+LATE_FRAME_FACTOR = 2.5
+
+
 @dataclass
 class EstimatorStats:
     """What the estimator saw, for the run's summary."""
 
     updates: int = 0
-    rejected_frames: int = 0  # a reading not a number: the estimate held
+    rejected_frames: int = 0  # a reading not a number: the frame skipped, the estimate held
+    out_of_range_frames: int = 0  # an IMU reading past its full scale: skipped likewise
+    frozen_imu_frames: int = 0  # the IMU repeating itself: its accelerometer not used
+    late_frames: int = 0  # a frame after a gap (the filter predicts across it)
     slip_rejections: int = 0  # stance-foot velocity readings skipped as slipping
 
 
@@ -80,7 +96,7 @@ class BaseEstimator:
         q0 = np.asarray(q0, dtype=float)
         rot_base = pin.Quaternion(q0[6], q0[3], q0[4], q0[5]).toRotationMatrix()
         self._attitude = AttitudeFilter(rot_base @ imu.rot_base, gains)
-        rel, _ = self._legs(q0[self._iq], np.zeros(len(joint_names)), np.zeros(3), rot_base)
+        rel, _, _ = self._legs(q0[self._iq], np.zeros(len(joint_names)), np.zeros(3), rot_base)
         p_imu = q0[0:3] + rot_base @ imu.pos_base_m
         feet = p_imu + rel @ rot_base.T
         gravity = np.asarray(model.gravity.linear, dtype=float)
@@ -94,6 +110,9 @@ class BaseEstimator:
         self._stance = np.ones(len(self._feet), dtype=bool)
         self._landed_t = np.full(len(self._feet), -np.inf)
         self.q = q0.copy()
+        self._dt_usual: float | None = None
+        self._last_imu: np.ndarray | None = None
+        self._imu_repeats = 0
         self.stats = EstimatorStats()
 
     def _legs(
@@ -102,32 +121,36 @@ class BaseEstimator:
         joint_v: np.ndarray,
         omega_base: np.ndarray,
         rot_base: np.ndarray,
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """Each foot's contact point relative to the IMU (n, 3) [m, base frame], and the
-        IMU velocity a still contact point implies (n, 3) [m/s, base frame], from the
-        joints and the base's rotation ``omega_base`` [rad/s, base frame] and
-        orientation (the contact point lies below the foot's frame, in the world)."""
+    ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """From the joints and the base's rotation ``omega_base`` [rad/s, base frame] and
+        orientation, per foot (n, 3), base frame: its frame's origin relative to the IMU
+        [m]; the IMU velocity a still contact point implies [m/s]; and how fast the frame's
+        origin rolls over the ground [m/s] (a point foot's centre, its radius above the
+        contact point, moves as the foot turns; a sole's frame does not)."""
         model, data = self._model, self._data
         q = pin.neutral(model)
         q[self._iq] = joint_q
         v = np.zeros(model.nv)
         v[self._iv] = joint_v
         pin.forwardKinematics(model, data, q, v)
-        rel = np.empty((len(self._feet), 3))
-        vj = np.empty((len(self._feet), 3))
+        n = len(self._feet)
+        rel = np.empty((n, 3))
+        vel = np.empty((n, 3))
+        roll = np.zeros((n, 3))
         down = -rot_base[2, :]  # the world's down in the base frame
         for k, fid in enumerate(self._feet):
-            rel[k] = pin.updateFramePlacement(model, data, fid).translation
+            r = pin.updateFramePlacement(model, data, fid).translation - self._imu.pos_base_m
             twist = pin.getFrameVelocity(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
-            vj[k] = twist.linear
+            rel[k] = r
+            vc = twist.linear  # the contact point's velocity from the joints
+            rc = r
             if self._below[k]:
                 d = self._below[k] * down
-                rel[k] += d
-                vj[k] += np.cross(twist.angular, d)
-        rel -= self._imu.pos_base_m
-        wx, wy, wz = omega_base
-        skew = np.array([[0.0, -wz, wy], [wz, 0.0, -wx], [-wy, wx, 0.0]])
-        return rel, -(rel @ skew.T + vj)
+                rc = r + d
+                vc = vc + np.cross(twist.angular, d)
+                roll[k] = np.cross(omega_base + twist.angular, -d)
+            vel[k] = -(np.cross(omega_base, rc) + vc)
+        return rel, vel, roll
 
     def update(
         self, frame: SensorFrame, stance: np.ndarray, ground_z_world_m: np.ndarray | None = None
@@ -136,32 +159,60 @@ class BaseEstimator:
         frame's contact sensors where it has them, else the controller's schedule);
         ``ground_z_world_m`` (n,): the height each stance foot's contact point stands at,
         where the ground is known [m, world]. A frame with a reading that is not a number is
-        counted and skipped (the estimate holds)."""
+        counted and skipped (the estimate holds), as is one whose IMU reads past its full
+        scale; an IMU that repeats its reading is taken as frozen: its accelerometer is not
+        used until it reads again (the legs carry the velocity)."""
+        stats = self.stats
         if not frame.is_finite():
-            self.stats.rejected_frames += 1
+            stats.rejected_frames += 1
+            return
+        if (
+            np.abs(frame.gyro_radps).max() > GYRO_RANGE_RADPS
+            or np.abs(frame.accel_mps2).max() > ACCEL_RANGE_MPS2
+        ):
+            stats.out_of_range_frames += 1
             return
         stance = np.asarray(stance, dtype=bool)
         t = float(frame.t_s)
         dt = 0.0 if self._t is None else max(0.0, t - self._t)
+        if dt > 0.0:
+            if self._dt_usual is not None and dt > LATE_FRAME_FACTOR * self._dt_usual:
+                stats.late_frames += 1
+            else:
+                self._dt_usual = dt
         self._t = t
         self._landed_t[stance & ~self._stance] = t
         self._stance = stance
         mount = self._imu
-        omega_imu = self._attitude.update(frame.gyro_radps, frame.accel_mps2, dt)
+        imu = np.concatenate((frame.gyro_radps, frame.accel_mps2))
+        repeats = self._last_imu is not None and np.array_equal(imu, self._last_imu)
+        self._imu_repeats = self._imu_repeats + 1 if repeats else 0
+        self._last_imu = imu
+        frozen = self._imu_repeats >= FROZEN_IMU_FRAMES - 1
+        if frozen:
+            # Its last angular velocity is still the best guess of a turn (the legs'
+            # velocity readings need it); its accelerometer is not used.
+            stats.frozen_imu_frames += 1
+            omega_imu = self._attitude.update(frame.gyro_radps, np.zeros(3), dt)
+        else:
+            omega_imu = self._attitude.update(frame.gyro_radps, frame.accel_mps2, dt)
         rot_imu = self._attitude.rot_world
         rot = rot_imu @ mount.rot_base.T  # the base's orientation in the world
         omega = mount.rot_base @ omega_imu  # [rad/s, base frame]
         odo = self._odometry
+        rel, vel, roll = self._legs(frame.joint_pos_rad, frame.joint_vel_radps, omega, rot)
         if dt > 0.0:
-            odo.predict(rot_imu @ frame.accel_mps2, dt, stance)
-        rel, vel = self._legs(frame.joint_pos_rad, frame.joint_vel_radps, omega, rot)
+            # A frozen accelerometer says nothing: the prediction is of still motion
+            # (specific force = -gravity), the legs carry the velocity.
+            accel = -odo.gravity_world_mps2 if frozen else rot_imu @ frame.accel_mps2
+            odo.predict(accel, dt, stance, roll @ rot.T, FROZEN_ACCEL_SCALE if frozen else 1.0)
         settling = (t - self._landed_t) < LANDING_SETTLE_S
         self.stats.slip_rejections += odo.correct(
             rel @ rot.T,
             vel @ rot.T,
             stance,
             np.where(settling, LANDING_VELOCITY_SCALE, 1.0),
-            ground_z_world_m,
+            None if ground_z_world_m is None else ground_z_world_m + self._below,
         )
         lever = rot @ mount.pos_base_m
         p_base = odo.p_world_m - lever

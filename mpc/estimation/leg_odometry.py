@@ -84,7 +84,11 @@ class LegOdometryFilter:
         )
         self._eye = np.eye(n)
         self._h_cache: dict[tuple[tuple[int, ...], bool], np.ndarray] = {}
-        self._q_cache: dict[tuple[float, bytes], np.ndarray] = {}
+        self._q_cache: dict[tuple[float, float, bytes], np.ndarray] = {}
+
+    @property
+    def gravity_world_mps2(self) -> np.ndarray:
+        return self._g
 
     @property
     def p_world_m(self) -> np.ndarray:
@@ -112,24 +116,39 @@ class LegOdometryFilter:
             self._h_cache[(feet, heights)] = H
         return H
 
-    def predict(self, accel_world_mps2: np.ndarray, dt_s: float, stance: np.ndarray) -> None:
+    def predict(
+        self,
+        accel_world_mps2: np.ndarray,
+        dt_s: float,
+        stance: np.ndarray,
+        roll_world_mps: np.ndarray | None = None,
+        accel_scale: float = 1.0,
+    ) -> None:
         """Advance by ``dt_s`` [s] with the IMU's specific force rotated to the world
-        (``R a_imu``, (3,) [m/s^2]); ``stance`` (n,) bool marks the feet on the ground."""
+        (``R a_imu``, (3,) [m/s^2]); ``stance`` (n,) bool marks the feet on the ground;
+        ``roll_world_mps`` (n, 3), where given, is how fast each stance foot's point rolls
+        over the ground [m/s, world] (a point foot's centre as the foot turns);
+        ``accel_scale`` widens the acceleration's deviation (no accelerometer: the legs'
+        velocity readings then carry the velocity)."""
         nz = self.noise
         a = np.asarray(accel_world_mps2, dtype=float) + self._g
         x = self.x
         x[0:3] += x[3:6] * dt_s + 0.5 * a * dt_s * dt_s
         x[3:6] += a * dt_s
+        if roll_world_mps is not None:
+            moving = np.asarray(stance, dtype=bool)
+            feet = x[6:].reshape(-1, 3)
+            feet[moving] += roll_world_mps[moving] * dt_s
         P = self.P
         # F = I with F[p, v] = dt I: P <- F P F^T, written out (the filter runs every tick).
         P[0:3, :] += dt_s * P[3:6, :]
         P[:, 0:3] += dt_s * P[:, 3:6]
-        key = (dt_s, stance.tobytes())
+        key = (dt_s, accel_scale, stance.tobytes())
         q = self._q_cache.get(key)
         if q is None:
             q = np.empty(self.x.size)
             q[0:3] = nz.position_mps**2 * dt_s
-            q[3:6] = (nz.accel_mps2 * dt_s) ** 2
+            q[3:6] = (accel_scale * nz.accel_mps2 * dt_s) ** 2
             for i in range(self.n_feet):
                 sd = nz.stance_foot_mps if stance[i] else nz.swing_foot_mps
                 q[6 + 3 * i : 9 + 3 * i] = sd * sd * dt_s

@@ -153,6 +153,7 @@ def make_backend(
             plant,
             footholds_of(scenario.terrain, scenario.gait.first_swing),
             scenario.terrain.ground,
+            scenario.faults,
         )
     raise ValueError(f"unknown simulator backend {sim.backend!r}")  # validate() prevents this
 

@@ -13,6 +13,8 @@ from __future__ import annotations
 import mujoco
 import numpy as np
 
+from mpc.config.schema import FaultConfig
+from mpc.errors import ConfigError
 from mpc.estimation.sensors import ImuMount, SensorFrame
 from mpc.multibody.model import MultibodyRobot
 from mpc.robots.sensors import SensorsDescription
@@ -47,6 +49,9 @@ class MujocoSensors:
         robot: the multibody robot (its joint order is the frame's).
         sensors: the noise and bias of each reading.
         seed: seeds the noise.
+        faults: the scenario's faults; this reads its ``imu_bias_drift`` and
+            ``stuck_encoder`` ones (a stuck encoder holds the reading it had when the
+            fault began).
     """
 
     def __init__(
@@ -55,8 +60,23 @@ class MujocoSensors:
         robot: MultibodyRobot,
         sensors: SensorsDescription,
         seed: int = 0,
+        faults: list[FaultConfig] | None = None,
     ) -> None:
         self._cfg = sensors
+        faults = faults or []
+        self._drift = [f for f in faults if f.kind == "imu_bias_drift"]
+        self._stuck: list[tuple[FaultConfig, int]] = []
+        for i, f in enumerate(faults):
+            if f.kind != "stuck_encoder":
+                continue
+            if f.joint not in robot.joint_names:
+                raise ConfigError(
+                    f"no joint {f.joint!r} in {robot.name} (its joints: "
+                    f"{', '.join(robot.joint_names)})",
+                    field=f"faults[{i}].joint",
+                )
+            self._stuck.append((f, robot.joint_names.index(f.joint)))
+        self._held: dict[int, float] = {}  # a stuck encoder's reading [rad]
         gyro = int(model.sensor_adr[model.sensor(GYRO_SENSOR).id])
         self._gyro = slice(gyro, gyro + 3)
         accel = int(model.sensor_adr[model.sensor(ACCEL_SENSOR).id])
@@ -81,4 +101,14 @@ class MujocoSensors:
             q = np.round(q / cfg.encoder_resolution_rad) * cfg.encoder_resolution_rad
         if cfg.joint_vel_noise_std_radps > 0.0:
             qd += rng.normal(0.0, cfg.joint_vel_noise_std_radps, qd.size)
-        return SensorFrame(float(data.time), gyro, accel, q, qd)
+        t = float(data.time)
+        for f in self._drift:
+            if f.active(t):
+                gyro = gyro + np.asarray(f.gyro_drift_radps2) * (t - f.t_s)
+        for f, j in self._stuck:
+            if f.active(t):
+                q[j] = self._held.setdefault(j, float(q[j]))
+                qd[j] = 0.0
+            else:
+                self._held.pop(j, None)
+        return SensorFrame(t, gyro, accel, q, qd)

@@ -35,7 +35,7 @@ from dataclasses import replace
 import mujoco
 import numpy as np
 
-from mpc.config.schema import RobotConfig, SimulatorConfig
+from mpc.config.schema import FaultConfig, RobotConfig, SimulatorConfig
 from mpc.errors import SolverError
 from mpc.estimation.base_estimator import BaseEstimator
 from mpc.estimation.body_state import BodyState
@@ -107,6 +107,8 @@ class MujocoSimulator(SimulatorBackend):
         plant: plant faults (default: none).
         footholds: blocks the feet stand on (built into the scene); none: flat floor.
         ground: whether there is floor between the footholds (false: a pit).
+        sensor_faults: the scenario's faults; the robot's sensors act on theirs
+            (``imu_bias_drift``, ``stuck_encoder``) when the state is estimated.
     """
 
     def __init__(
@@ -120,6 +122,7 @@ class MujocoSimulator(SimulatorBackend):
         plant: PlantFaults | None = None,
         footholds: tuple[Foothold, ...] = (),
         ground: bool = True,
+        sensor_faults: list[FaultConfig] | None = None,
     ) -> None:
         self._robot = robot
         self._footholds = footholds
@@ -221,7 +224,7 @@ class MujocoSimulator(SimulatorBackend):
         self._estimator: BaseEstimator | None = None
         self._xpos, self._xmat = self._d.site_xpos, self._d.site_xmat
         if estimated:
-            self._sensors = MujocoSensors(m, self._mb, sensors, seed)
+            self._sensors = MujocoSensors(m, self._mb, sensors, seed, sensor_faults)
             self._estimator = BaseEstimator(
                 self._mb.pin_model,
                 self._mb.joint_names,
@@ -535,11 +538,7 @@ class MujocoSimulator(SimulatorBackend):
             return {}
         st = self._estimator.stats
         return {
-            "estimator": {
-                "updates": st.updates,
-                "rejected_frames": st.rejected_frames,
-                "slip_rejections": st.slip_rejections,
-            },
+            "estimator": dataclasses.asdict(st),
             "estimate_error": self._estimate_errors.summary(),
         }
 

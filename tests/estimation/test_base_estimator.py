@@ -81,10 +81,14 @@ def test_roll_and_pitch_gyro_bias_is_learnt() -> None:
     from mpc.estimation.attitude import AttitudeGains
 
     bias = np.array([0.01, -0.008, 0.0])  # [rad/s, IMU frame]
+    # A still base's readings repeat bit for bit without noise (read as a frozen IMU).
     est, e = run(
         Motion(stepping=False, sway=0.0),
         20.0,
+        np.random.default_rng(1),
         gyro_bias=bias,
+        gyro_sd=1e-5,
+        accel_sd=1e-4,
         gains=AttitudeGains(kp_radps=1.0, ki_radps2=0.5),
     )
     assert np.allclose(est.gyro_bias_radps[:2], bias[:2], atol=1e-3)
@@ -107,7 +111,7 @@ def test_unlearnt_bias_fails_without_gravity_correction() -> None:
     )
     for k in range(1, 5001):
         f = motion.frame(k / RATE_HZ)
-        f.gyro_radps = f.gyro_radps + np.array([0.01, 0.0, 0.0])
+        f.gyro_radps = f.gyro_radps + np.array([0.01, 0.0, 0.0]) + 1e-9 * k  # not frozen
         est.update(f, motion.stance(k / RATE_HZ))
     _, _, rot = motion.truth(10.0)
     rot_est = pin.Quaternion(est.q[6], *est.q[3:6]).toRotationMatrix()
@@ -132,3 +136,50 @@ def test_frames_that_are_not_numbers_are_skipped(bad: float) -> None:
     assert est.stats.rejected_frames == 20
     assert np.isfinite(est.q).all() and np.isfinite(est.v).all()
     assert e["v"].max() < 0.02
+
+
+def test_out_of_range_imu_readings_are_skipped() -> None:
+    def corrupt(k, f):
+        if 500 <= k < 510:
+            f.accel_mps2 = np.array([0.0, 0.0, 400.0])  # past a 16 g full scale
+
+    est, e = run(Motion(), 2.0, corrupt=corrupt)
+    assert est.stats.out_of_range_frames == 10
+    assert e["v"].max() < 0.02
+
+
+def frozen_imu(k: int, f, held: dict, live: bool) -> None:
+    """The IMU's reading of frame 500 repeated for 1 s (``live``: with a change of 1e-9
+    per frame, so it is not seen as a repeat)."""
+    if k == 500:
+        held["gyro"], held["accel"] = f.gyro_radps.copy(), f.accel_mps2.copy()
+    if 500 <= k < 1000:
+        f.gyro_radps = held["gyro"] + (1e-9 * k if live else 0.0)
+        f.accel_mps2 = held["accel"] + (1e-9 * k if live else 0.0)
+
+
+def test_a_frozen_imu_is_noticed_and_the_legs_carry_the_estimate() -> None:
+    est, e = run(Motion(), 3.0, corrupt=lambda k, f, h={}: frozen_imu(k, f, h, live=False))
+    assert est.stats.frozen_imu_frames == 498  # from the third repeat on
+    # Measured: 0.12 m/s and 0.088 rad (the last angular velocity integrated for 1 s of a
+    # swaying, turning base); taken as live, 0.18 m/s and the same rotation.
+    assert e["v"].max() < 0.15
+    assert e["rot"].max() < 0.1
+    # The same readings taken as live: the held acceleration is integrated.
+    live_est, live = run(Motion(), 3.0, corrupt=lambda k, f, h={}: frozen_imu(k, f, h, live=True))
+    assert live_est.stats.frozen_imu_frames == 0
+    assert e["v"].max() < 0.8 * live["v"].max()
+
+
+def test_a_gap_in_the_frames_is_counted_and_predicted_across() -> None:
+    motion = Motion()
+    est = BaseEstimator(model(), JOINTS, FOOT_FRAMES, IMU, motion.q0(), motion.v0())
+    for k in range(1, 1001):
+        if 400 <= k < 420:  # 40 ms of frames never arrive
+            continue
+        t = k / RATE_HZ
+        est.update(motion.frame(t), motion.stance(t))
+    assert est.stats.late_frames == 1
+    _, v, _ = motion.truth(1000 / RATE_HZ)
+    rot_est = pin.Quaternion(est.q[6], *est.q[3:6]).toRotationMatrix()
+    assert np.linalg.norm(rot_est @ est.v[0:3] - v) < 0.02

@@ -16,6 +16,9 @@ CP_TO_FEET_RMS_M = 0.015
 CP_TO_FEET_MAX_M = 0.04
 BASE_VEL_RMS_MPS = 0.05
 ORIENTATION_RMS_RAD = 0.02
+# The base position's error after 6 s [m]: 0.3-2 cm measured; the quadrupeds drifted 9 cm
+# in 6 s before a point foot's rolling was modelled (docs/estimation.md).
+DRIFT_M = 0.05
 
 
 @pytest.mark.parametrize("name", ["walk", "g1_walk", "spot_trot", "trot"])
@@ -33,6 +36,7 @@ def test_each_robot_walks_on_its_estimator(name: str) -> None:
     assert err["cp_to_feet_max_m"] < CP_TO_FEET_MAX_M
     assert err["base_vel_rms_mps"] < BASE_VEL_RMS_MPS
     assert err["orientation_rms_rad"] < ORIENTATION_RMS_RAD
+    assert err["position_drift_m"] < DRIFT_M
     assert err["cp_rms_m"] > 0.0  # the estimate is not the truth
 
 
@@ -41,3 +45,42 @@ def test_the_oracle_records_no_estimate() -> None:
     result = run_scenario(scenario)
     assert result.extra["state_source"] == "oracle"
     assert "estimate_error" not in result.extra
+
+
+def test_sensor_faults_need_the_estimator() -> None:
+    from mpc.errors import ConfigError
+
+    fault = "faults=[{kind: stuck_encoder, t_s: 1.0, joint: l_knee}]"
+    with pytest.raises(ConfigError, match="simulator.state: estimated"):
+        load_scenario("walk", [fault])
+
+
+def test_an_unknown_joint_for_a_stuck_encoder_names_the_joints() -> None:
+    from mpc.errors import ConfigError
+
+    fault = "faults=[{kind: stuck_encoder, t_s: 1.0, joint: elbow}]"
+    with pytest.raises(ConfigError, match=r"faults\[0\]\.joint.*no joint 'elbow'"):
+        run_scenario(load_scenario("walk", [*ESTIMATED, fault]))
+
+
+@pytest.mark.parametrize(
+    "fault",
+    [
+        "{kind: stuck_encoder, t_s: 2.0, duration_s: 1.0, joint: l_hip_roll}",
+        "{kind: imu_bias_drift, t_s: 1.0, gyro_drift_radps2: [0.02, 0.02, 0.0]}",
+    ],
+)
+def test_a_sensor_fault_is_read_by_the_estimator_and_the_loop_goes_on(fault: str) -> None:
+    """The fault reaches the estimate (its error grows against the same run without it)
+    and the loop neither raises nor writes a non-finite value (the run may fall, and
+    records it)."""
+    clean = run_scenario(load_scenario("walk", ESTIMATED))
+    faulty_scenario = load_scenario("walk", [*ESTIMATED, f"faults=[{fault}]"])
+    faulty = run_scenario(faulty_scenario)
+    assert_clean_run(faulty_scenario, faulty)
+    assert (
+        faulty.extra["estimate_error"]["base_vel_max_mps"]
+        > 1.5 * clean.extra["estimate_error"]["base_vel_max_mps"]
+        or faulty.extra["estimate_error"]["orientation_max_rad"]
+        > 3.0 * clean.extra["estimate_error"]["orientation_max_rad"]
+    )
