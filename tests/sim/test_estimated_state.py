@@ -51,7 +51,7 @@ def test_sensor_faults_need_the_estimator() -> None:
     from mpc.errors import ConfigError
 
     fault = "faults=[{kind: stuck_encoder, t_s: 1.0, joint: l_knee}]"
-    with pytest.raises(ConfigError, match="simulator.state: estimated"):
+    with pytest.raises(ConfigError, match=r"simulator\.state: estimated"):
         load_scenario("walk", [fault])
 
 
