@@ -913,21 +913,32 @@ class Scenario:
         )
 
     def _validate_faults_fit_simulator(self) -> None:
-        for i, fault in enumerate(self.faults):
-            _require(
-                fault.kind not in MULTIBODY_FAULTS or self.simulator.backend == "mujoco",
-                f"faults[{i}].kind",
-                f"a {fault.kind} fault needs a multibody robot (simulator.backend: mujoco); "
-                "the LIPM simulator has no motors",
-                also=("simulator.backend",),
-            )
-            _require(
-                fault.kind not in ESTIMATOR_FAULTS or self.simulator.state == "estimated",
-                f"faults[{i}].kind",
-                f"a {fault.kind} fault corrupts what the state estimator reads: set "
+        sim = self.simulator
+        # (kinds, whether this simulator models them, what they need, its field)
+        needs = (
+            (
+                MULTIBODY_FAULTS,
+                sim.backend == "mujoco",
+                "a multibody robot (simulator.backend: mujoco); the LIPM simulator has no "
+                "motors or IMU",
+                "simulator.backend",
+            ),
+            (
+                ESTIMATOR_FAULTS,
+                sim.state == "estimated",
+                "the state estimator, which reads the sensors it corrupts: set "
                 "simulator.state: estimated",
-                also=("simulator.state",),
-            )
+                "simulator.state",
+            ),
+        )
+        for i, fault in enumerate(self.faults):
+            for kinds, modelled, need, where in needs:
+                _require(
+                    fault.kind not in kinds or modelled,
+                    f"faults[{i}].kind",
+                    f"a {fault.kind} fault needs {need}",
+                    also=(where,),
+                )
 
 
 def _wrap(validate, prefix: str) -> None:
