@@ -5,7 +5,8 @@
 
 Runs each scenario below in MuJoCo with ``simulator.state=estimated`` (its pushes as the
 scenario has them, for ``--duration`` seconds of simulated time, default the scenario's
-own) and prints a Markdown table of summary.json's ``estimate_error``: the CP's error in
+own; over 30 s a drift measure: no pushes and no stop, the walk goes on to the end) and
+prints a Markdown table of summary.json's ``estimate_error``: the CP's error in
 the world and relative to the feet (RMS, max), the base's velocity (RMS, max), its
 orientation (RMS) and its position's drift at the end, with the run's outcome and wall
 time beside the same run on the oracle (the loop's cost of estimating).
@@ -24,14 +25,16 @@ from mpc.run.outdir import atomic_write_text
 from mpc.run.runner import run_scenario
 
 SCENARIOS = ("g1_walk", "g1_push", "walk", "spot_trot", "trot")
+# A run longer than this is a drift measure: unpushed, walking to its end [s].
+LONG_S = 30.0
 
 
 def measure(name: str, state: str, duration: float | None) -> dict:
     overrides = [f"simulator.state={state}"]
     if duration is not None:
-        overrides += (
-            [f"duration_s={duration}", "pushes=[]"] if duration > 30 else [f"duration_s={duration}"]
-        )
+        overrides.append(f"duration_s={duration}")
+        if duration > LONG_S:  # the drift of a long walk: no pushes, no stop
+            overrides += ["pushes=[]", "gait.stop_s=null"]
     scenario = load_scenario(name, overrides)
     t0 = time.perf_counter()
     result = run_scenario(scenario)
@@ -54,13 +57,16 @@ def main() -> None:
         "--duration",
         type=float,
         default=None,
-        help="simulated seconds (over 30: unpushed, for the drift; default: the scenario's own)",
+        help="simulated seconds (over 30: unpushed and not stopping, for the drift; "
+        "default: the scenario's own)",
     )
     ap.add_argument("--jobs", type=int, default=1)
     ap.add_argument("--json", default=None)
     ap.add_argument("--only", nargs="*", default=None)
     args = ap.parse_args()
     names = [n for n in SCENARIOS if not args.only or n in args.only]
+    if args.duration is not None and args.duration > LONG_S:  # g1_push unpushed is g1_walk
+        names = [n for n in names if n != "g1_push"]
     tasks = [(n, s, args.duration) for n in names for s in ("estimated", "oracle")]
     rows = [row for _, row in run_tasks(measure, tasks, jobs=args.jobs)]
     by = {(r["scenario"], r["state"]): r for r in rows}

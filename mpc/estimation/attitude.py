@@ -63,13 +63,13 @@ class AttitudeGains:
     """
 
     # Slow: a walking body's own acceleration tilts the accelerometer's "up" too. On the
-    # synthetic walk kp = 1 gave 13 mrad of tilt error, 0.1 gave 2.5; on the MuJoCo biped's
-    # `walk` (which speeds up to 0.4 m/s over its first seconds) 0.1 left 10 mrad of pitch
-    # after 9 s, 0.02 3 mrad, 0 (the gyro alone) under 1. The gyro's own drift is slower
-    # than this on a calibrated IMU (the bias left after calibration over kp is the tilt
-    # it holds until the integral learns it, in about kp/ki = 100 s).
-    kp_radps: float = 0.02
-    ki_radps2: float = 2e-4
+    # MuJoCo biped's 60 s walk (`mpc run walk --set duration_s=60 --set pushes=[] --set
+    # gait.stop_s=null --set simulator.state=estimated`) the orientation's error was 18.7
+    # mrad RMS at kp = 0.02, 6.7 at 0.005, 0.6 with the gyro alone (MuJoCo's gyro has no
+    # bias). A bias left by calibration, over kp, is the tilt held until the integral
+    # learns it (in about kp/ki = 100 s).
+    kp_radps: float = 0.005
+    ki_radps2: float = 5e-5
     # Wide: a narrow gate rectifies the walk's accelerations (it drops the footfalls'
     # jolts but keeps the dips between them): on G1's walk a 2 m/s^2 gate left 11 mrad of
     # pitch error after 9 s, none (100) 2.3 mrad.

@@ -90,6 +90,8 @@ class BaseEstimator:
         if missing:
             raise MpcError(f"estimator: no frame {missing[0]!r} in the pinocchio model")
         self._feet = [model.getFrameId(f) for f in foot_frames]
+        self._q_legs = pin.neutral(model)
+        self._v_legs = np.zeros(model.nv)
         self.foot_frames = tuple(foot_frames)
         self._iq = np.array([model.joints[model.getJointId(j)].idx_q for j in joint_names])
         self._iv = np.array([model.joints[model.getJointId(j)].idx_v for j in joint_names])
@@ -128,28 +130,25 @@ class BaseEstimator:
         origin rolls over the ground [m/s] (a point foot's centre, its radius above the
         contact point, moves as the foot turns; a sole's frame does not)."""
         model, data = self._model, self._data
-        q = pin.neutral(model)
+        q, v = self._q_legs, self._v_legs  # the base at the origin, at rest
         q[self._iq] = joint_q
-        v = np.zeros(model.nv)
         v[self._iv] = joint_v
         pin.forwardKinematics(model, data, q, v)
         n = len(self._feet)
         rel = np.empty((n, 3))
-        vel = np.empty((n, 3))
-        roll = np.zeros((n, 3))
-        down = -rot_base[2, :]  # the world's down in the base frame
+        vc = np.empty((n, 3))  # each contact point's velocity from the joints
+        spin = np.empty((n, 3))  # each foot's angular velocity from the joints
         for k, fid in enumerate(self._feet):
-            r = pin.updateFramePlacement(model, data, fid).translation - self._imu.pos_base_m
+            rel[k] = pin.updateFramePlacement(model, data, fid).translation
             twist = pin.getFrameVelocity(model, data, fid, pin.LOCAL_WORLD_ALIGNED)
-            rel[k] = r
-            vc = twist.linear  # the contact point's velocity from the joints
-            rc = r
-            if self._below[k]:
-                d = self._below[k] * down
-                rc = r + d
-                vc = vc + np.cross(twist.angular, d)
-                roll[k] = np.cross(omega_base + twist.angular, -d)
-            vel[k] = -(np.cross(omega_base, rc) + vc)
+            vc[k] = twist.linear
+            spin[k] = twist.angular
+        rel -= self._imu.pos_base_m
+        d = self._below[:, None] * -rot_base[2, :]  # frame to contact point: down the world
+        rc = rel + d
+        vc += np.cross(spin, d)
+        roll = np.cross(omega_base + spin, -d)
+        vel = -(np.cross(omega_base, rc) + vc)
         return rel, vel, roll
 
     def update(

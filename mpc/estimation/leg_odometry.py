@@ -34,7 +34,11 @@ class LegOdometryNoise:
             velocity noise, impacts, rolling soles).
     """
 
-    accel_mps2: float = 0.5
+    # 0.2: on 10 s unpushed walks (`mpc run NAME --set duration_s=10 --set pushes=[]
+    # --set simulator.state=estimated`) 0.5 gave the biped 3.3 cm/s of velocity error
+    # (its soles pivot on their edges, so a "still" foot's origin moves), 0.2 2.1, 0.1 1.6;
+    # the quadruped 0.8 -> 0.5, G1 0.6 -> 0.55 cm/s at 0.2.
+    accel_mps2: float = 0.2
     position_mps: float = 0.002
     stance_foot_mps: float = 0.002
     swing_foot_mps: float = 10.0

@@ -161,9 +161,10 @@ def frozen_imu(k: int, f, held: dict, live: bool) -> None:
 def test_a_frozen_imu_is_noticed_and_the_legs_carry_the_estimate() -> None:
     est, e = run(Motion(), 3.0, corrupt=lambda k, f, h={}: frozen_imu(k, f, h, live=False))
     assert est.stats.frozen_imu_frames == 498  # from the third repeat on
-    # Measured: 0.12 m/s and 0.088 rad (the last angular velocity integrated for 1 s of a
-    # swaying, turning base); taken as live, 0.18 m/s and the same rotation.
-    assert e["v"].max() < 0.15
+    # Measured: 0.17 m/s and 0.088 rad (the last angular velocity integrated for 1 s of a
+    # swaying, turning base: the legs' readings are turned by that error); taken as live,
+    # 0.25 m/s and the same rotation.
+    assert e["v"].max() < 0.2
     assert e["rot"].max() < 0.1
     # The same readings taken as live: the held acceleration is integrated.
     live_est, live = run(Motion(), 3.0, corrupt=lambda k, f, h={}: frozen_imu(k, f, h, live=True))
