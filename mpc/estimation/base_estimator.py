@@ -18,6 +18,7 @@ from mpc.errors import MpcError
 from mpc.estimation.attitude import AttitudeFilter, AttitudeGains
 from mpc.estimation.leg_odometry import LegOdometryFilter, LegOdometryNoise
 from mpc.estimation.sensors import ImuMount, SensorFrame
+from mpc.estimation.vectors import cross_rows
 
 # A foot's velocity reading is this many times less trusted for this long after it lands
 # (the impact, and a sole rolling flat). [-], [s]
@@ -105,7 +106,7 @@ class BaseEstimator:
         self._odometry = LegOdometryFilter(p_imu, feet, noise, gravity)
         self.v = np.zeros(model.nv) if v0 is None else np.array(v0, dtype=float)
         w_world = rot_base @ self.v[3:6]
-        self._odometry.x[3:6] = rot_base @ self.v[0:3] + np.cross(
+        self._odometry.x[3:6] = rot_base @ self.v[0:3] + cross_rows(
             w_world, rot_base @ imu.pos_base_m
         )
         self._t = None
@@ -146,9 +147,9 @@ class BaseEstimator:
         rel -= self._imu.pos_base_m
         d = self._below[:, None] * -rot_base[2, :]  # frame to contact point: down the world
         rc = rel + d
-        vc += np.cross(spin, d)
-        roll = np.cross(omega_base + spin, -d)
-        vel = -(np.cross(omega_base, rc) + vc)
+        vc += cross_rows(spin, d)
+        roll = cross_rows(omega_base + spin, -d)
+        vel = -(cross_rows(omega_base, rc) + vc)
         return rel, vel, roll
 
     def update(

@@ -80,6 +80,9 @@ from mpc.wbc.tsid import Tsid, TsidTargets, cop_task_share
 CONTACT_FORCE_N = 5.0
 # Fallen: base lower than this fraction of its initial height. [-]
 FALL_HEIGHT_FRACTION = 0.6
+# The estimate is compared with the truth every this many updates (100 Hz at the usual
+# 500 Hz: the comparison, a log's, cost a third of the estimator itself). [-]
+ERROR_SAMPLE_EVERY = 5
 # Half size of the square a point foot's CoP may use around its centre. [m]
 POINT_COP_HALF_M = 0.005
 
@@ -377,6 +380,8 @@ class MujocoSimulator(SimulatorBackend):
             sid = self._site[site]
             self._xpos[sid] = self._body.foot_pos_world_m[k]
             self._xmat[sid] = self._body.foot_rot_world[k].ravel()
+        if est.stats.updates % ERROR_SAMPLE_EVERY:
+            return
         self._sync_kinematics()  # the true feet, for the errors
         self._estimate_errors.add(
             self._d,
