@@ -7,47 +7,25 @@ unpushed walk."""
 import numpy as np
 import pytest
 
+from mpc.analysis.cp_return import threshold_update_and_return
 from mpc.config.loader import load_scenario
 from mpc.run.runner import run_scenario
 
-# The threshold moved this far from the pattern's within UPDATE_WINDOW_S of the push. [m]
+# The threshold moved this far from the pattern's within 0.3 s of the push
+# (mpc.analysis.cp_return.UPDATE_WINDOW_S). [m]
 THRESHOLD_UPDATE_M = 0.05
-UPDATE_WINDOW_S = 0.3
 # The CP at the second touchdown after the pushed step's, from the pattern's threshold [m]:
 # the LIPM meets it to 0.4-1.2 cm (measured 2026-12-18). On MuJoCo the bound is the same
 # run's own scatter before the push (touchdowns after the first two, the start): 3.3 cm on
 # the biped, whose pushed walks come back to 1.8-1.9 cm (measured 2026-12-22).
 RETURN_LIPM_M = 0.02
-START_TOUCHDOWNS = 2
-
-
-def _threshold_update_and_return(result) -> tuple[float, float, float]:
-    """The largest gap between the threshold in force and the pattern's within the window
-    after the push [m]; |CP - pattern threshold| at the second touchdown after the pushed
-    step's [m]; and the largest such gap at the touchdowns before the push, but for the
-    start's (the run's unpushed scatter) [m]."""
-    log = result.log
-    t = log.column("t_s")
-    thr = np.c_[log.column("threshold_x_m"), log.column("threshold_y_m")]
-    pattern = np.c_[log.column("pattern_threshold_x_m"), log.column("pattern_threshold_y_m")]
-    push_t = result.pushes[0].t_s
-    window = (t >= push_t) & (t < push_t + UPDATE_WINDOW_S)
-    update = float(np.nanmax(np.linalg.norm(thr[window] - pattern[window], axis=1)))
-
-    def off_pattern(td) -> float:
-        tick = int(np.searchsorted(t, td.t)) - 2  # the pattern just before the contact
-        return float(np.linalg.norm(np.asarray(td.cp_xy) - pattern[tick]))
-
-    before = [off_pattern(td) for td in result.touchdowns[START_TOUCHDOWNS:] if td.t < push_t]
-    after = [td for td in result.touchdowns if td.t > push_t]
-    return update, off_pattern(after[2]), max(before)
 
 
 @pytest.mark.parametrize("name", ["push_forward", "push_backward", "push_inward", "push_outward"])
 def test_lipm_pushes_update_the_threshold_and_the_cp_returns_within_two_steps(name):
     result = run_scenario(load_scenario(name, ["simulator.backend=lipm"]))
     assert not result.fell, result.fall_reason
-    update, back, _ = _threshold_update_and_return(result)
+    update, back, _ = threshold_update_and_return(result)
     assert update > THRESHOLD_UPDATE_M
     assert back <= RETURN_LIPM_M
 
@@ -64,7 +42,7 @@ def test_mujoco_pushes_update_the_threshold_and_the_cp_returns_within_two_steps(
     sc = load_scenario("walk", ["gait.stop_s=null", "duration_s=8.0", push])
     result = run_scenario(sc)
     assert not result.fell, result.fall_reason
-    update, back, unpushed_scatter = _threshold_update_and_return(result)
+    update, back, unpushed_scatter = threshold_update_and_return(result)
     assert update > THRESHOLD_UPDATE_M
     assert back <= unpushed_scatter  # as close as the same walk came before the push
 

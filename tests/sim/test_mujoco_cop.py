@@ -16,6 +16,7 @@ import mujoco
 import numpy as np
 import pytest
 
+from mpc.analysis.pivot_errors import single_support_pivot_errors
 from mpc.config.loader import load_scenario
 from mpc.errors import ConfigError
 from mpc.run.runner import build_simulation, run_simulation
@@ -79,20 +80,7 @@ def _single_support_errors(
             ["gait.stop_s=null", "duration_s=6.0", pushes, f"simulator.model={model}"],
         )
     )
-    backend = sim.backend
-    cop_errors: list[float] = []
-    cmp_errors: list[float] = []
-
-    def observe(t_s: float) -> None:
-        m = backend.measure()
-        if t_s < 2.0 or m.left.in_contact == m.right.in_contact:
-            return  # single support of the steady walk only
-        cop, cmp_ = backend.measured_cop_world(), backend.measured_cmp_world()
-        if cop is not None and cmp_ is not None:
-            cop_errors.append(math.dist(cop, backend.cop_world))
-            cmp_errors.append(math.dist(cmp_, backend.cop_world))
-
-    result = run_simulation(sim, observer=observe)
+    cop_errors, cmp_errors, result = single_support_pivot_errors(sim)
     assert not result.fell
     assert len(cop_errors) > 500
     # The run's log holds the same ground CoP (timeseries.csv, timeseries.png).
