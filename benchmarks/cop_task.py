@@ -72,6 +72,11 @@ def measure(w_cop: float, fade_m: float) -> dict:
     }
 
 
+def _weight(w: float) -> str:
+    """A weight as the docs write it: 0, 3e5, 1e6."""
+    return "0" if w == 0.0 else f"{w:.0e}".replace("e+0", "e").replace("e+", "e")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--jobs", type=int, default=None)
@@ -88,7 +93,7 @@ def main() -> None:
         fell = r["stand_push_fell_at_s"]
         stand = f"falls at {fell:.1f} s" if fell else f"stands, {r['stand_push_steps']} steps"
         print(
-            f"| {r['w_cop']:g}, {r['cop_fade_m']:g} m | {100 * r['cop_median_m']:.1f} / "
+            f"| {_weight(r['w_cop'])}, {r['cop_fade_m']:g} m | {100 * r['cop_median_m']:.1f} / "
             f"{100 * r['cop_p95_m']:.1f} | {100 * r['cmp_median_m']:.1f} / "
             f"{100 * r['cmp_p95_m']:.1f} | {back} | {stand} |"
         )
