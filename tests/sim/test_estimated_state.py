@@ -3,6 +3,8 @@ controller sees only the IMU, the joint encoders and the feet's contact, and the
 estimate's errors against the simulator's truth stay within bounds (docs/estimation.md
 gives the measured figures; these bounds leave room above them)."""
 
+import functools
+
 import pytest
 
 from mpc.config.loader import load_scenario
@@ -21,10 +23,22 @@ ORIENTATION_RMS_RAD = 0.02
 DRIFT_M = 0.05
 
 
-@pytest.mark.parametrize("name", ["walk", "g1_walk", "spot_trot", "trot"])
+@functools.cache
+def unpushed_run(name: str):
+    """The scenario unpushed for 6 s on the estimator (shared by the tests of a process)."""
+    return run_scenario(load_scenario(name, ESTIMATED))
+
+
+# The biped's unpushed run is shared with the fault tests: one worker runs them all.
+SHARED_WALK = pytest.mark.xdist_group("estimated-walk")
+
+
+@pytest.mark.parametrize(
+    "name", [pytest.param("walk", marks=SHARED_WALK), "g1_walk", "spot_trot", "trot"]
+)
 def test_each_robot_walks_on_its_estimator(name: str) -> None:
     scenario = load_scenario(name, ESTIMATED)
-    result = run_scenario(scenario)
+    result = unpushed_run(name)
     assert not result.fell, result.fall_reason
     assert_clean_run(scenario, result)
     assert result.extra["state_source"] == "estimated"
@@ -63,6 +77,7 @@ def test_an_unknown_joint_for_a_stuck_encoder_names_the_joints() -> None:
         run_scenario(load_scenario("walk", [*ESTIMATED, fault]))
 
 
+@SHARED_WALK
 @pytest.mark.parametrize(
     "fault",
     [
@@ -74,7 +89,7 @@ def test_a_sensor_fault_is_read_by_the_estimator_and_the_loop_goes_on(fault: str
     """The fault reaches the estimate (its error grows against the same run without it)
     and the loop neither raises nor writes a non-finite value (the run may fall, and
     records it)."""
-    clean = run_scenario(load_scenario("walk", ESTIMATED))
+    clean = unpushed_run("walk")
     faulty_scenario = load_scenario("walk", [*ESTIMATED, f"faults=[{fault}]"])
     faulty = run_scenario(faulty_scenario)
     assert_clean_run(faulty_scenario, faulty)
