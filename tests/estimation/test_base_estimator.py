@@ -84,7 +84,7 @@ def test_roll_and_pitch_gyro_bias_is_learnt() -> None:
     # A still base's readings repeat bit for bit without noise (read as a frozen IMU).
     est, e = run(
         Motion(stepping=False, sway=0.0),
-        20.0,
+        12.0,
         np.random.default_rng(1),
         gyro_bias=bias,
         gyro_sd=1e-5,
