@@ -224,6 +224,11 @@ class MujocoSimulator(SimulatorBackend):
         self.state_source = sim.state
         self._foot_sites = tuple(f.site for f in layout.all_feet)
         self._foot_site_ids = [self._site[f] for f in self._foot_sites]
+        # Each planner foot's rows of the estimated feet (its model feet).
+        self._foot_rows = {
+            side: [self._foot_sites.index(f.site) for f in layout.feet[side]]
+            for side in ("left", "right")
+        }
         self._estimator: BaseEstimator | None = None
         self._xpos, self._xmat = self._d.site_xpos, self._d.site_xmat
         if estimated:
@@ -438,8 +443,7 @@ class MujocoSimulator(SimulatorBackend):
             yaw = wrap_angle(math.atan2(dy, dx) - math.atan2(oy0 - oy1, ox0 - ox1))
         vel = None
         if with_velocity and self._estimator is not None:
-            rows = [self._foot_sites.index(f.site) for f in group]
-            mean = self._body.foot_vel_world_mps[rows, :2].mean(axis=0)
+            mean = self._body.foot_vel_world_mps[self._foot_rows[side], :2].mean(axis=0)
             vel = (float(mean[0]), float(mean[1]))
         elif with_velocity:
             v = np.zeros(2)
