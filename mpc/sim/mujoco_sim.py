@@ -400,7 +400,8 @@ class MujocoSimulator(SimulatorBackend):
 
     def measure(self) -> Measurement:
         d = self._d
-        self._sync_kinematics()  # foot positions of the current state
+        if self._estimator is None:
+            self._sync_kinematics()  # the true feet of the current state (the oracle's)
         pos, vel = self._com()
         cpx = float(pos[0] + vel[0] / self._w)
         cpy = float(pos[1] + vel[1] / self._w)
@@ -875,7 +876,6 @@ class MujocoSimulator(SimulatorBackend):
             return
         mid = 0.5 * (np.array(landed.pos_world) + np.array(other.pos_world))
         self._ground_z = 0.5 * (landed.height_m + other.height_m)
-        self._sync_kinematics()
         self._com_path = stopped_path(
             self._com_path,
             t,
@@ -899,7 +899,6 @@ class MujocoSimulator(SimulatorBackend):
             (*target.pos_world, target.height_m),
             self._com_path.heading_rad,
         )
-        self._sync_kinematics()
         self._com_path = aimed_path(
             self._com_path, t, self._com()[0][:2].copy(), slope, stance.stance_s
         )
